@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(Lantern VERSION 0.1.0 LANGUAGES C CXX)
+
+# Lantern: a physically based renderer (Keller & Wald 2000 photon maps) behind a
+# stable C API. core/ is the renderer, capi/ the only door into it, tools/ the
+# command line host, tests/ and bench/ measure it.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(embree 3.13 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(TinyGLTF REQUIRED)
+# Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 even without
+# OpenCV installed; pkg-config gives the same library without that path.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(core)
+add_subdirectory(capi)
+add_subdirectory(tools/lantern)
+
+option(LANTERN_BUILD_TESTS "Build the tests" ON)
+if(LANTERN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

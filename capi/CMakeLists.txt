@@ -1,0 +1,17 @@
+# liblantern.so: the stable C API over lantern_core. Only ltn* symbols are
+# exported (version script + hidden visibility); SOVERSION = major version.
+add_library(lantern SHARED src/api.cpp)
+target_include_directories(lantern PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(lantern PRIVATE LANTERN_BUILDING_LIBRARY)
+target_link_libraries(lantern PRIVATE lantern_core)
+set_target_properties(lantern PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lantern.map)
+target_link_options(lantern PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lantern.map -Wl,--no-undefined)
+
+# "Other hosts": a Cornell box built from buffers through the C API alone.
+add_executable(cornell_c examples/cornell.c)
+set_target_properties(cornell_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(cornell_c PRIVATE lantern)

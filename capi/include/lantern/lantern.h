@@ -1,0 +1,219 @@
+/* Lantern: a physically based renderer behind a stable C API.
+ *
+ * Conventions (as Embree and Open Image Denoise):
+ *  - objects are opaque handles with reference counts (ltnRetain / ltnRelease);
+ *  - objects are configured by named parameters (ltnSetInt, ltnSetFloat, ...)
+ *    and take effect at ltnCommit, so new parameters never change the ABI;
+ *  - every call returns or records an error; the first error of each thread
+ *    is kept until ltnGetError reads it, and the device's error callback sees
+ *    every error; no C++ exception ever crosses this boundary;
+ *  - enum values are explicit and never reused.
+ *
+ * Units: metres; radiance in W/m^2/sr; point/spot intensity in W/sr; sun
+ * irradiance in W/m^2. Colours are linear Rec.709 RGB.
+ */
+#ifndef LANTERN_LANTERN_H
+#define LANTERN_LANTERN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define LANTERN_VERSION_MAJOR 0
+#define LANTERN_VERSION_MINOR 1
+#define LANTERN_VERSION_PATCH 0
+#define LANTERN_VERSION (LANTERN_VERSION_MAJOR * 10000 + LANTERN_VERSION_MINOR * 100 + LANTERN_VERSION_PATCH)
+
+#if defined(_WIN32)
+#define LTN_API __declspec(dllimport)
+#elif defined(LANTERN_BUILDING_LIBRARY)
+#define LTN_API __attribute__((visibility("default")))
+#else
+#define LTN_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Error codes. */
+typedef enum LTNError {
+  LTN_ERROR_NONE = 0,
+  LTN_ERROR_UNKNOWN = 1,
+  LTN_ERROR_INVALID_ARGUMENT = 2,   /* NULL handle, bad value, wrong size */
+  LTN_ERROR_INVALID_OPERATION = 3,  /* e.g. render before commit, use after release */
+  LTN_ERROR_OUT_OF_MEMORY = 4,
+  LTN_ERROR_UNSUPPORTED_FEATURE = 5,
+  LTN_ERROR_IO = 6,                 /* a file could not be read or written */
+  LTN_ERROR_INVALID_SCENE = 7,      /* the scene data is inconsistent (NaN, index out of range, ...) */
+  LTN_ERROR_CANCELLED = 8,
+  LTN_ERROR_UNKNOWN_PARAMETER = 9
+} LTNError;
+
+/* Every handle is an LTNObject; the typedefs document which kind a call wants.
+ * A call given the wrong kind fails with LTN_ERROR_INVALID_ARGUMENT. */
+typedef struct LTNObjectImpl* LTNObject;
+typedef LTNObject LTNDevice;
+typedef LTNObject LTNScene;
+typedef LTNObject LTNMesh;
+typedef LTNObject LTNMaterial;
+typedef LTNObject LTNLight;
+typedef LTNObject LTNCamera;
+typedef LTNObject LTNRenderer;
+
+/* ---- version and errors ------------------------------------------------ */
+
+/* The library's version as LANTERN_VERSION computes it (may differ from the header's). */
+LTN_API int ltnGetVersion(void);
+
+/* Returns the first error this thread recorded since the last call, and its
+ * message (valid until the thread's next Lantern call); clears it. */
+LTN_API LTNError ltnGetError(const char** message);
+
+typedef void (*LTNErrorFunction)(void* user, LTNError code, const char* message);
+typedef void (*LTNLogFunction)(void* user, const char* message);
+
+/* ---- objects ------------------------------------------------------------- */
+
+LTN_API void ltnRetain(LTNObject object);
+/* Drops one reference; the object is destroyed at zero. Releasing an object
+ * that is already gone is detected and reported, never a crash. */
+LTN_API void ltnRelease(LTNObject object);
+
+/* Named parameters. Unknown names fail with LTN_ERROR_UNKNOWN_PARAMETER,
+ * wrong types or out-of-range values with LTN_ERROR_INVALID_ARGUMENT. */
+LTN_API LTNError ltnSetInt(LTNObject object, const char* name, int64_t value);
+LTN_API LTNError ltnSetFloat(LTNObject object, const char* name, double value);
+LTN_API LTNError ltnSetFloat3(LTNObject object, const char* name, float x, float y, float z);
+LTN_API LTNError ltnSetFloatArray(LTNObject object, const char* name, const float* values, size_t count);
+LTN_API LTNError ltnSetString(LTNObject object, const char* name, const char* value);
+LTN_API LTNError ltnSetBool(LTNObject object, const char* name, int value);
+/* Validates the parameters set so far and makes them take effect. */
+LTN_API LTNError ltnCommit(LTNObject object);
+
+/* ---- device ---------------------------------------------------------------- */
+
+LTN_API LTNDevice ltnNewDevice(void);
+LTN_API void ltnSetDeviceErrorFunction(LTNDevice device, LTNErrorFunction fn, void* user);
+/* Warnings (skipped triangles, ignored glTF features, ...) go here; default: none. */
+LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* user);
+
+/* ---- scene content ------------------------------------------------------- */
+
+/* Materials: kind "diffuse", "mirror" or "glass". Parameters:
+ *   base_color (float3, 0.8), base_color_texture (string: image path),
+ *   ior (float, 1.5, glass), emission (float3, 0), emission_strength (float, 1). */
+LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind);
+
+typedef enum LTNBufferType {
+  LTN_BUFFER_POSITION = 0, /* float x3 per vertex */
+  LTN_BUFFER_NORMAL = 1,   /* float x3 per vertex (optional) */
+  LTN_BUFFER_UV = 2,       /* float x2 per vertex (optional) */
+  LTN_BUFFER_INDEX = 3,    /* uint32 x3 per triangle */
+  LTN_BUFFER_MATERIAL = 4  /* uint32 per triangle: index into the scene's materials (optional) */
+} LTNBufferType;
+
+/* Meshes: parameters transform (float[16], column-major object-to-world),
+ * material (int: scene material index for all triangles without a MATERIAL buffer). */
+LTN_API LTNMesh ltnNewMesh(LTNDevice device);
+/* Copies `count` elements of the buffer's fixed format. */
+LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* data, size_t count);
+
+/* Lights: kind "point", "spot", "rect", "disk" or "sun". Parameters:
+ *   color (float3, 1), strength (float, 1: W/sr point/spot, W/m^2/sr rect/disk, W/m^2 sun),
+ *   position (float3), direction (float3: spot axis, area normal, sun travel direction),
+ *   up (float3: rect/disk orientation), radius (point/spot), size_x, size_y (rect/disk),
+ *   spot_size, spot_blend (Blender's), angle (sun angular diameter, radians). */
+LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind);
+
+/* Cameras: kind "perspective" or "orthographic". Parameters:
+ *   transform (float[16] camera-to-world; the camera looks down -Z, +Y up),
+ *   fov (radians across the fitted side), sensor_fit ("auto", "horizontal", "vertical"),
+ *   ortho_size, shift_x, shift_y, near_clip. */
+LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind);
+
+/* Scenes. Attach* returns the index of the attached object (materials: the
+ * index meshes refer to) or -1 on error. Parameters: world_color (float3). */
+LTN_API LTNScene ltnNewScene(LTNDevice device);
+LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material);
+LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh);
+LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light);
+LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera);
+/* Adds a glTF 2.0 file's content (.gltf or .glb). `camera` picks a camera by
+ * node or camera name (NULL or "": the first one; none: a framing default). */
+LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera);
+
+typedef struct LTNSceneInfo {
+  uint64_t triangles, skipped_triangles, meshes, materials;
+  uint64_t lights_mesh, lights_point, lights_spot, lights_rect, lights_disk, lights_sun;
+  float bounds_min[3], bounds_max[3];
+  uint64_t bytes;
+  /* the camera's intended width/height ratio (0 when unknown) */
+  float camera_aspect;
+} LTNSceneInfo;
+/* Information about a committed scene. */
+LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info);
+
+/* ---- rendering ----------------------------------------------------------- */
+
+/* Renderers. Parameters (see ltnGetParameterInfo): integrator, width, height,
+ * spp, time_limit, seed, threads, path.max_depth, path.rr_depth. */
+LTN_API LTNRenderer ltnNewRenderer(LTNDevice device);
+
+typedef enum LTNParameterType { LTN_TYPE_INT = 0, LTN_TYPE_FLOAT = 1, LTN_TYPE_STRING = 2, LTN_TYPE_BOOL = 3 } LTNParameterType;
+typedef struct LTNParameterInfo {
+  const char* name;
+  LTNParameterType type;
+  const char* default_value;
+  double min, max;
+  const char* choices; /* '|'-separated, or "" */
+  const char* description;
+} LTNParameterInfo;
+/* Enumerates the renderer's parameters: index from 0; returns 0 past the end. */
+LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info);
+
+/* Renders the committed scene with the committed renderer; blocks. */
+LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene);
+/* Starts rendering on a background thread and returns at once. */
+LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene);
+/* Asks a render to stop; it stops within milliseconds, leaving a valid image. */
+LTN_API LTNError ltnCancel(LTNRenderer renderer);
+/* Waits for an asynchronous render; returns its outcome (LTN_ERROR_NONE, or the error it failed with). */
+LTN_API LTNError ltnWait(LTNRenderer renderer);
+
+typedef enum LTNPhase {
+  LTN_PHASE_IDLE = 0, LTN_PHASE_PREPROCESS = 1, LTN_PHASE_RENDER = 2,
+  LTN_PHASE_DONE = 3, LTN_PHASE_CANCELLED = 4, LTN_PHASE_FAILED = 5
+} LTNPhase;
+typedef struct LTNProgress {
+  LTNPhase phase;
+  double fraction;   /* 0..1 of the whole render */
+  double elapsed;    /* seconds */
+  double remaining;  /* estimated seconds, -1 if unknown */
+  uint64_t samples;  /* pixel samples so far */
+} LTNProgress;
+LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress);
+
+typedef enum LTNRowOrder { LTN_ROWS_TOP_DOWN = 0, LTN_ROWS_BOTTOM_UP = 1 } LTNRowOrder;
+/* Copies the current image as RGBA float32 (linear); `size` must be at least
+ * width * height * 4 * sizeof(float). Safe to call while rendering. */
+LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order);
+/* Writes the current image: .exr linear float, .png sRGB 8-bit (by extension),
+ * with the render settings in the file's metadata. */
+LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path);
+
+typedef struct LTNStatistics {
+  uint64_t samples;          /* pixel samples */
+  uint64_t rays;             /* camera, bounce and shadow rays */
+  uint64_t invalid_samples;  /* NaN/Inf/negative samples discarded */
+  double preprocess_seconds, render_seconds;
+  uint64_t film_bytes, scene_bytes, peak_memory_bytes;
+  int spp_done;              /* complete passes over every pixel */
+  int width, height;
+} LTNStatistics;
+LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LANTERN_LANTERN_H */

@@ -1,0 +1,20 @@
+# lantern_core: the renderer itself (static, position-independent, hidden
+# symbols). Only capi/ links it into liblantern.so; tests may link it directly.
+add_library(lantern_core STATIC
+  sample/distribution.cpp
+  scene/camera.cpp
+  scene/scene.cpp
+  material/bsdf.cpp
+  light/light.cpp
+  light/direct_light.cpp
+  io/gltf_loader.cpp
+  io/image_io.cpp
+  render/params.cpp
+  render/settings.cpp
+  render/film.cpp
+  render/renderer.cpp
+  integrator/integrator.cpp
+  integrator/path.cpp
+)
+target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lantern_core PUBLIC embree TBB::tbb TinyGLTF::TinyGLTF PkgConfig::OIIO)

@@ -1,0 +1,27 @@
+#include "integrator/integrator.h"
+
+#include "integrator/path.h"
+#include "material/bsdf.h"
+#include "render/settings.h"
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace lantern {
+
+std::unique_ptr<Integrator> make_integrator(const RenderSettings& s) {
+  if (s.integrator == "path") return std::make_unique<PathIntegrator>(s);
+  throw Error(ErrorCode::InvalidArgument, "unknown integrator '" + s.integrator + "' (available: path)");
+}
+
+ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
+  ShadingPoint sp;
+  sp.material = &scene.material(hit.material);
+  sp.base_color = sp.material->base_color;
+  if (sp.material->base_color_texture >= 0)
+    sp.base_color *= scene.texture(uint32_t(sp.material->base_color_texture)).lookup(hit.uv);
+  sp.ng = hit.ng;
+  sp.ns = hit.ns;
+  return sp;
+}
+
+}  // namespace lantern

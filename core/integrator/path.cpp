@@ -1,0 +1,67 @@
+// Integrator `path`: unidirectional path tracing with next-event estimation and
+// multiple importance sampling (Veach 1997), power-proportional light choice,
+// Russian roulette after `path.rr_depth` bounces, at most `path.max_depth`
+// bounces. It is the ground truth every other integrator is checked against,
+// so it stays unbiased: each light path is counted by exactly one strategy or
+// by both with weights summing to one.
+#include "integrator/path.h"
+
+#include "material/bsdf.h"
+#include "render/settings.h"
+#include "sample/warp.h"
+#include "scene/scene.h"
+
+namespace lantern {
+
+PathIntegrator::PathIntegrator(const RenderSettings& s) : max_depth_(s.max_depth), rr_depth_(s.rr_depth) {}
+
+Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler& sampler, RayCounter& counter) const {
+  Vec3 L(0.0f), beta(1.0f);
+  Ray ray = camera_ray;
+  bool after_delta = true;  // the camera "bounce" counts as specular: emission seen directly is not MIS-weighted
+  float prev_pdf = 0;
+  Vec3 prev_p = ray.o;
+  for (int depth = 0;; ++depth) {
+    SurfaceHit hit;
+    ++counter.rays;
+    if (!scene.intersect(ray, hit)) {
+      L += beta * escaped_radiance(scene, ray.d, after_delta, prev_pdf);
+      break;
+    }
+    // Emission at the hit, MIS-weighted against the light sample taken at the previous vertex.
+    if (hit.light >= 0) {
+      const Light& light = scene.lights()[hit.light];
+      Vec3 Le = surface_light_radiance(light, hit.ng, ray.d);
+      if (!is_black(Le)) {
+        float w = after_delta ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, prev_p, hit));
+        L += beta * Le * w;
+      }
+    }
+    if (hit.is_area_light || depth >= max_depth_) break;  // rect/disk lights have no BSDF
+
+    ShadingPoint sp = shading_point(scene, hit);
+    Vec3 wo = -ray.d;
+    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, hit, sp, wo, sampler, counter);
+
+    Vec2 u_dir = sampler.next_2d();
+    Vec2 u_lobe_rr = sampler.next_2d();
+    BsdfSample bs;
+    if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, Transport::Radiance, bs)) break;
+    beta *= bs.weight;
+    after_delta = bs.delta;
+    prev_pdf = bs.pdf;
+    prev_p = hit.p;
+    ray.o = Scene::offset_origin(hit.p, hit.ng, bs.wi);
+    ray.d = bs.wi;
+    ray.tmax = 1e30f;
+
+    if (depth + 1 >= rr_depth_) {
+      float q = std::min(0.95f, max_component(beta));
+      if (u_lobe_rr.y >= q) break;
+      beta *= 1 / q;
+    }
+  }
+  return L;
+}
+
+}  // namespace lantern

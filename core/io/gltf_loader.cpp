@@ -1,0 +1,464 @@
+#include "io/gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <set>
+
+#include "io/image_io.h"
+
+namespace lantern {
+
+namespace {
+
+using tinygltf::Accessor;
+using tinygltf::Model;
+
+// Honoured extensions (the rest are named in one warning each).
+const std::set<std::string> kSupportedExtensions = {"KHR_materials_transmission", "KHR_materials_ior",
+                                                    "KHR_materials_emissive_strength", "KHR_lights_punctual"};
+
+class Loader {
+ public:
+  Loader(const Model& model, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene)
+      : m_(model), options_(options), warnings_(warnings), scene_(scene) {}
+
+  void load() {
+    for (const std::string& e : m_.extensionsRequired)
+      if (!kSupportedExtensions.count(e))
+        throw Error(ErrorCode::UnsupportedFeature, "the file requires extension " + e + ", which Lantern does not support");
+    for (const std::string& e : m_.extensionsUsed)
+      if (!kSupportedExtensions.count(e)) warn_once("ignoring extension " + e);
+    if (!m_.animations.empty()) warn_once("ignoring animations: rendering the rest pose");
+    if (!m_.skins.empty()) warn_once("ignoring skins: meshes are rendered unskinned");
+    material_base_ = uint32_t(scene_.materials.size());
+    for (size_t i = 0; i < m_.materials.size(); ++i) scene_.materials.push_back(material(m_.materials[i]));
+    std::vector<int> roots;
+    if (!m_.scenes.empty()) {
+      int s = m_.defaultScene >= 0 && m_.defaultScene < int(m_.scenes.size()) ? m_.defaultScene : 0;
+      roots = m_.scenes[s].nodes;
+    } else {
+      std::vector<bool> is_child(m_.nodes.size(), false);
+      for (const auto& n : m_.nodes)
+        for (int c : n.children)
+          if (c >= 0 && size_t(c) < m_.nodes.size()) is_child[c] = true;
+      for (size_t i = 0; i < m_.nodes.size(); ++i)
+        if (!is_child[i]) roots.push_back(int(i));
+    }
+    std::vector<bool> visiting(m_.nodes.size(), false);
+    for (int r : roots) visit(r, Transform(), visiting, 0);
+    if (!options_.camera.empty() && !camera_found_)
+      throw Error(ErrorCode::InvalidArgument, "no camera named '" + options_.camera + "' in the file" +
+                                                  (camera_names_.empty() ? " (it has none)" : " (it has: " + camera_names_ + ")"));
+  }
+
+ private:
+  void warn_once(const std::string& message) {
+    if (warned_.insert(message).second) warnings_.warn(message);
+  }
+
+  static Transform node_transform(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) {
+      float v[16];
+      for (int i = 0; i < 16; ++i) v[i] = float(n.matrix[i]);
+      return Transform::from_column_major(v);
+    }
+    Transform t, r, s;
+    if (n.translation.size() == 3)
+      for (int i = 0; i < 3; ++i) t.m[3][i] = float(n.translation[i]);
+    if (n.rotation.size() == 4) {
+      float x = float(n.rotation[0]), y = float(n.rotation[1]), z = float(n.rotation[2]), w = float(n.rotation[3]);
+      // rotation matrix of the unit quaternion (x, y, z, w), column-major
+      r.m[0][0] = 1 - 2 * (y * y + z * z);
+      r.m[0][1] = 2 * (x * y + z * w);
+      r.m[0][2] = 2 * (x * z - y * w);
+      r.m[1][0] = 2 * (x * y - z * w);
+      r.m[1][1] = 1 - 2 * (x * x + z * z);
+      r.m[1][2] = 2 * (y * z + x * w);
+      r.m[2][0] = 2 * (x * z + y * w);
+      r.m[2][1] = 2 * (y * z - x * w);
+      r.m[2][2] = 1 - 2 * (x * x + y * y);
+    }
+    if (n.scale.size() == 3)
+      for (int i = 0; i < 3; ++i) s.m[i][i] = float(n.scale[i]);
+    return t * r * s;
+  }
+
+  void visit(int index, const Transform& parent, std::vector<bool>& visiting, int depth) {
+    if (index < 0 || size_t(index) >= m_.nodes.size())
+      throw Error(ErrorCode::InvalidScene, "node index " + std::to_string(index) + " is out of range");
+    if (visiting[index] || depth > 10000)
+      throw Error(ErrorCode::InvalidScene, "node " + std::to_string(index) + " is part of a cycle in the node hierarchy");
+    visiting[index] = true;
+    const tinygltf::Node& n = m_.nodes[index];
+    Transform world = parent * node_transform(n);
+    if (n.mesh >= 0) {
+      if (size_t(n.mesh) >= m_.meshes.size())
+        throw Error(ErrorCode::InvalidScene, "node " + std::to_string(index) + " names mesh " + std::to_string(n.mesh) + ", which does not exist");
+      const tinygltf::Mesh& mesh = m_.meshes[n.mesh];
+      for (size_t p = 0; p < mesh.primitives.size(); ++p) primitive(mesh, p, world);
+    }
+    if (n.camera >= 0) camera(n, world);
+    auto ext = n.extensions.find("KHR_lights_punctual");
+    if (ext != n.extensions.end() && ext->second.Has("light")) light(ext->second.Get("light").GetNumberAsInt(), world);
+    for (int c : n.children) visit(c, world, visiting, depth + 1);
+    visiting[index] = false;
+  }
+
+  // --- accessors ------------------------------------------------------------
+  // Reads an accessor as `comps` floats per element, applying byteStride,
+  // normalisation and sparse substitution, with every byte range checked.
+  std::vector<float> read_floats(int index, int comps, const char* what) {
+    const Accessor& a = accessor(index, what);
+    int n = tinygltf::GetNumComponentsInType(a.type);
+    if (n != comps)
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has " +
+                                               std::to_string(n) + " components, expected " + std::to_string(comps));
+    std::vector<float> out(a.count * size_t(comps), 0.0f);
+    auto convert = [&](const unsigned char* src, int ctype, float* dst) {
+      for (int c = 0; c < comps; ++c) {
+        switch (ctype) {
+          case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float v;
+            std::memcpy(&v, src + 4 * c, 4);
+            dst[c] = v;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: dst[c] = src[c] / (a.normalized ? 255.0f : 1.0f); break;
+          case TINYGLTF_COMPONENT_TYPE_BYTE: dst[c] = a.normalized ? std::max(int8_t(src[c]) / 127.0f, -1.0f) : float(int8_t(src[c])); break;
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t v;
+            std::memcpy(&v, src + 2 * c, 2);
+            dst[c] = v / (a.normalized ? 65535.0f : 1.0f);
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t v;
+            std::memcpy(&v, src + 2 * c, 2);
+            dst[c] = a.normalized ? std::max(v / 32767.0f, -1.0f) : float(v);
+            break;
+          }
+          default:
+            throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has unsupported component type " + std::to_string(ctype));
+        }
+      }
+    };
+    int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    if (csize <= 0) throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has an invalid component type");
+    if (a.bufferView >= 0) {
+      size_t stride;
+      const unsigned char* base = view_data(a.bufferView, a.byteOffset, a.count, size_t(csize) * comps, what, index, stride);
+      for (size_t i = 0; i < a.count; ++i) convert(base + i * stride, a.componentType, &out[i * comps]);
+    }
+    if (a.sparse.isSparse) {
+      const auto& sp = a.sparse;
+      std::vector<uint32_t> idx = read_uint_view(sp.indices.bufferView, sp.indices.byteOffset, sp.indices.componentType, size_t(sp.count), what, index);
+      size_t stride;
+      const unsigned char* vals = view_data(sp.values.bufferView, sp.values.byteOffset, size_t(sp.count), size_t(csize) * comps, what, index, stride);
+      stride = size_t(csize) * comps;  // sparse values are tightly packed
+      for (size_t i = 0; i < idx.size(); ++i) {
+        if (idx[i] >= a.count)
+          throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": sparse index " + std::to_string(idx[i]) + " is out of range");
+        convert(vals + i * stride, a.componentType, &out[size_t(idx[i]) * comps]);
+      }
+    }
+    return out;
+  }
+
+  std::vector<uint32_t> read_indices(int index) {
+    const Accessor& a = accessor(index, "index");
+    if (a.type != TINYGLTF_TYPE_SCALAR) throw Error(ErrorCode::InvalidScene, "index accessor " + std::to_string(index) + " is not SCALAR");
+    if (a.sparse.isSparse) {
+      std::vector<float> f = read_floats(index, 1, "index");
+      return std::vector<uint32_t>(f.begin(), f.end());
+    }
+    if (a.bufferView < 0) return std::vector<uint32_t>(a.count, 0);
+    return read_uint_view(a.bufferView, a.byteOffset, a.componentType, a.count, "index", index);
+  }
+
+  std::vector<uint32_t> read_uint_view(int view, size_t offset, int ctype, size_t count, const char* what, int index) {
+    int csize = tinygltf::GetComponentSizeInBytes(uint32_t(ctype));
+    if (ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": indices must be unsigned byte, short or int");
+    size_t stride;
+    const unsigned char* base = view_data(view, offset, count, size_t(csize), what, index, stride);
+    std::vector<uint32_t> out(count);
+    for (size_t i = 0; i < count; ++i) {
+      const unsigned char* s = base + i * stride;
+      if (csize == 1) out[i] = s[0];
+      else if (csize == 2) {
+        uint16_t v;
+        std::memcpy(&v, s, 2);
+        out[i] = v;
+      } else std::memcpy(&out[i], s, 4);
+    }
+    return out;
+  }
+
+  const Accessor& accessor(int index, const char* what) {
+    if (index < 0 || size_t(index) >= m_.accessors.size())
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " does not exist");
+    return m_.accessors[index];
+  }
+
+  const unsigned char* view_data(int view, size_t offset, size_t count, size_t elem, const char* what, int index, size_t& stride) {
+    if (view < 0 || size_t(view) >= m_.bufferViews.size())
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " names bufferView " + std::to_string(view) + ", which does not exist");
+    const tinygltf::BufferView& bv = m_.bufferViews[view];
+    if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
+      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " names a buffer that does not exist");
+    const std::vector<unsigned char>& data = m_.buffers[bv.buffer].data;
+    stride = bv.byteStride ? bv.byteStride : elem;
+    size_t need = count ? offset + (count - 1) * stride + elem : 0;
+    if (bv.byteOffset + bv.byteLength > data.size() || need > bv.byteLength)
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " reads past the end of buffer " +
+                                               std::to_string(bv.buffer) + " (truncated or short .bin?)");
+    return data.data() + bv.byteOffset + offset;
+  }
+
+  // --- scene content --------------------------------------------------------
+  void primitive(const tinygltf::Mesh& mesh, size_t p, const Transform& world) {
+    const tinygltf::Primitive& prim = mesh.primitives[p];
+    int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      warn_once("skipping points and lines primitives (Lantern renders triangles)");
+      return;
+    }
+    auto pos = prim.attributes.find("POSITION");
+    if (pos == prim.attributes.end())
+      throw Error(ErrorCode::InvalidScene, "mesh '" + mesh.name + "' primitive " + std::to_string(p) + " has no POSITION");
+    MeshDesc d;
+    d.name = mesh.name.empty() ? "mesh" : mesh.name;
+    d.transform = world;
+    std::vector<float> P = read_floats(pos->second, 3, "POSITION");
+    for (size_t i = 0; i + 2 < P.size(); i += 3) d.positions.push_back({P[i], P[i + 1], P[i + 2]});
+    auto nrm = prim.attributes.find("NORMAL");
+    if (nrm != prim.attributes.end()) {
+      std::vector<float> N = read_floats(nrm->second, 3, "NORMAL");
+      if (N.size() == P.size())
+        for (size_t i = 0; i + 2 < N.size(); i += 3) d.normals.push_back({N[i], N[i + 1], N[i + 2]});
+      else warn_once("ignoring NORMAL accessors whose count differs from POSITION");
+    }
+    auto uv = prim.attributes.find("TEXCOORD_0");
+    if (uv != prim.attributes.end()) {
+      std::vector<float> T = read_floats(uv->second, 2, "TEXCOORD_0");
+      if (T.size() / 2 == d.positions.size())
+        for (size_t i = 0; i + 1 < T.size(); i += 2) d.uvs.push_back({T[i], T[i + 1]});
+    }
+    std::vector<uint32_t> idx;
+    if (prim.indices >= 0) idx = read_indices(prim.indices);
+    else
+      for (uint32_t i = 0; i < d.positions.size(); ++i) idx.push_back(i);
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (idx.size() % 3) warn_once("ignoring trailing indices that do not form a whole triangle");
+      idx.resize(idx.size() / 3 * 3);
+      d.indices = std::move(idx);
+    } else {
+      for (size_t i = 2; i < idx.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+          bool odd = i % 2;
+          d.indices.insert(d.indices.end(), {idx[i - 2], odd ? idx[i] : idx[i - 1], odd ? idx[i - 1] : idx[i]});
+        } else {
+          d.indices.insert(d.indices.end(), {idx[0], idx[i - 1], idx[i]});
+        }
+      }
+    }
+    if (prim.material >= 0) {
+      if (size_t(prim.material) >= m_.materials.size())
+        throw Error(ErrorCode::InvalidScene, "mesh '" + mesh.name + "' uses material " + std::to_string(prim.material) + ", which does not exist");
+      d.material = material_base_ + uint32_t(prim.material);
+    } else {
+      d.material = default_material();
+    }
+    scene_.meshes.push_back(std::move(d));
+  }
+
+  uint32_t default_material() {
+    if (default_material_ < 0) {
+      // glTF's default material is a rough (roughness 1) white metal; until
+      // rough metals exist, a light grey diffuse is the closest look.
+      MaterialDesc m;
+      m.name = "glTF default";
+      m.base_color = Vec3(0.8f);
+      default_material_ = int(scene_.materials.size());
+      scene_.materials.push_back(m);
+    }
+    return uint32_t(default_material_);
+  }
+
+  static double ext_number(const tinygltf::ExtensionMap& ext, const char* name, const char* key, double fallback) {
+    auto it = ext.find(name);
+    if (it == ext.end() || !it->second.Has(key)) return fallback;
+    const tinygltf::Value& v = it->second.Get(key);
+    return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
+  }
+
+  MaterialDesc material(const tinygltf::Material& g) {
+    MaterialDesc m;
+    m.name = g.name;
+    const auto& pbr = g.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() >= 3) m.base_color = {float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2])};
+    double transmission = ext_number(g.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0);
+    if (transmission >= 0.5) {
+      m.kind = MaterialKind::Glass;
+      m.ior = float(ext_number(g.extensions, "KHR_materials_ior", "ior", 1.5));
+    } else if (pbr.metallicFactor >= 0.5) {
+      m.kind = MaterialKind::Mirror;
+    }
+    if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture.index);
+    if (g.emissiveFactor.size() == 3) {
+      float s = float(ext_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0));
+      m.emission = Vec3(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2])) * s;
+    }
+    if (g.emissiveTexture.index >= 0) warn_once("emissive textures are not supported yet: using emissiveFactor alone");
+    if (g.normalTexture.index >= 0) warn_once("normal maps are not supported yet: ignoring normalTexture");
+    return m;
+  }
+
+  int32_t texture(int tex) {
+    if (tex < 0 || size_t(tex) >= m_.textures.size())
+      throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " does not exist");
+    int src = m_.textures[tex].source;
+    auto cached = texture_of_image_.find(src);
+    if (cached != texture_of_image_.end()) return cached->second;
+    if (src < 0 || size_t(src) >= m_.images.size() || m_.images[src].image.empty()) {
+      warn_once("texture " + std::to_string(tex) + " has no decodable image: ignoring it");
+      return -1;
+    }
+    const tinygltf::Image& im = m_.images[src];
+    TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image);
+    int32_t id = int32_t(scene_.textures.size());
+    scene_.textures.push_back(std::move(t));
+    texture_of_image_[src] = id;
+    return id;
+  }
+
+  void camera(const tinygltf::Node& n, const Transform& world) {
+    const tinygltf::Camera& c = m_.cameras.at(size_t(n.camera));
+    std::string names = n.name + (c.name.empty() ? "" : " / " + c.name);
+    camera_names_ += (camera_names_.empty() ? "" : ", ") + names;
+    bool wanted = options_.camera.empty() ? !scene_.has_camera : (options_.camera == n.name || options_.camera == c.name);
+    if (!wanted || camera_found_) return;
+    CameraDesc d;
+    d.to_world = world;
+    if (c.type == "orthographic") {
+      d.orthographic = true;
+      d.fit = SensorFit::Vertical;
+      d.ortho_size = float(2 * c.orthographic.ymag);
+      if (c.orthographic.ymag > 0) d.aspect = float(c.orthographic.xmag / c.orthographic.ymag);
+      d.near_clip = float(c.orthographic.znear);
+    } else {
+      d.fov = float(c.perspective.yfov);
+      d.fit = SensorFit::Vertical;
+      d.aspect = float(c.perspective.aspectRatio);
+      d.near_clip = float(c.perspective.znear);
+    }
+    if (!(d.fov > 0 && d.fov < kPi) || !(d.ortho_size > 0))
+      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has an invalid field of view or size");
+    scene_.camera = d;
+    scene_.has_camera = true;
+    camera_found_ = !options_.camera.empty();
+  }
+
+  void light(int index, const Transform& world) {
+    if (index < 0 || size_t(index) >= m_.lights.size())
+      throw Error(ErrorCode::InvalidScene, "KHR_lights_punctual light " + std::to_string(index) + " does not exist");
+    const tinygltf::Light& g = m_.lights[index];
+    LightDesc l;
+    l.name = g.name;
+    if (g.color.size() == 3) l.color = {float(g.color[0]), float(g.color[1]), float(g.color[2])};
+    l.strength = float(g.intensity / 683.0);  // candela -> W/sr, lux -> W/m^2
+    l.position = world.point({0, 0, 0});
+    Vec3 dir = world.vector({0, 0, -1});
+    l.direction = length(dir) > 0 ? normalize(dir) : Vec3(0, 0, -1);
+    if (g.range > 0) warn_once("ignoring KHR_lights_punctual range (lights fall off physically)");
+    if (g.type == "point") {
+      l.kind = LightKind::Point;
+    } else if (g.type == "spot") {
+      l.kind = LightKind::Spot;
+      double outer = g.spot.outerConeAngle, inner = g.spot.innerConeAngle;
+      l.spot_size = float(2 * outer);
+      l.spot_blend = outer > 0 ? float(1 - inner / outer) : 0.0f;
+    } else if (g.type == "directional") {
+      l.kind = LightKind::Sun;
+      l.angle = 0.526f * kPi / 180;  // Blender's default sun angle, as its importer leaves it
+    } else {
+      warn_once("ignoring light of unknown type '" + g.type + "'");
+      return;
+    }
+    scene_.lights.push_back(l);
+  }
+
+  const Model& m_;
+  const GltfLoadOptions& options_;
+  const Warnings& warnings_;
+  SceneDesc& scene_;
+  std::set<std::string> warned_;
+  std::map<int, int32_t> texture_of_image_;
+  uint32_t material_base_ = 0;
+  int default_material_ = -1;
+  bool camera_found_ = false;
+  std::string camera_names_;
+};
+
+bool is_binary_gltf(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char magic[4] = {0, 0, 0, 0};
+  f.read(magic, 4);
+  return std::memcmp(magic, "glTF", 4) == 0;
+}
+
+}  // namespace
+
+void load_gltf(const std::string& path, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene) {
+  {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw Error(ErrorCode::Io, "cannot open '" + path + "': " + std::strerror(errno));
+  }
+  tinygltf::TinyGLTF ctx;
+  Model model;
+  std::string err, warn;
+  bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
+                                 : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw Error(ErrorCode::InvalidScene, "cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
+  }
+  if (!warn.empty()) warnings.warn("glTF: " + warn);
+  Loader(model, options, warnings, scene).load();
+  if (!scene.has_camera) {
+    scene.camera = default_camera(scene);
+    scene.has_camera = true;
+    warnings.warn("the file has no camera: using a default camera that frames the scene");
+  }
+}
+
+CameraDesc default_camera(const SceneDesc& scene) {
+  Vec3 lo(1e30f), hi(-1e30f);
+  for (const MeshDesc& m : scene.meshes)
+    for (Vec3 p : m.positions) {
+      Vec3 w = m.transform.point(p);
+      lo = vmin(lo, w);
+      hi = vmax(hi, w);
+    }
+  if (lo.x > hi.x) lo = hi = Vec3(0.0f);
+  Vec3 center = (lo + hi) * 0.5f;
+  float radius = std::max(1e-3f, 0.5f * length(hi - lo));
+  CameraDesc c;
+  c.fov = 0.6911f;  // 39.6 degrees, Blender's default 50 mm lens on a 36 mm sensor
+  c.fit = SensorFit::Auto;
+  float dist = radius / std::sin(0.5f * c.fov) * 1.1f;
+  // Looking down -Z from the +Z side, slightly above, as a front view.
+  Vec3 eye = center + normalize(Vec3(0.0f, 0.35f, 1.0f)) * dist;
+  Vec3 f = normalize(center - eye), up(0, 1, 0);
+  Vec3 r = normalize(cross(f, up)), u = cross(r, f);
+  float m[16] = {r.x, r.y, r.z, 0, u.x, u.y, u.z, 0, -f.x, -f.y, -f.z, 0, eye.x, eye.y, eye.z, 1};
+  c.to_world = Transform::from_column_major(m);
+  c.near_clip = 0;
+  return c;
+}
+
+}  // namespace lantern

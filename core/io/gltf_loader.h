@@ -1,0 +1,25 @@
+// glTF 2.0 -> SceneDesc (tinygltf). The mapping every scene and Cycles check
+// relies on: KHR_materials_transmission >= 0.5 -> glass (KHR_materials_ior,
+// default 1.5); else metallic >= 0.5 -> mirror; else diffuse with
+// baseColorFactor x texture. emissiveFactor x KHR_materials_emissive_strength
+// -> emitted radiance. KHR_lights_punctual: I cd -> I/683 W/sr, E lux ->
+// E/683 W/m^2 (what Blender's importer does).
+#pragma once
+#include <string>
+
+#include "scene/scene_desc.h"
+#include "util/error.h"
+
+namespace lantern {
+
+struct GltfLoadOptions {
+  std::string camera;  // node or camera name; empty: the first camera
+};
+
+// Appends the file's content to `scene`. Throws Error naming what is wrong.
+void load_gltf(const std::string& path, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene);
+
+// A camera that frames the scene's bounds, for files without one.
+CameraDesc default_camera(const SceneDesc& scene);
+
+}  // namespace lantern

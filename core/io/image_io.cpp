@@ -1,0 +1,99 @@
+#include "io/image_io.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+
+namespace lantern {
+
+namespace OIIO_NS = OIIO;
+
+float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+static std::string lower_extension(const std::string& path) {
+  size_t dot = path.find_last_of('.');
+  std::string e = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+void write_image(const std::string& path, int width, int height, const float* rgba,
+                 const std::vector<std::pair<std::string, std::string>>& metadata) {
+  std::string ext = lower_extension(path);
+  bool eight_bit = ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tga";
+  auto out = OIIO_NS::ImageOutput::create(path);
+  if (!out) throw Error(ErrorCode::Io, "cannot write '" + path + "': no image format for extension '." + ext + "'");
+  int channels = (ext == "jpg" || ext == "jpeg") ? 3 : 4;
+  OIIO_NS::ImageSpec spec(width, height, channels, eight_bit ? OIIO_NS::TypeDesc::UINT8 : OIIO_NS::TypeDesc::FLOAT);
+  for (const auto& [k, v] : metadata) spec.attribute(k, v);
+  if (ext == "exr") spec.attribute("compression", "zip");
+  spec.attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
+  std::vector<float> pixels(size_t(width) * height * channels);
+  for (size_t i = 0; i < size_t(width) * height; ++i)
+    for (int c = 0; c < channels; ++c) {
+      float v = rgba[i * 4 + c];
+      if (eight_bit && c < 3) {
+        v = std::min(std::max(v, 0.0f), 1.0f);
+        v = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+      }
+      pixels[i * channels + c] = v;
+    }
+  if (!out->open(path, spec)) throw Error(ErrorCode::Io, "cannot write '" + path + "': " + out->geterror());
+  bool ok = out->write_image(OIIO_NS::TypeDesc::FLOAT, pixels.data());
+  std::string err = ok ? "" : out->geterror();
+  if (!out->close() || !ok) throw Error(ErrorCode::Io, "cannot write '" + path + "': " + (err.empty() ? out->geterror() : err));
+}
+
+std::vector<float> read_image_rgb(const std::string& path, int& width, int& height) {
+  auto in = OIIO_NS::ImageInput::open(path);
+  if (!in) throw Error(ErrorCode::Io, "cannot read image '" + path + "': " + OIIO_NS::geterror());
+  const OIIO_NS::ImageSpec& spec = in->spec();
+  width = spec.width;
+  height = spec.height;
+  int nc = spec.nchannels;
+  std::vector<float> all(size_t(width) * height * nc);
+  if (!in->read_image(0, 0, 0, nc, OIIO_NS::TypeDesc::FLOAT, all.data()))
+    throw Error(ErrorCode::Io, "cannot read image '" + path + "': " + in->geterror());
+  bool srgb = spec.format.basetype == OIIO_NS::TypeDesc::UINT8 || spec.format.basetype == OIIO_NS::TypeDesc::UINT16;
+  std::vector<float> rgb(size_t(width) * height * 3);
+  for (size_t i = 0; i < size_t(width) * height; ++i)
+    for (int c = 0; c < 3; ++c) {
+      float v = all[i * nc + std::min(c, nc - 1)];
+      rgb[i * 3 + c] = srgb ? srgb_to_linear(v) : v;
+    }
+  return rgb;
+}
+
+TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
+                               const std::vector<unsigned char>& texels) {
+  TextureDesc t;
+  t.name = name;
+  size_t bytes = bits == 16 ? 2 : 1;
+  if (width <= 0 || height <= 0 || components <= 0 || texels.size() < size_t(width) * height * components * bytes)
+    throw Error(ErrorCode::InvalidScene, "texture '" + name + "' has inconsistent dimensions");
+  t.width = width;
+  t.height = height;
+  t.rgb.resize(size_t(width) * height * 3);
+  float scale = bits == 16 ? 1 / 65535.0f : 1 / 255.0f;
+  for (size_t i = 0; i < size_t(width) * height; ++i)
+    for (int c = 0; c < 3; ++c) {
+      size_t k = i * components + std::min(c, components - 1);
+      float v = bits == 16 ? float(texels[2 * k] | (texels[2 * k + 1] << 8)) : float(texels[k]);
+      t.rgb[i * 3 + c] = srgb_to_linear(v * scale);
+    }
+  return t;
+}
+
+TextureDesc texture_from_file(const std::string& path) {
+  TextureDesc t;
+  t.name = path;
+  t.rgb = read_image_rgb(path, t.width, t.height);
+  return t;
+}
+
+}  // namespace lantern

@@ -1,0 +1,29 @@
+// Images in and out, all through OpenImageIO. Buffers stay linear; only 8-bit
+// outputs (PNG, JPEG) get the sRGB transfer function.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene_desc.h"
+
+namespace lantern {
+
+// Writes RGBA float32 pixels (rows top to bottom). The format follows the
+// extension: .exr (linear half/float), .png/.jpg (sRGB 8-bit), .hdr, .pfm, ...
+// `metadata` goes into the file's attributes. Throws Error on failure.
+void write_image(const std::string& path, int width, int height, const float* rgba,
+                 const std::vector<std::pair<std::string, std::string>>& metadata);
+
+// Reads an image as linear RGB floats (8-bit files are decoded from sRGB).
+std::vector<float> read_image_rgb(const std::string& path, int& width, int& height);
+
+// A texture from decoded 8/16-bit texels (tinygltf's output) in sRGB.
+TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
+                               const std::vector<unsigned char>& texels);
+// A texture from an image file (base colour textures through the C API).
+TextureDesc texture_from_file(const std::string& path);
+
+float srgb_to_linear(float v);
+
+}  // namespace lantern

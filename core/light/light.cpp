@@ -1,0 +1,179 @@
+#include "light/light.h"
+
+#include "sample/warp.h"
+#include "scene/scene.h"
+
+namespace lantern {
+
+namespace {
+float smoothstep01(float t) {
+  t = std::min(std::max(t, 0.0f), 1.0f);
+  return t * t * (3 - 2 * t);
+}
+}  // namespace
+
+float spot_attenuation(const Light& l, Vec3 dir_from_light) {
+  float c = dot(dir_from_light, l.normal);
+  if (c <= l.cos_spot) return 0;
+  float t = c - l.cos_spot;
+  if (l.spot_smooth > 0 && t < l.spot_smooth) c *= smoothstep01(t / l.spot_smooth);
+  return c;
+}
+
+Light make_light(const LightDesc& d, float scene_radius) {
+  Light l;
+  l.kind = d.kind;
+  Vec3 c = d.color * d.strength;
+  l.position = d.position;
+  l.normal = normalize(d.direction);
+  switch (d.kind) {
+    case LightKind::Point:
+    case LightKind::Spot: {
+      l.radius = d.radius;
+      // Point lights with a radius emit as a disk facing the shading point, of
+      // radiance I / (pi r^2): the same intensity seen from afar (Cycles 3.4).
+      l.emission = l.radius > 0 ? c / (kPi * l.radius * l.radius) : c;
+      if (d.kind == LightKind::Spot) {
+        l.cos_spot = std::cos(0.5f * d.spot_size);
+        l.spot_smooth = (1 - l.cos_spot) * d.spot_blend;
+      }
+      l.power = 4 * kPi * luminance(c);  // a spot masks, it does not concentrate (as Cycles)
+      break;
+    }
+    case LightKind::Rect:
+    case LightKind::Disk: {
+      Vec3 up = d.up - l.normal * dot(d.up, l.normal);
+      up = length(up) > 1e-6f ? normalize(up) : Frame(l.normal).t;
+      Vec3 right = cross(up, l.normal);
+      l.axis_x = right * (0.5f * d.size_x);
+      l.axis_y = up * (0.5f * d.size_y);
+      l.area = d.kind == LightKind::Rect ? d.size_x * d.size_y : kPi * 0.25f * d.size_x * d.size_y;
+      l.emission = c;
+      l.power = kPi * l.area * luminance(c);
+      break;
+    }
+    case LightKind::Sun: {
+      float half = 0.5f * d.angle;
+      l.cos_sun = half > 0 ? std::cos(half) : 1.0f;
+      l.sun_irradiance = c;
+      // Uniform radiance inside the cone: E = L * pi * sin^2(half).
+      float s = std::sin(half);
+      l.emission = half > 0 ? c / (kPi * s * s) : c;
+      l.power = luminance(c) * kPi * scene_radius * scene_radius;
+      break;
+    }
+    case LightKind::Mesh:
+      break;
+  }
+  return l;
+}
+
+Vec3 surface_light_radiance(const Light& l, Vec3 n, Vec3 d) {
+  if (l.kind == LightKind::Mesh) return l.emission;  // both sides, as Cycles
+  return dot(n, d) < 0 ? l.emission : Vec3(0.0f);    // rect/disk: front side only
+}
+
+float surface_light_pdf(const Light& l, Vec3 p, Vec3 pl, Vec3 nl) {
+  Vec3 d = pl - p;
+  float dist2 = dot(d, d);
+  float cos_l = std::abs(dot(nl, d)) / std::sqrt(dist2);
+  if (cos_l <= 0 || l.area <= 0) return 0;
+  return dist2 / (cos_l * l.area);
+}
+
+Vec3 sun_radiance(const Light& l, Vec3 d, float& pdf) {
+  pdf = 0;
+  if (l.cos_sun >= 1 || dot(d, -l.normal) < l.cos_sun) return Vec3(0.0f);
+  pdf = uniform_cone_pdf(l.cos_sun);
+  return l.emission;
+}
+
+bool sample_light(const Scene& scene, const Light& l, Vec3 p, Vec2 u, LightSample& s) {
+  switch (l.kind) {
+    case LightKind::Point:
+    case LightKind::Spot: {
+      Vec3 to = l.position - p;
+      float d2 = dot(to, to);
+      if (d2 <= 0) return false;
+      float d = std::sqrt(d2);
+      Vec3 w = to / d;
+      float mask = l.kind == LightKind::Spot ? spot_attenuation(l, -w) : 1.0f;
+      if (mask <= 0) return false;
+      if (l.radius <= 0) {
+        s.wi = w;
+        s.dist = d;
+        s.Li = l.emission * (mask / d2);
+        s.pdf = 1;
+        s.delta = true;
+        return true;
+      }
+      if (d <= l.radius) return false;
+      // Uniform point on the disk of radius r through the centre, facing p.
+      Frame f(w);
+      Vec2 c = concentric_disk(u);
+      Vec3 pl = l.position + (f.s * c.x + f.t * c.y) * l.radius;
+      Vec3 dl = pl - p;
+      float dist2 = dot(dl, dl);
+      s.dist = std::sqrt(dist2);
+      s.wi = dl / s.dist;
+      float cos_l = dot(s.wi, w);
+      if (cos_l <= 0) return false;
+      s.pdf = dist2 / (cos_l * kPi * l.radius * l.radius);
+      s.Li = l.emission * mask;
+      s.delta = false;
+      return true;
+    }
+    case LightKind::Rect:
+    case LightKind::Disk: {
+      Vec3 pl;
+      if (l.kind == LightKind::Rect) {
+        pl = l.position + l.axis_x * (2 * u.x - 1) + l.axis_y * (2 * u.y - 1);
+      } else {
+        Vec2 c = concentric_disk(u);
+        pl = l.position + l.axis_x * c.x + l.axis_y * c.y;
+      }
+      Vec3 dl = pl - p;
+      float dist2 = dot(dl, dl);
+      if (dist2 <= 0) return false;
+      s.dist = std::sqrt(dist2);
+      s.wi = dl / s.dist;
+      s.Li = surface_light_radiance(l, l.normal, s.wi);
+      if (is_black(s.Li)) return false;
+      s.pdf = surface_light_pdf(l, p, pl, l.normal);
+      s.delta = false;
+      return s.pdf > 0;
+    }
+    case LightKind::Mesh: {
+      Vec3 nl;
+      Vec3 pl = scene.sample_mesh_light(l, u, nl);
+      Vec3 dl = pl - p;
+      float dist2 = dot(dl, dl);
+      if (dist2 <= 0) return false;
+      s.dist = std::sqrt(dist2);
+      s.wi = dl / s.dist;
+      s.pdf = surface_light_pdf(l, p, pl, nl);
+      s.Li = l.emission;
+      s.delta = false;
+      return s.pdf > 0;
+    }
+    case LightKind::Sun: {
+      Vec3 to_sun = -l.normal;
+      s.dist = 1e30f;
+      if (l.cos_sun >= 1) {
+        s.wi = to_sun;
+        s.Li = l.emission;
+        s.pdf = 1;
+        s.delta = true;
+        return true;
+      }
+      s.wi = Frame(to_sun).to_world(uniform_cone(u, l.cos_sun));
+      s.Li = l.emission;
+      s.pdf = uniform_cone_pdf(l.cos_sun);
+      s.delta = false;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace lantern

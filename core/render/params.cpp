@@ -1,0 +1,102 @@
+#include "render/params.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace lantern {
+
+const std::vector<ParamSpec>& renderer_param_specs() {
+  static const std::vector<ParamSpec> specs = {
+      {"integrator", ParamType::String, "path", 0, 0, "path", "light transport algorithm: path (unbiased path tracing)"},
+      {"width", ParamType::Int, "640", 1, 16384, "", "image width in pixels"},
+      {"height", ParamType::Int, "480", 1, 16384, "", "image height in pixels"},
+      {"spp", ParamType::Int, "16", 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},
+      {"time_limit", ParamType::Float, "0", 0, 1e7, "", "stop after this many seconds of rendering; 0 = no limit"},
+      {"seed", ParamType::Int, "0", 0, 4294967295.0, "", "random seed; the same seed gives the same image at any thread count"},
+      {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads; 0 = all cores"},
+      {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
+      {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
+  };
+  return specs;
+}
+
+const ParamSpec& ParamSet::spec(const std::string& name) const {
+  for (const ParamSpec& s : *specs_)
+    if (name == s.name) return s;
+  std::string known;
+  for (const ParamSpec& s : *specs_) known += std::string(known.empty() ? "" : ", ") + s.name;
+  throw Error(ErrorCode::UnknownParameter, "unknown parameter '" + name + "' (known: " + known + ")");
+}
+
+static const char* type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Int: return "an integer";
+    case ParamType::Float: return "a number";
+    case ParamType::String: return "a string";
+    case ParamType::Bool: return "a boolean";
+  }
+  return "?";
+}
+
+void ParamSet::set_number(const std::string& name, ParamType type, double value) {
+  const ParamSpec& s = spec(name);
+  bool ok = s.type == type || (s.type == ParamType::Float && type == ParamType::Int);
+  if (!ok) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' is " + type_name(s.type));
+  if (!std::isfinite(value)) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' must be finite");
+  if (value < s.min || value > s.max) {
+    std::ostringstream o;
+    o << "parameter '" << name << "' = " << value << " is outside [" << s.min << ", " << s.max << "]";
+    throw Error(ErrorCode::InvalidArgument, o.str());
+  }
+  if (s.type == ParamType::Int && value != std::floor(value))
+    throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' must be a whole number");
+  ParamValue v;
+  v.type = s.type;
+  v.number = value;
+  values_[name] = v;
+}
+
+void ParamSet::set_string(const std::string& name, const std::string& value) {
+  const ParamSpec& s = spec(name);
+  if (s.type != ParamType::String) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' is " + type_name(s.type));
+  std::string choices = s.choices;
+  if (!choices.empty()) {
+    bool found = false;
+    std::stringstream ss(choices);
+    for (std::string c; std::getline(ss, c, '|');) found |= c == value;
+    if (!found)
+      throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' = '" + value + "' is not one of: " + choices);
+  }
+  ParamValue v;
+  v.type = ParamType::String;
+  v.text = value;
+  values_[name] = v;
+}
+
+double ParamSet::number(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it != values_.end()) return it->second.number;
+  return std::strtod(spec(name).default_value, nullptr);
+}
+
+const std::string& ParamSet::text(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it != values_.end()) return it->second.text;
+  static thread_local std::string fallback;
+  fallback = spec(name).default_value;
+  return fallback;
+}
+
+std::string ParamSet::describe() const {
+  std::ostringstream o;
+  for (const ParamSpec& s : *specs_) {
+    o << s.name << "=";
+    if (s.type == ParamType::String) o << text(s.name);
+    else o << number(s.name);
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace lantern

@@ -1,0 +1,150 @@
+#include "render/renderer.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "scene/scene.h"
+
+namespace lantern {
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::Idle: return "idle";
+    case Phase::Preprocess: return "preprocess";
+    case Phase::Render: return "render";
+    case Phase::Done: return "done";
+    case Phase::Cancelled: return "cancelled";
+    case Phase::Failed: return "failed";
+  }
+  return "?";
+}
+
+size_t peak_rss_bytes() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return size_t(ru.ru_maxrss) * 1024;
+}
+
+size_t physical_memory_bytes() { return size_t(sysconf(_SC_PHYS_PAGES)) * size_t(sysconf(_SC_PAGE_SIZE)); }
+
+static Film checked_film(const RenderSettings& s) {
+  size_t bytes = Film::bytes_for(s.width, s.height) + size_t(s.width) * s.height * 16;  // + one RGBA readback
+  if (bytes > physical_memory_bytes() / 2)
+    throw Error(ErrorCode::OutOfMemory, "a " + std::to_string(s.width) + " x " + std::to_string(s.height) +
+                                            " image needs " + std::to_string(bytes >> 20) +
+                                            " MiB, more than half of this machine's memory: lower width/height");
+  return Film(s.width, s.height);
+}
+
+RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings)
+    : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), film_(checked_film(settings)) {}
+
+double RenderJob::seconds_since(std::chrono::steady_clock::time_point t) const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+bool RenderJob::out_of_time() const {
+  return settings_.time_limit > 0 && seconds_since(render_start_) >= settings_.time_limit;
+}
+
+void RenderJob::run() {
+  start_ = render_start_ = std::chrono::steady_clock::now();
+  phase_ = int(Phase::Preprocess);
+  integrator_->preprocess(*scene_, settings_);
+  preprocess_seconds_ = seconds_since(start_);
+  render_start_ = std::chrono::steady_clock::now();
+  phase_ = int(Phase::Render);
+  Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
+  const int tile = 16;
+  const int tiles_x = (settings_.width + tile - 1) / tile, tiles_y = (settings_.height + tile - 1) / tile;
+  int threads = settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic;
+  tbb::task_arena arena(threads);
+  int done = 0;
+  // Progressive passes: 1, 1, 2, 4, ... up to 16 samples per pixel each, so a
+  // host sees the whole image early and a time limit stops close to on time.
+  for (int pass = 0; !cancelled() && !out_of_time() && (settings_.spp == 0 || done < settings_.spp); ++pass) {
+    int n = std::min(16, pass == 0 ? 1 : std::max(1, done));
+    if (settings_.spp > 0) n = std::min(n, settings_.spp - done);
+    int first = done;
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
+        for (int t = r.begin(); t != r.end(); ++t) {
+          if (cancelled() || out_of_time()) return;
+          int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+          int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
+          RayCounter counter;
+          uint64_t invalid = 0, samples = 0;
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+              if (cancelled()) break;
+              Vec3 sum(0.0f);
+              for (int s = first; s < first + n; ++s) {
+                Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s));
+                Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
+                Ray ray;
+                camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
+                Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
+                if (!is_finite(L) || min_component(L) < 0) {
+                  ++invalid;  // counted and reported; never allowed to poison a pixel
+                  L = Vec3(0.0f);
+                }
+                sum += L;
+              }
+              film_.add(x, y, sum, uint32_t(n));
+              samples += n;
+            }
+          rays_.fetch_add(counter.rays, std::memory_order_relaxed);
+          invalid_.fetch_add(invalid, std::memory_order_relaxed);
+          samples_done_.fetch_add(samples, std::memory_order_relaxed);
+        }
+      });
+    });
+    if (!cancelled() && !out_of_time()) {
+      done += n;
+      spp_done_ = done;
+    } else if (!cancelled() && settings_.time_limit > 0) {
+      break;
+    }
+  }
+  render_seconds_ = seconds_since(render_start_);
+  phase_ = int(cancelled() ? Phase::Cancelled : Phase::Done);
+}
+
+ProgressInfo RenderJob::progress() const {
+  ProgressInfo p;
+  p.phase = Phase(phase_.load());
+  p.samples = samples_done_.load();
+  if (p.phase == Phase::Idle) return p;
+  p.elapsed = seconds_since(start_);
+  double pixels = double(settings_.width) * settings_.height;
+  double f_spp = settings_.spp > 0 ? p.samples / (pixels * settings_.spp) : 0;
+  double f_time = 0;
+  if (p.phase == Phase::Render && settings_.time_limit > 0) f_time = seconds_since(render_start_) / settings_.time_limit;
+  p.fraction = std::min(1.0, std::max(f_spp, f_time));
+  if (p.phase == Phase::Done) p.fraction = 1;
+  if (p.phase == Phase::Render && p.fraction > 0) {
+    double t = seconds_since(render_start_);
+    p.remaining = t / p.fraction - t;
+  }
+  return p;
+}
+
+RenderStats RenderJob::stats() const {
+  RenderStats s;
+  s.samples = samples_done_.load();
+  s.rays = rays_.load();
+  s.invalid_samples = invalid_.load();
+  s.preprocess_seconds = preprocess_seconds_.load();
+  s.render_seconds = Phase(phase_.load()) == Phase::Render ? seconds_since(render_start_) : render_seconds_.load();
+  s.film_bytes = Film::bytes_for(settings_.width, settings_.height);
+  s.scene_bytes = scene_->stats().bytes;
+  s.peak_rss_bytes = peak_rss_bytes();
+  s.spp_done = spp_done_.load();
+  return s;
+}
+
+}  // namespace lantern

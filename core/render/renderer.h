@@ -1,0 +1,68 @@
+// One render: integrator preprocess, then progressive passes over image tiles
+// in parallel (TBB), honouring a sample count, a time limit and cancel.
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "integrator/integrator.h"
+#include "render/film.h"
+#include "render/settings.h"
+
+namespace lantern {
+
+class Scene;
+
+enum class Phase : int { Idle = 0, Preprocess = 1, Render = 2, Done = 3, Cancelled = 4, Failed = 5 };
+const char* phase_name(Phase p);
+
+struct ProgressInfo {
+  Phase phase = Phase::Idle;
+  double fraction = 0;     // of the whole render, 0..1
+  double elapsed = 0;      // seconds since start
+  double remaining = -1;   // estimated seconds left, -1 when unknown
+  uint64_t samples = 0;    // pixel samples done
+};
+
+struct RenderStats {
+  uint64_t samples = 0, rays = 0, invalid_samples = 0;
+  double preprocess_seconds = 0, render_seconds = 0;
+  size_t film_bytes = 0, scene_bytes = 0;
+  size_t peak_rss_bytes = 0;
+  int spp_done = 0;  // complete passes over every pixel
+};
+
+class RenderJob {
+ public:
+  RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings);
+  // Blocks until done, cancelled or the limits are reached. Throws Error.
+  void run();
+  void cancel() { cancel_.store(true, std::memory_order_relaxed); }
+  bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
+  ProgressInfo progress() const;
+  RenderStats stats() const;
+  const Film& film() const { return film_; }
+  const RenderSettings& settings() const { return settings_; }
+
+ private:
+  bool out_of_time() const;
+  double seconds_since(std::chrono::steady_clock::time_point t) const;
+
+  std::shared_ptr<const Scene> scene_;
+  RenderSettings settings_;
+  std::unique_ptr<Integrator> integrator_;
+  Film film_;
+  std::atomic<bool> cancel_{false};
+  std::atomic<int> phase_{int(Phase::Idle)};
+  std::atomic<uint64_t> samples_done_{0}, rays_{0}, invalid_{0};
+  std::atomic<int> spp_done_{0};
+  std::chrono::steady_clock::time_point start_, render_start_;
+  std::atomic<double> preprocess_seconds_{0}, render_seconds_{0};
+};
+
+size_t peak_rss_bytes();
+size_t physical_memory_bytes();
+
+}  // namespace lantern

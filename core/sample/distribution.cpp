@@ -1,0 +1,39 @@
+#include "sample/distribution.h"
+
+#include <algorithm>
+
+namespace lantern {
+
+Distribution1D::Distribution1D(const std::vector<double>& weights) {
+  total_ = 0;
+  for (double w : weights) total_ += w > 0 ? w : 0;
+  cdf_.resize(weights.size());
+  pmf_.resize(weights.size());
+  if (total_ <= 0) return;
+  double running = 0;
+  for (size_t i = 0; i < weights.size(); ++i) {
+    double w = weights[i] > 0 ? weights[i] : 0;
+    pmf_[i] = float(w / total_);
+    running += w;
+    cdf_[i] = float(running / total_);
+  }
+  // Make the last non-zero entry exactly 1 so every u < 1 finds an index.
+  for (size_t i = cdf_.size(); i-- > 0;) {
+    if (pmf_[i] > 0) {
+      for (size_t j = i; j < cdf_.size(); ++j) cdf_[j] = 1.0f;
+      break;
+    }
+  }
+}
+
+uint32_t Distribution1D::sample(float& u) const {
+  // first index whose cdf exceeds u
+  auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+  uint32_t i = uint32_t(std::min<std::ptrdiff_t>(it - cdf_.begin(), std::ptrdiff_t(cdf_.size()) - 1));
+  while (pmf_[i] == 0 && i > 0) --i;  // never return a zero-probability entry
+  float lo = i == 0 ? 0.0f : cdf_[i - 1];
+  u = std::min((u - lo) / std::max(pmf_[i], 1e-30f), 0x1.fffffep-1f);
+  return i;
+}
+
+}  // namespace lantern

@@ -1,0 +1,77 @@
+// Deterministic per-pixel sample generator: Owen-scrambled Sobol (0,2)-sequence
+// pairs, padded across dimensions by independent shuffles (Burley 2020,
+// "Practical Hash-based Owen Scrambling"). A value depends only on
+// (seed, pixel, sample index, dimension), never on which thread asks, so a
+// render is bit-identical at any thread count.
+#pragma once
+#include <cstdint>
+
+#include "math/vec.h"
+
+namespace lantern {
+
+inline uint32_t reverse_bits(uint32_t x) {
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+  return (x >> 16) | (x << 16);
+}
+
+// 32-bit integer hash (a murmur3-style finaliser) for seeds.
+inline uint32_t hash_u32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+inline uint32_t hash_combine(uint32_t seed, uint32_t v) { return hash_u32(seed ^ (v + 0x9e3779b9u + (seed << 6) + (seed >> 2))); }
+
+// Laine-Karras style permutation: an Owen scramble of bit-reversed input.
+inline uint32_t laine_karras_permutation(uint32_t x, uint32_t seed) {
+  x += seed;
+  x ^= x * 0x6c50b47cu;
+  x ^= x * 0xb82f1e52u;
+  x ^= x * 0xc7afe638u;
+  x ^= x * 0x8d22f6e6u;
+  return x;
+}
+inline uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
+  return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
+}
+
+// First two Sobol dimensions: van der Corput, and the Pascal-matrix dimension.
+inline uint32_t sobol_dim0(uint32_t i) { return reverse_bits(i); }
+inline uint32_t sobol_dim1(uint32_t i) {
+  uint32_t r = 0;
+  for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
+    if (i & 1) r ^= v;
+  return r;
+}
+
+inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }  // in [0, 1)
+
+class Sampler {
+ public:
+  Sampler(uint32_t seed, uint32_t px, uint32_t py, uint32_t sample_index)
+      : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), index_(sample_index) {}
+
+  // The next 2D sample: one (0,2)-sequence pair per call, each pair with its
+  // own index shuffle and value scrambles.
+  Vec2 next_2d() {
+    uint32_t s = hash_combine(pixel_seed_, dimension_++);
+    uint32_t i = nested_uniform_scramble(index_, s);
+    return {u32_to_unit_float(nested_uniform_scramble(sobol_dim0(i), hash_combine(s, 1))),
+            u32_to_unit_float(nested_uniform_scramble(sobol_dim1(i), hash_combine(s, 2)))};
+  }
+  float next_1d() { return next_2d().x; }
+
+ private:
+  uint32_t pixel_seed_;
+  uint32_t index_;
+  uint32_t dimension_ = 0;
+};
+
+}  // namespace lantern

@@ -1,0 +1,64 @@
+// Warping of uniform samples to the distributions the integrators need, each
+// with its density.
+#pragma once
+#include "math/vec.h"
+
+namespace lantern {
+
+// Cosine-weighted hemisphere around +z (Malley: concentric disk lifted).
+inline Vec2 concentric_disk(Vec2 u) {
+  float a = 2 * u.x - 1, b = 2 * u.y - 1;
+  if (a == 0 && b == 0) return {0, 0};
+  float r, phi;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = (kPi / 4) * (b / a);
+  } else {
+    r = b;
+    phi = (kPi / 2) - (kPi / 4) * (a / b);
+  }
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+inline Vec3 cosine_hemisphere(Vec2 u) {
+  Vec2 d = concentric_disk(u);
+  float z = std::sqrt(std::max(0.0f, 1 - d.x * d.x - d.y * d.y));
+  return {d.x, d.y, z};
+}
+inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta * kInvPi; }
+
+// Uniform point on a triangle as barycentrics (b1, b2) (Heitz 2019 low-distortion map).
+inline Vec2 uniform_triangle(Vec2 u) {
+  float b0, b1;
+  if (u.x < u.y) {
+    b0 = u.x / 2;
+    b1 = u.y - b0;
+  } else {
+    b1 = u.y / 2;
+    b0 = u.x - b1;
+  }
+  return {b0, b1};
+}
+
+// Uniform direction in the cone of half-angle acos(cos_max) around +z.
+inline Vec3 uniform_cone(Vec2 u, float cos_max) {
+  float cos_t = 1 - u.x * (1 - cos_max);
+  float sin_t = std::sqrt(std::max(0.0f, 1 - cos_t * cos_t));
+  float phi = 2 * kPi * u.y;
+  return {sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t};
+}
+inline float uniform_cone_pdf(float cos_max) { return 1 / (2 * kPi * (1 - cos_max)); }
+
+inline Vec3 uniform_sphere(Vec2 u) {
+  float z = 1 - 2 * u.x;
+  float r = std::sqrt(std::max(0.0f, 1 - z * z));
+  float phi = 2 * kPi * u.y;
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+// Power heuristic (beta = 2) for multiple importance sampling (Veach 1997, 9.2.4).
+inline float power_heuristic(float pdf_a, float pdf_b) {
+  float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
+  return a / (a + b);
+}
+
+}  // namespace lantern

@@ -1,0 +1,36 @@
+#include "scene/camera.h"
+
+namespace lantern {
+
+Camera::Camera(const CameraDesc& d, int width, int height) : ortho_(d.orthographic), near_(d.near_clip) {
+  width_ = float(width);
+  height_ = float(height);
+  float aspect = width_ / height_;
+  bool horizontal = d.fit == SensorFit::Horizontal || (d.fit == SensorFit::Auto && width >= height);
+  float half = ortho_ ? 0.5f * d.ortho_size : std::tan(0.5f * d.fov);
+  float half_w = horizontal ? half : half * aspect;
+  float half_h = horizontal ? half / aspect : half;
+  float fitted = 2 * (horizontal ? half_w : half_h);
+  offset_x_ = d.shift_x * fitted;
+  offset_y_ = d.shift_y * fitted;
+  origin_ = d.to_world.point({0, 0, 0});
+  Vec3 rx = normalize(d.to_world.vector({1, 0, 0}));
+  Vec3 ry = normalize(d.to_world.vector({0, 1, 0}));
+  forward_ = normalize(d.to_world.vector({0, 0, -1}));
+  right_ = rx * half_w;
+  up_ = ry * half_h;
+}
+
+void Camera::generate(float x, float y, Vec3& origin, Vec3& dir) const {
+  float sx = 2 * x / width_ - 1, sy = 1 - 2 * y / height_;
+  Vec3 plane = right_ * sx + up_ * sy + normalize(right_) * offset_x_ + normalize(up_) * offset_y_;
+  if (ortho_) {
+    origin = origin_ + plane + forward_ * near_;
+    dir = forward_;
+  } else {
+    dir = normalize(forward_ + plane);
+    origin = origin_ + dir * (near_ / std::max(1e-6f, dot(dir, forward_)));
+  }
+}
+
+}  // namespace lantern

@@ -1,0 +1,410 @@
+#include "scene/scene.h"
+
+#include <cstring>
+#include <map>
+#include <limits>
+#include <sstream>
+
+#include "sample/warp.h"
+
+namespace lantern {
+
+namespace {
+
+std::string mesh_label(const MeshDesc& m, size_t i) {
+  return "mesh " + std::to_string(i) + (m.name.empty() ? "" : " ('" + m.name + "')");
+}
+
+bool finite(float v) { return std::isfinite(v); }
+
+}  // namespace
+
+// Rect and disk lights are Embree user geometry: exact shapes that rays can
+// hit (so mirrors and glass show them, and MIS can weigh BSDF samples).
+struct AreaLightGeometry {
+  static bool hit(const Light& l, Vec3 o, Vec3 d, float tmin, float tmax, float& t) {
+    float denom = dot(d, l.normal);
+    if (std::abs(denom) < 1e-12f) return false;
+    t = dot(l.position - o, l.normal) / denom;
+    if (!(t > tmin && t < tmax)) return false;
+    Vec3 q = o + d * t - l.position;
+    float a = dot(q, l.axis_x) / dot(l.axis_x, l.axis_x);
+    float b = dot(q, l.axis_y) / dot(l.axis_y, l.axis_y);
+    if (l.kind == LightKind::Rect) return std::abs(a) <= 1 && std::abs(b) <= 1;
+    return a * a + b * b <= 1;
+  }
+  static void bounds(const RTCBoundsFunctionArguments* args) {
+    const Scene* s = static_cast<const Scene*>(args->geometryUserPtr);
+    const Light& l = s->lights_[s->area_light_ids_[args->primID]];
+    Vec3 lo(1e30f), hi(-1e30f);
+    for (int i = 0; i < 4; ++i) {
+      Vec3 c = l.position + l.axis_x * ((i & 1) ? 1.f : -1.f) + l.axis_y * ((i & 2) ? 1.f : -1.f);
+      lo = vmin(lo, c);
+      hi = vmax(hi, c);
+    }
+    args->bounds_o->lower_x = lo.x - 1e-4f;
+    args->bounds_o->lower_y = lo.y - 1e-4f;
+    args->bounds_o->lower_z = lo.z - 1e-4f;
+    args->bounds_o->upper_x = hi.x + 1e-4f;
+    args->bounds_o->upper_y = hi.y + 1e-4f;
+    args->bounds_o->upper_z = hi.z + 1e-4f;
+  }
+  static void intersect(const RTCIntersectFunctionNArguments* args) {
+    const Scene* s = static_cast<const Scene*>(args->geometryUserPtr);
+    const Light& l = s->lights_[s->area_light_ids_[args->primID]];
+    RTCRayHitN* rh = args->rayhit;
+    RTCRayN* ray = RTCRayHitN_RayN(rh, args->N);
+    RTCHitN* h = RTCRayHitN_HitN(rh, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (!args->valid[i]) continue;
+      Vec3 o{RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i), RTCRayN_org_z(ray, args->N, i)};
+      Vec3 d{RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i), RTCRayN_dir_z(ray, args->N, i)};
+      float t;
+      if (!hit(l, o, d, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i), t)) continue;
+      RTCRayN_tfar(ray, args->N, i) = t;
+      RTCHitN_Ng_x(h, args->N, i) = l.normal.x;
+      RTCHitN_Ng_y(h, args->N, i) = l.normal.y;
+      RTCHitN_Ng_z(h, args->N, i) = l.normal.z;
+      RTCHitN_u(h, args->N, i) = 0;
+      RTCHitN_v(h, args->N, i) = 0;
+      RTCHitN_primID(h, args->N, i) = args->primID;
+      RTCHitN_geomID(h, args->N, i) = args->geomID;
+      RTCHitN_instID(h, args->N, i, 0) = args->context->instID[0];
+    }
+  }
+  static void occluded(const RTCOccludedFunctionNArguments* args) {
+    const Scene* s = static_cast<const Scene*>(args->geometryUserPtr);
+    const Light& l = s->lights_[s->area_light_ids_[args->primID]];
+    RTCRayN* ray = args->ray;
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (!args->valid[i]) continue;
+      Vec3 o{RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i), RTCRayN_org_z(ray, args->N, i)};
+      Vec3 d{RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i), RTCRayN_dir_z(ray, args->N, i)};
+      float t;
+      if (hit(l, o, d, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i), t))
+        RTCRayN_tfar(ray, args->N, i) = -std::numeric_limits<float>::infinity();
+    }
+  }
+};
+
+Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) : device_(device) {
+  rtcRetainDevice(device_);
+  try {
+    materials_.reserve(desc.materials.size());
+    for (size_t i = 0; i < desc.materials.size(); ++i) {
+      const MaterialDesc& m = desc.materials[i];
+      std::string what = "material " + std::to_string(i) + (m.name.empty() ? "" : " ('" + m.name + "')");
+      if (!is_finite(m.base_color) || !is_finite(m.emission) || !finite(m.ior))
+        throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite value");
+      if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
+        throw Error(ErrorCode::InvalidScene, what + " has a negative colour or emission");
+      if (m.kind == MaterialKind::Glass && !(m.ior > 0))
+        throw Error(ErrorCode::InvalidScene, what + " has IOR " + std::to_string(m.ior) + "; it must be > 0");
+      if (m.base_color_texture >= int32_t(desc.textures.size()))
+        throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(m.base_color_texture) +
+                                                 " but the scene has " + std::to_string(desc.textures.size()));
+      if (max_component(m.base_color) > 1 && m.kind != MaterialKind::Glass)
+        warnings.warn(what + " reflects more than it receives (base colour > 1)");
+      Material c;
+      c.kind = m.kind;
+      c.base_color = m.base_color;
+      c.base_color_texture = m.base_color_texture;
+      c.ior = m.ior;
+      c.emission = m.emission;
+      materials_.push_back(c);
+    }
+    if (materials_.empty()) materials_.push_back(Material{});  // the default grey diffuse
+    for (const TextureDesc& t : desc.textures) {
+      if (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3)
+        throw Error(ErrorCode::InvalidScene, "texture '" + t.name + "' has inconsistent size");
+      Texture x;
+      x.width = t.width;
+      x.height = t.height;
+      x.rgb = t.rgb;
+      for (float& v : x.rgb)
+        if (!finite(v) || v < 0) v = 0;  // NaN texels would poison every path
+      textures_.push_back(std::move(x));
+    }
+    flatten_meshes(desc, warnings);
+    build_lights(desc, warnings);
+    camera_desc_ = desc.camera;
+    world_color_ = desc.world_color;
+    if (!is_finite(world_color_) || min_component(world_color_) < 0)
+      throw Error(ErrorCode::InvalidScene, "the world colour is negative, NaN or infinite");
+    build_bvh();
+  } catch (...) {
+    if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+    rtcReleaseDevice(device_);
+    throw;
+  }
+}
+
+Scene::~Scene() {
+  if (rtc_scene_) rtcReleaseScene(rtc_scene_);
+  rtcReleaseDevice(device_);
+}
+
+void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
+  Vec3 lo(1e30f), hi(-1e30f);
+  stats_.meshes = desc.meshes.size();
+  for (size_t mi = 0; mi < desc.meshes.size(); ++mi) {
+    const MeshDesc& m = desc.meshes[mi];
+    std::string what = mesh_label(m, mi);
+    if (m.indices.size() % 3 != 0)
+      throw Error(ErrorCode::InvalidScene, what + ": index count " + std::to_string(m.indices.size()) +
+                                               " is not a multiple of 3");
+    if (!m.normals.empty() && m.normals.size() != m.positions.size())
+      throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.normals.size()) + " normals for " +
+                                               std::to_string(m.positions.size()) + " positions");
+    if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+      throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.uvs.size()) + " UVs for " +
+                                               std::to_string(m.positions.size()) + " positions");
+    size_t tri_count = m.indices.size() / 3;
+    if (!m.materials.empty() && m.materials.size() != tri_count)
+      throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.materials.size()) +
+                                               " material ids for " + std::to_string(tri_count) + " triangles");
+    for (size_t i = 0; i < m.positions.size(); ++i)
+      if (!is_finite(m.positions[i]))
+        throw Error(ErrorCode::InvalidScene, what + ": position " + std::to_string(i) + " is NaN or infinite");
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!finite(m.transform.m[c][r]))
+          throw Error(ErrorCode::InvalidScene, what + ": the transform has a NaN or infinite entry");
+    mesh_tri_begin_.push_back(tri_material_.size());
+    uint32_t base = uint32_t(positions_.size());
+    bool has_normals = !m.normals.empty();
+    bool flip = m.transform.determinant() < 0;  // mirrored transforms flip the winding
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      Vec3 p = m.transform.point(m.positions[i]);
+      positions_.push_back(p);
+      lo = vmin(lo, p);
+      hi = vmax(hi, p);
+      Vec3 n(0.0f);
+      if (has_normals && is_finite(m.normals[i]) && length(m.normals[i]) > 0) n = normalize(m.transform.normal(m.normals[i]));
+      normals_.push_back(n);
+      uvs_.push_back(m.uvs.empty() ? Vec2{} : m.uvs[i]);
+    }
+    size_t skipped = 0;
+    for (size_t t = 0; t < tri_count; ++t) {
+      uint32_t idx[3] = {m.indices[3 * t], m.indices[3 * t + 1], m.indices[3 * t + 2]};
+      for (uint32_t k : idx)
+        if (k >= m.positions.size())
+          throw Error(ErrorCode::InvalidScene, what + ": triangle " + std::to_string(t) + " uses vertex " +
+                                                   std::to_string(k) + " but the mesh has " +
+                                                   std::to_string(m.positions.size()));
+      uint32_t mat = m.materials.empty() ? m.material : m.materials[t];
+      if (mat >= materials_.size())
+        throw Error(ErrorCode::InvalidScene, what + ": triangle " + std::to_string(t) + " uses material " +
+                                                 std::to_string(mat) + " but the scene has " +
+                                                 std::to_string(materials_.size()));
+      Vec3 a = positions_[base + idx[0]], b = positions_[base + idx[1]], c = positions_[base + idx[2]];
+      float area = 0.5f * length(cross(b - a, c - a));
+      if (!(area > 0)) {
+        ++skipped;
+        continue;
+      }
+      if (flip) std::swap(idx[1], idx[2]);
+      for (uint32_t k : idx) triangles_.push_back(base + k);
+      tri_material_.push_back(mat);
+      tri_light_.push_back(-1);
+    }
+    if (skipped) warnings.warn(what + ": skipped " + std::to_string(skipped) + " zero-area triangle(s)");
+    stats_.skipped_triangles += skipped;
+  }
+  mesh_tri_begin_.push_back(tri_material_.size());
+  stats_.triangles = tri_material_.size();
+  stats_.materials = materials_.size();
+  if (positions_.empty()) lo = hi = Vec3(0.0f);
+  stats_.bounds_min = lo;
+  stats_.bounds_max = hi;
+  bound_center_ = (lo + hi) * 0.5f;
+  bound_radius_ = std::max(1e-3f, 0.5f * length(hi - lo));
+  positions_.push_back(Vec3(0.0f));  // Embree reads 16 bytes at the last vertex
+}
+
+void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
+  // Mesh lights: one light per (mesh, emissive material), i.e. per emissive
+  // glTF primitive, each with its own id (Keller-Wald 3 stores it on photons).
+  for (size_t mi = 0; mi < desc.meshes.size(); ++mi) {
+    size_t first = mesh_tri_begin_[mi], end = mesh_tri_begin_[mi + 1];
+    std::map<uint32_t, std::vector<uint32_t>> by_material;
+    for (size_t t = first; t < end; ++t)
+      if (!is_black(materials_[tri_material_[t]].emission)) by_material[tri_material_[t]].push_back(uint32_t(t));
+    for (auto& [mat, tris] : by_material) {
+      Light l;
+      l.kind = LightKind::Mesh;
+      l.emission = materials_[mat].emission;
+      l.tri_begin = uint32_t(light_triangles_.size());
+      l.tri_count = uint32_t(tris.size());
+      l.mesh_index = uint32_t(mesh_light_area_.size());
+      std::vector<double> areas;
+      double total = 0;
+      for (uint32_t t : tris) {
+        Vec3 a = positions_[triangles_[3 * t]], b = positions_[triangles_[3 * t + 1]], c = positions_[triangles_[3 * t + 2]];
+        double area = 0.5 * length(cross(b - a, c - a));
+        areas.push_back(area);
+        total += area;
+        tri_light_[t] = int32_t(lights_.size());
+        light_triangles_.push_back(t);
+      }
+      l.area = float(total);
+      l.power = float(2 * kPi * total * luminance(l.emission));  // emits from both sides
+      mesh_light_area_.emplace_back(areas);
+      lights_.push_back(l);
+      ++stats_.lights_by_kind[int(LightKind::Mesh)];
+    }
+  }
+  for (size_t i = 0; i < desc.lights.size(); ++i) {
+    const LightDesc& d = desc.lights[i];
+    std::string what = "light " + std::to_string(i) + (d.name.empty() ? "" : " ('" + d.name + "')");
+    if (!is_finite(d.color) || !finite(d.strength) || !is_finite(d.position) || !is_finite(d.direction) ||
+        !finite(d.radius) || !finite(d.size_x) || !finite(d.size_y) || !finite(d.angle) || !finite(d.spot_size) ||
+        !finite(d.spot_blend))
+      throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite parameter");
+    if (d.strength < 0 || min_component(d.color) < 0)
+      throw Error(ErrorCode::InvalidScene, what + " has a negative strength or colour");
+    if (d.kind == LightKind::Mesh)
+      throw Error(ErrorCode::InvalidScene, what + ": mesh lights come from emissive materials, not light objects");
+    if ((d.kind == LightKind::Rect || d.kind == LightKind::Disk) && !(d.size_x > 0 && d.size_y > 0))
+      throw Error(ErrorCode::InvalidScene, what + " has size " + std::to_string(d.size_x) + " x " +
+                                               std::to_string(d.size_y) + "; both must be > 0");
+    if (d.radius < 0) throw Error(ErrorCode::InvalidScene, what + " has a negative radius");
+    if (d.angle < 0 || d.angle >= kPi) throw Error(ErrorCode::InvalidScene, what + ": the sun angle must be in [0, pi)");
+    if (d.kind != LightKind::Point && !(length(d.direction) > 0))
+      throw Error(ErrorCode::InvalidScene, what + " has a zero direction");
+    Light l = make_light(d, bound_radius_);
+    if (d.kind == LightKind::Rect || d.kind == LightKind::Disk) area_light_ids_.push_back(uint32_t(lights_.size()));
+    lights_.push_back(l);
+    ++stats_.lights_by_kind[int(d.kind)];
+  }
+  std::vector<double> power;
+  for (const Light& l : lights_) power.push_back(l.power);
+  light_power_ = Distribution1D(power);
+  if (lights_.empty() && is_black(desc.world_color))
+    warnings.warn("the scene has no lights and a black world: the image will be black");
+  else if (!lights_.empty() && light_power_.empty())
+    warnings.warn("every light in the scene has zero power");
+}
+
+void Scene::build_bvh() {
+  rtc_scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
+  if (!tri_material_.empty()) {
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, positions_.data(), 0, sizeof(Vec3),
+                               positions_.size() - 1);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(), 0,
+                               3 * sizeof(uint32_t), tri_material_.size());
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(rtc_scene_, g, 0);
+    rtcReleaseGeometry(g);
+  }
+  if (!area_light_ids_.empty()) {
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, unsigned(area_light_ids_.size()));
+    rtcSetGeometryUserData(g, this);
+    rtcSetGeometryBoundsFunction(g, AreaLightGeometry::bounds, this);
+    rtcSetGeometryIntersectFunction(g, AreaLightGeometry::intersect);
+    rtcSetGeometryOccludedFunction(g, AreaLightGeometry::occluded);
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(rtc_scene_, g, 1);
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(rtc_scene_);
+  RTCError e = rtcGetDeviceError(device_);
+  if (e != RTC_ERROR_NONE)
+    throw Error(e == RTC_ERROR_OUT_OF_MEMORY ? ErrorCode::OutOfMemory : ErrorCode::Unknown,
+                "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
+  stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + uvs_.capacity() * sizeof(Vec2) +
+                 triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
+                 light_triangles_.capacity() * 4 + lights_.capacity() * sizeof(Light);
+  for (const Texture& t : textures_) stats_.bytes += t.rgb.capacity() * sizeof(float);
+  for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();
+}
+
+Vec3 Scene::offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
+  // Scale-aware offset: float spacing grows with |p|, Embree's hit error with it.
+  float scale = 1e-5f * (1.0f + max_component(vmax(p, -p)));
+  return p + ng * (dot(d, ng) > 0 ? scale : -scale);
+}
+
+bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = ray.o.x;
+  rh.ray.org_y = ray.o.y;
+  rh.ray.org_z = ray.o.z;
+  rh.ray.dir_x = ray.d.x;
+  rh.ray.dir_y = ray.d.y;
+  rh.ray.dir_z = ray.d.z;
+  rh.ray.tnear = 0;
+  rh.ray.tfar = ray.tmax;
+  rh.ray.mask = 0xffffffffu;
+  rh.ray.time = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(rtc_scene_, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.t = rh.ray.tfar;
+  hit.p = ray.o + ray.d * hit.t;
+  if (rh.hit.geomID == 1) {  // rect/disk light
+    uint32_t li = area_light_ids_[rh.hit.primID];
+    hit.ng = hit.ns = lights_[li].normal;
+    hit.light = int32_t(li);
+    hit.is_area_light = true;
+    hit.material = 0;
+    hit.uv = {};
+    return true;
+  }
+  uint32_t t = rh.hit.primID;
+  const uint32_t* v = &triangles_[3 * t];
+  Vec3 a = positions_[v[0]], b = positions_[v[1]], c = positions_[v[2]];
+  hit.ng = normalize(cross(b - a, c - a));
+  float u = rh.hit.u, w = rh.hit.v, bary0 = 1 - u - w;
+  // Barycentric reconstruction is more accurate than o + t d far from the origin.
+  hit.p = a * bary0 + b * u + c * w;
+  Vec3 ns = normals_[v[0]] * bary0 + normals_[v[1]] * u + normals_[v[2]] * w;
+  float len = length(ns);
+  hit.ns = len > 1e-6f ? ns / len : hit.ng;
+  if (dot(hit.ns, hit.ng) < 0) hit.ns = -hit.ns;
+  Vec2 ta = uvs_[v[0]], tb = uvs_[v[1]], tc = uvs_[v[2]];
+  hit.uv = {ta.x * bary0 + tb.x * u + tc.x * w, ta.y * bary0 + tb.y * u + tc.y * w};
+  hit.material = tri_material_[t];
+  hit.light = tri_light_[t];
+  hit.is_area_light = false;
+  return true;
+}
+
+bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  r.org_x = o.x;
+  r.org_y = o.y;
+  r.org_z = o.z;
+  r.dir_x = d.x;
+  r.dir_y = d.y;
+  r.dir_z = d.z;
+  r.tnear = 0;
+  r.tfar = tmax;
+  r.mask = 0xffffffffu;
+  r.time = 0;
+  r.flags = 0;
+  rtcOccluded1(rtc_scene_, &ctx, &r);
+  return r.tfar < 0;
+}
+
+Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const {
+  float ux = u.x;
+  uint32_t k = mesh_light_area_[l.mesh_index].sample(ux);
+  uint32_t t = light_triangles_[l.tri_begin + k];
+  const uint32_t* v = &triangles_[3 * t];
+  Vec3 a = positions_[v[0]], b = positions_[v[1]], c = positions_[v[2]];
+  Vec2 bc = uniform_triangle({ux, u.y});
+  n = normalize(cross(b - a, c - a));
+  return a * (1 - bc.x - bc.y) + b * bc.x + c * bc.y;
+}
+
+}  // namespace lantern

@@ -1,0 +1,106 @@
+// The committed scene: flat, read-only arrays and one Embree BVH, built once by
+// Scene::commit() from a SceneDesc. Everything the renderer touches per ray
+// lives here (Cycles' "scene -> kernel arrays" split).
+#pragma once
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "light/light.h"
+#include "material/material.h"
+#include "math/vec.h"
+#include "sample/distribution.h"
+#include "scene/camera.h"
+#include "scene/scene_desc.h"
+#include "util/error.h"
+
+namespace lantern {
+
+struct Ray {
+  Vec3 o, d;  // d need not be unit length for Embree, but the integrators keep it unit
+  float tmax = 1e30f;
+};
+
+// Everything the integrators need about a surface point.
+struct SurfaceHit {
+  Vec3 p;
+  Vec3 ng;  // unit geometric normal, from the triangle's winding (outside of glass)
+  Vec3 ns;  // unit shading normal, in ng's hemisphere
+  Vec2 uv;
+  float t = 0;
+  uint32_t material = 0;
+  int32_t light = -1;  // the light this point emits as (emissive meshes, rect/disk lights)
+  bool is_area_light = false;  // a rect/disk light: emits, has no BSDF
+};
+
+struct SceneStats {
+  size_t triangles = 0, skipped_triangles = 0, materials = 0, meshes = 0;
+  size_t lights_by_kind[6] = {0, 0, 0, 0, 0, 0};
+  Vec3 bounds_min, bounds_max;
+  size_t bytes = 0;
+};
+
+class Scene {
+ public:
+  // Validates `desc` (throws Error naming what is wrong) and builds the BVH.
+  Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  bool intersect(const Ray& ray, SurfaceHit& hit) const;
+  bool occluded(Vec3 o, Vec3 d, float tmax) const;
+  // Moves a ray origin off the surface to the side `d` leaves towards.
+  static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d);
+
+  const Material& material(uint32_t i) const { return materials_[i]; }
+  const Texture& texture(uint32_t i) const { return textures_[i]; }
+  const std::vector<Light>& lights() const { return lights_; }
+  const Distribution1D& light_power() const { return light_power_; }
+  const Camera& camera() const { return camera_; }
+  const CameraDesc& camera_desc() const { return camera_desc_; }
+  Vec3 world_color() const { return world_color_; }
+  const SceneStats& stats() const { return stats_; }
+  float bounding_radius() const { return bound_radius_; }
+  Vec3 bounding_center() const { return bound_center_; }
+
+  // Mesh lights: uniform point on the light's triangles (area-proportional).
+  Vec3 sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const;
+  const std::vector<Vec3>& positions() const { return positions_; }
+  const std::vector<uint32_t>& triangles() const { return triangles_; }
+
+ private:
+  void flatten_meshes(const SceneDesc& desc, const Warnings& warnings);
+  void build_lights(const SceneDesc& desc, const Warnings& warnings);
+  void build_bvh();
+
+  RTCDevice device_;
+  RTCScene rtc_scene_ = nullptr;
+
+  std::vector<Vec3> positions_;  // world space (+1 padding element for Embree)
+  std::vector<Vec3> normals_;    // world space, per vertex; empty entries are (0,0,0)
+  std::vector<Vec2> uvs_;
+  std::vector<uint32_t> triangles_;  // 3 per triangle
+  std::vector<uint32_t> tri_material_;
+  std::vector<int32_t> tri_light_;
+  std::vector<uint32_t> light_triangles_;  // mesh lights' triangles, grouped per light
+  std::vector<Distribution1D> mesh_light_area_;  // per mesh light, over its triangles
+  std::vector<uint32_t> area_light_ids_;         // Embree user prim -> light index
+  std::vector<size_t> mesh_tri_begin_;           // first kept triangle of each mesh (+ end)
+
+  std::vector<Material> materials_;
+  std::vector<Texture> textures_;
+  std::vector<Light> lights_;
+  Distribution1D light_power_;
+  Camera camera_;
+  CameraDesc camera_desc_;
+  Vec3 world_color_;
+  SceneStats stats_;
+  float bound_radius_ = 1;
+  Vec3 bound_center_;
+  friend struct AreaLightGeometry;
+};
+
+}  // namespace lantern

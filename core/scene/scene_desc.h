@@ -1,0 +1,84 @@
+// The editable scene: what a host (glTF loader, C API buffers, Blender) fills
+// in. Nothing here is fast; Scene::commit() validates it and flattens it into
+// the arrays and Embree BVH the renderer reads (see scene/scene.h).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "math/vec.h"
+
+namespace lantern {
+
+enum class MaterialKind : uint8_t { Diffuse = 0, Mirror = 1, Glass = 2 };
+
+struct MaterialDesc {
+  std::string name;
+  MaterialKind kind = MaterialKind::Diffuse;
+  Vec3 base_color{0.8f, 0.8f, 0.8f};  // albedo, mirror reflectance or glass tint
+  int32_t base_color_texture = -1;     // index into SceneDesc::textures, multiplies base_color
+  float ior = 1.5f;                    // glass only
+  Vec3 emission{0, 0, 0};              // emitted radiance (W/m^2/sr), both sides, as Cycles
+};
+
+// A texture's texels, already decoded to linear RGB floats, rows top to bottom.
+struct TextureDesc {
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // width * height * 3
+};
+
+struct MeshDesc {
+  std::string name;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;     // empty or one per position
+  std::vector<Vec2> uvs;         // empty or one per position
+  std::vector<uint32_t> indices; // three per triangle
+  std::vector<uint32_t> materials;  // empty (all use material 0 of the mesh) or one per triangle
+  uint32_t material = 0;            // used when `materials` is empty
+  Transform transform;              // object to world
+};
+
+enum class LightKind : uint8_t { Mesh = 0, Point = 1, Spot = 2, Rect = 3, Disk = 4, Sun = 5 };
+
+struct LightDesc {
+  std::string name;
+  LightKind kind = LightKind::Point;
+  Vec3 color{1, 1, 1};
+  // point/spot: radiant intensity (W/sr); rect/disk: radiance (W/m^2/sr);
+  // sun: irradiance (W/m^2) perpendicular to the light.
+  float strength = 1.0f;
+  Vec3 position{0, 0, 0};
+  Vec3 direction{0, 0, -1};  // spot axis, area normal (emitting side), sun: the way light travels
+  Vec3 up{0, 1, 0};          // orients rect/disk: size_y runs along it
+  float radius = 0;          // point/spot sphere radius (0: a true point)
+  float size_x = 1, size_y = 1;  // rect: edge lengths; disk/ellipse: diameters
+  float spot_size = 0.785398f;   // full cone angle (Blender's spot_size)
+  float spot_blend = 0.15f;      // Blender's spot_blend
+  float angle = 0.0f;            // sun: angular diameter (radians)
+};
+
+enum class SensorFit : uint8_t { Auto = 0, Horizontal = 1, Vertical = 2 };
+
+struct CameraDesc {
+  bool orthographic = false;
+  Transform to_world;        // camera looks down its -Z, +Y up (glTF and Blender)
+  float fov = 0.6911f;       // angle across the fitted side (radians)
+  SensorFit fit = SensorFit::Auto;
+  float ortho_size = 2.0f;   // orthographic: extent of the fitted side (Blender ortho_scale)
+  float shift_x = 0, shift_y = 0;  // Blender's lens shift, in units of the fitted side
+  float aspect = 0;          // width/height the camera was designed for (0: unknown)
+  float near_clip = 0.0f;
+};
+
+struct SceneDesc {
+  std::vector<MaterialDesc> materials;
+  std::vector<TextureDesc> textures;
+  std::vector<MeshDesc> meshes;
+  std::vector<LightDesc> lights;
+  CameraDesc camera;
+  bool has_camera = false;
+  Vec3 world_color{0, 0, 0};  // constant radiance of the background
+};
+
+}  // namespace lantern

@@ -1,0 +1,392 @@
+#!/usr/bin/env python3
+"""Writes Lantern's benchmark scenes as glTF 2.0 (one self-contained .gltf each).
+
+Standard library only, so anyone can regenerate them: `python3 scenes/generate.py`.
+The outputs are committed; the Cycles references in scenes/reference/ are made
+from these exact files by scenes/reference/make_references.sh.
+
+Conventions (the glTF mapping Lantern and the Cycles reference script share):
+  - metres, +Y up, the camera looks down its node's -Z;
+  - materials: baseColorFactor -> diffuse; metallicFactor 1 -> mirror;
+    KHR_materials_transmission 1 -> glass with KHR_materials_ior;
+    emissiveFactor x KHR_materials_emissive_strength -> emitted radiance (W/m^2/sr);
+  - every material name is unique (the Cycles script finds materials by name).
+"""
+import base64
+import json
+import math
+import os
+import struct
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class Scene:
+    """Accumulates meshes (one primitive each), materials, lights and a camera."""
+
+    def __init__(self, name):
+        self.name = name
+        self.materials = []
+        self.material_index = {}
+        self.meshes = []  # (name, positions, normals, indices, material)
+        self.nodes = []
+        self.lights = []
+        self.camera = None
+
+    # --- materials --------------------------------------------------------
+    def material(self, name, color=(0.8, 0.8, 0.8), kind="diffuse", ior=1.5, emission=None):
+        if name in self.material_index:
+            return self.material_index[name]
+        m = {"name": name, "pbrMetallicRoughness": {
+            "baseColorFactor": [color[0], color[1], color[2], 1.0],
+            "metallicFactor": 1.0 if kind == "mirror" else 0.0,
+            "roughnessFactor": 0.0 if kind != "diffuse" else 1.0}}
+        if kind == "glass":
+            m["extensions"] = {"KHR_materials_transmission": {"transmissionFactor": 1.0},
+                               "KHR_materials_ior": {"ior": ior}}
+        if emission is not None:
+            strength = max(emission)
+            m["emissiveFactor"] = [c / strength for c in emission]
+            if strength != 1.0:
+                m.setdefault("extensions", {})["KHR_materials_emissive_strength"] = {
+                    "emissiveStrength": strength}
+        self.materials.append(m)
+        self.material_index[name] = len(self.materials) - 1
+        return self.material_index[name]
+
+    # --- geometry ---------------------------------------------------------
+    def add_mesh(self, name, positions, indices, material, normals=None):
+        self.meshes.append((name, positions, normals, indices, material))
+        self.nodes.append({"name": name, "mesh": len(self.meshes) - 1})
+
+    def quads(self, name, quads, material):
+        """quads: list of 4-corner lists, counter-clockwise seen from the front."""
+        pos, idx = [], []
+        for q in quads:
+            b = len(pos)
+            pos.extend(q)
+            idx.extend([b, b + 1, b + 2, b, b + 2, b + 3])
+        self.add_mesh(name, pos, idx, material)
+
+    def sphere(self, name, center, radius, material, rings=24, segments=48):
+        pos, nrm, idx = [], [], []
+        for r in range(rings + 1):
+            theta = math.pi * r / rings
+            for s in range(segments + 1):
+                phi = 2 * math.pi * s / segments
+                n = (math.sin(theta) * math.cos(phi), math.cos(theta), -math.sin(theta) * math.sin(phi))
+                nrm.append(n)
+                pos.append(tuple(center[i] + radius * n[i] for i in range(3)))
+        for r in range(rings):
+            for s in range(segments):
+                a = r * (segments + 1) + s
+                b = a + segments + 1
+                # outward-facing, counter-clockwise
+                if r != 0:
+                    idx.extend([a, b, a + 1])
+                if r != rings - 1:
+                    idx.extend([a + 1, b, b + 1])
+        self.add_mesh(name, pos, idx, material, nrm)
+
+    # --- lights and camera ------------------------------------------------
+    def point_light(self, name, position, candela, color=(1, 1, 1)):
+        self.lights.append({"name": name, "type": "point", "color": list(color), "intensity": candela})
+        self.nodes.append({"name": name, "translation": list(position),
+                           "extensions": {"KHR_lights_punctual": {"light": len(self.lights) - 1}}})
+
+    def look_at(self, eye, target, yfov_deg, aspect):
+        f = [target[i] - eye[i] for i in range(3)]
+        fl = math.sqrt(sum(c * c for c in f))
+        f = [c / fl for c in f]
+        up = (0.0, 1.0, 0.0)
+        r = [f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]]
+        rl = math.sqrt(sum(c * c for c in r))
+        r = [c / rl for c in r]
+        u = [r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]]
+        z = [-c for c in f]
+        # column-major 4x4: columns are the camera's x, y, z axes and position
+        matrix = r + [0.0] + u + [0.0] + z + [0.0] + list(eye) + [1.0]
+        self.camera = {"type": "perspective", "perspective": {
+            "yfov": math.radians(yfov_deg), "aspectRatio": aspect, "znear": 0.01}}
+        self.nodes.append({"name": "Camera", "camera": 0, "matrix": matrix})
+
+    # --- output -----------------------------------------------------------
+    def write(self, path):
+        blob = bytearray()
+        views, accessors, meshes = [], [], []
+
+        def add_view(data, target):
+            while len(blob) % 4:
+                blob.append(0)
+            views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data), "target": target})
+            blob.extend(data)
+            return len(views) - 1
+
+        for name, pos, nrm, idx, mat in self.meshes:
+            pdata = b"".join(struct.pack("<3f", *p) for p in pos)
+            lo = [min(p[i] for p in pos) for i in range(3)]
+            hi = [max(p[i] for p in pos) for i in range(3)]
+            attrs = {"POSITION": len(accessors)}
+            accessors.append({"bufferView": add_view(pdata, 34962), "componentType": 5126,
+                              "count": len(pos), "type": "VEC3", "min": lo, "max": hi})
+            if nrm is not None:
+                attrs["NORMAL"] = len(accessors)
+                ndata = b"".join(struct.pack("<3f", *n) for n in nrm)
+                accessors.append({"bufferView": add_view(ndata, 34962), "componentType": 5126,
+                                  "count": len(nrm), "type": "VEC3"})
+            idata = b"".join(struct.pack("<I", i) for i in idx)
+            accessors.append({"bufferView": add_view(idata, 34963), "componentType": 5125,
+                              "count": len(idx), "type": "SCALAR"})
+            meshes.append({"name": name, "primitives": [
+                {"attributes": attrs, "indices": len(accessors) - 1, "material": mat}]})
+
+        used = set()
+        for m in self.materials:
+            used.update(m.get("extensions", {}).keys())
+        doc = {
+            "asset": {"version": "2.0", "generator": "Lantern scenes/generate.py"},
+            "scene": 0,
+            "scenes": [{"name": self.name, "nodes": list(range(len(self.nodes)))}],
+            "nodes": self.nodes,
+            "meshes": meshes,
+            "materials": self.materials,
+            "accessors": accessors,
+            "bufferViews": views,
+            "buffers": [{"byteLength": len(blob),
+                         "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()}],
+        }
+        if self.camera:
+            doc["cameras"] = [self.camera]
+        if self.lights:
+            doc["extensions"] = {"KHR_lights_punctual": {"lights": self.lights}}
+            used.add("KHR_lights_punctual")
+        if used:
+            doc["extensionsUsed"] = sorted(used)
+        with open(path, "w") as f:
+            json.dump(doc, f, separators=(",", ":"))
+            f.write("\n")
+
+
+# --- building blocks ---------------------------------------------------------
+def rect_x(x, y0, y1, z0, z1, facing):
+    """Quad in the plane x = const, facing +x (facing=1) or -x (facing=-1)."""
+    q = [(x, y0, z0), (x, y1, z0), (x, y1, z1), (x, y0, z1)]
+    return q if facing > 0 else q[::-1]
+
+
+def rect_y(y, x0, x1, z0, z1, facing):
+    q = [(x0, y, z0), (x0, y, z1), (x1, y, z1), (x1, y, z0)]
+    return q if facing > 0 else q[::-1]
+
+
+def rect_z(z, x0, x1, y0, y1, facing):
+    q = [(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)]
+    return q if facing > 0 else q[::-1]
+
+
+def box(lo, hi):
+    """Outward-facing closed box."""
+    (x0, y0, z0), (x1, y1, z1) = lo, hi
+    return [rect_x(x0, y0, y1, z0, z1, -1), rect_x(x1, y0, y1, z0, z1, 1),
+            rect_y(y0, x0, x1, z0, z1, -1), rect_y(y1, x0, x1, z0, z1, 1),
+            rect_z(z0, x0, x1, y0, y1, -1), rect_z(z1, x0, x1, y0, y1, 1)]
+
+
+def ceiling_with_hole(y, x0, x1, z0, z1, hx0, hx1, hz0, hz1):
+    """Downward-facing ceiling with a rectangular hole where a light sits flush."""
+    return [rect_y(y, x0, x1, z0, hz0, -1), rect_y(y, x0, x1, hz1, z1, -1),
+            rect_y(y, x0, hx0, hz0, hz1, -1), rect_y(y, hx1, x1, hz0, hz1, -1)]
+
+
+def wall_with_opening_x(x, y0, y1, z0, z1, oz0, oz1, oy1):
+    """Wall in plane x (seen from both sides: diffuse is two-sided) with an opening
+    oz0..oz1 from the floor up to oy1."""
+    quads = []
+    if oz0 > z0:
+        quads.append(rect_x(x, y0, y1, z0, oz0, 1))
+    if z1 > oz1:
+        quads.append(rect_x(x, y0, y1, oz1, z1, 1))
+    if y1 > oy1:
+        quads.append(rect_x(x, oy1, y1, oz0, oz1, 1))
+    return quads
+
+
+def wall_with_opening_z(z, y0, y1, x0, x1, ox0, ox1, oy1):
+    quads = []
+    if ox0 > x0:
+        quads.append(rect_z(z, x0, ox0, y0, y1, 1))
+    if x1 > ox1:
+        quads.append(rect_z(z, ox1, x1, y0, y1, 1))
+    if y1 > oy1:
+        quads.append(rect_z(z, ox0, ox1, oy1, y1, 1))
+    return quads
+
+
+WHITE = (0.725, 0.71, 0.68)
+RED = (0.63, 0.065, 0.05)
+GREEN = (0.14, 0.45, 0.091)
+
+
+def cornell(name):
+    s = Scene(name)
+    white = s.material("white", WHITE)
+    s.quads("floor", [rect_y(0, -1, 1, -1, 1, 1)], white)
+    s.quads("back", [rect_z(-1, -1, 1, 0, 2, 1)], white)
+    s.quads("ceiling", ceiling_with_hole(2, -1, 1, -1, 1, -0.25, 0.25, -0.2, 0.2), white)
+    s.quads("left", [rect_x(-1, 0, 2, -1, 1, 1)], s.material("red", RED))
+    s.quads("right", [rect_x(1, 0, 2, -1, 1, -1)], s.material("green", GREEN))
+    s.quads("light", [rect_y(2, -0.25, 0.25, -0.2, 0.2, -1)],
+            s.material("light", (0, 0, 0), emission=(17.0, 12.0, 4.0)))
+    s.look_at((0, 1, 3.9), (0, 1, 0), 39.3, 4 / 3)
+    return s
+
+
+def cornell_box():
+    s = cornell("cornell-box")
+    white = s.material("white", WHITE)
+    s.quads("tall_block", box((-0.55, 0, -0.6), (-0.05, 1.2, -0.1)), white)
+    s.quads("short_block", box((0.1, 0, 0.0), (0.6, 0.6, 0.5)), white)
+    return s
+
+
+def cornell_glass():
+    s = cornell("cornell-glass")
+    s.sphere("glass_sphere", (0.4, 0.4, 0.25), 0.4, s.material("glass", (1, 1, 1), "glass", ior=1.5))
+    s.sphere("mirror_sphere", (-0.45, 0.35, -0.4), 0.35, s.material("mirror", (0.9, 0.9, 0.9), "mirror"))
+    return s
+
+
+def rooms_10x10():
+    """100 rooms of 4 x 4 x 2.5 m in a grid, one ceiling light each, doors
+    between some neighbours; the camera stands in room (4, 4)."""
+    s = Scene("rooms-10x10")
+    n, size, height = 10, 4.0, 2.5
+    white = s.material("wall", (0.7, 0.7, 0.7))
+    s.quads("floor", [rect_y(0, 0, n * size, 0, n * size, 1)], s.material("floor", (0.6, 0.55, 0.5)))
+    s.quads("ceiling", [rect_y(height, 0, n * size, 0, n * size, -1)], white)
+    walls = []
+    # A deterministic pattern of doors: some neighbours connect, most do not.
+    for i in range(n + 1):
+        for j in range(n):
+            x = i * size
+            z0, z1 = j * size, (j + 1) * size
+            has_door = 0 < i < n and (i * 7 + j * 3) % 4 == 0
+            if has_door:
+                walls += wall_with_opening_x(x, 0, height, z0, z1, z0 + 1.5, z1 - 1.5, 2.0)
+            else:
+                walls.append(rect_x(x, 0, height, z0, z1, 1))
+            z = i * size
+            x0, x1 = j * size, (j + 1) * size
+            has_door = 0 < i < n and (i * 5 + j * 11) % 4 == 1
+            if has_door:
+                walls += wall_with_opening_z(z, 0, height, x0, x1, x0 + 1.5, x1 - 1.5, 2.0)
+            else:
+                walls.append(rect_z(z, x0, x1, 0, height, 1))
+    s.quads("walls", walls, white)
+    light = s.material("lamp", (0, 0, 0), emission=(12.0, 11.0, 9.0))
+    lamps = []
+    for i in range(n):
+        for j in range(n):
+            cx, cz = (i + 0.5) * size, (j + 0.5) * size
+            lamps.append(rect_y(height - 0.01, cx - 0.3, cx + 0.3, cz - 0.3, cz + 0.3, -1))
+    # one primitive per lamp: each lamp is its own light (own light id)
+    for k, q in enumerate(lamps):
+        s.quads("lamp_%02d" % k, [q], light)
+    c = (4 * size, 4 * size)
+    s.look_at((c[0] + 0.4, 1.6, c[1] + 3.6), (c[0] + 2.2, 1.3, c[1] + 0.3), 60, 4 / 3)
+    return s
+
+
+def door_slit():
+    """Camera in an unlit room; the lit room is beyond a 10 cm slit in the wall."""
+    s = Scene("door-slit")
+    white = s.material("wall", (0.75, 0.75, 0.75))
+    h = 2.5
+    s.quads("floor", [rect_y(0, 0, 8, 0, 4, 1)], s.material("floor", (0.65, 0.6, 0.55)))
+    s.quads("ceiling", [rect_y(h, 0, 8, 0, 4, -1)], white)
+    s.quads("walls", [rect_x(0, 0, h, 0, 4, 1), rect_x(8, 0, h, 0, 4, -1),
+                      rect_z(0, 0, 8, 0, h, 1), rect_z(4, 0, 8, 0, h, -1)]
+            + wall_with_opening_x(4, 0, h, 0, 4, 2.6, 2.7, 2.1), white)
+    s.quads("lamp", [rect_y(h - 0.01, 6.2, 6.8, 1.2, 1.8, -1)],
+            s.material("lamp", (0, 0, 0), emission=(40.0, 38.0, 34.0)))
+    s.look_at((0.5, 1.5, 0.5), (4.0, 0.6, 3.0), 55, 4 / 3)
+    return s
+
+
+def occluded_lights():
+    """A 20 x 10 m hall with 100 lights: 10 hang in the hall, 60 light sealed
+    side rooms behind its walls and 30 sit inside closed fixtures."""
+    s = Scene("occluded-lights")
+    h = 3.0
+    wall = s.material("wall", (0.7, 0.7, 0.7))
+    s.quads("floor", [rect_y(0, -4, 24, -4, 14, 1)], s.material("floor", (0.55, 0.55, 0.55)))
+    s.quads("ceiling", [rect_y(h, -4, 24, -4, 14, -1)], wall)
+    # hall walls (x 0..20, z 0..10) and the outer walls of the side rooms
+    s.quads("hall_walls", [rect_x(0, 0, h, 0, 10, 1), rect_x(20, 0, h, 0, 10, 1),
+                           rect_z(0, 0, 20, 0, h, 1), rect_z(10, 0, 20, 0, h, 1)], wall)
+    s.quads("outer_walls", [rect_x(-4, 0, h, -4, 14, 1), rect_x(24, 0, h, -4, 14, 1),
+                            rect_z(-4, -4, 24, 0, h, 1), rect_z(14, -4, 24, 0, h, 1)], wall)
+    lamp = s.material("lamp", (0, 0, 0), emission=(20.0, 19.0, 17.0))
+    fixture = s.material("fixture", (0.5, 0.5, 0.5))
+    k = 0
+    for i in range(5):          # 10 visible lamps, two rows
+        for j in (3.0, 7.0):
+            cx = 2 + i * 4
+            s.quads("lamp_%03d" % k, [rect_y(h - 0.01, cx - 0.2, cx + 0.2, j - 0.2, j + 0.2, -1)], lamp)
+            k += 1
+    for i in range(15):         # 60 lamps in the sealed rooms around the hall
+        t = (i + 0.5) / 15
+        for (cx, cz) in ((-2, -4 + 18 * t), (22, -4 + 18 * t), (-4 + 28 * t, -2), (-4 + 28 * t, 12)):
+            s.quads("lamp_%03d" % k, [rect_y(h - 0.01, cx - 0.2, cx + 0.2, cz - 0.2, cz + 0.2, -1)], lamp)
+            k += 1
+    boxes = []
+    for i in range(30):         # 30 lamps inside closed fixtures on the hall floor
+        cx = 1.5 + (i % 10) * 1.9
+        cz = 1.0 if i < 10 else (9.0 if i < 20 else 5.0)
+        if i >= 20:
+            cx = 2.5 + (i - 20) * 1.6
+        boxes += box((cx - 0.3, 0.0, cz - 0.3), (cx + 0.3, 0.6, cz + 0.3))
+        s.quads("lamp_%03d" % k, [rect_y(0.55, cx - 0.15, cx + 0.15, cz - 0.15, cz + 0.15, -1)], lamp)
+        k += 1
+    s.quads("fixtures", boxes, fixture)
+    s.look_at((1.0, 1.7, 9.0), (12.0, 0.6, 3.0), 65, 4 / 3)
+    return s
+
+
+def indirect_caustic():
+    """A glass sphere lit only by a bright patch of wall: a point light hidden in
+    a hood shines on the wall, the sphere sees only the wall (L D S D)."""
+    s = Scene("indirect-caustic")
+    white = s.material("wall", (0.8, 0.8, 0.8))
+    h = 3.0
+    s.quads("floor", [rect_y(0, 0, 6, 0, 6, 1)], s.material("floor", (0.7, 0.7, 0.7)))
+    s.quads("ceiling", [rect_y(h, 0, 6, 0, 6, -1)], white)
+    s.quads("walls", [rect_x(0, 0, h, 0, 6, 1), rect_x(6, 0, h, 0, 6, -1),
+                      rect_z(0, 0, 6, 0, h, 1), rect_z(6, 0, 6, 0, h, -1)], white)
+    # hood: a box around the light, open only towards the +x wall at x = 6
+    hood = s.material("hood", (0.05, 0.05, 0.05))
+    x0, x1, y0, y1, z0, z1 = 5.0, 5.7, 1.0, 1.7, 2.65, 3.35
+    s.quads("hood", [rect_x(x0, y0, y1, z0, z1, -1), rect_y(y0, x0, x1, z0, z1, -1),
+                     rect_y(y1, x0, x1, z0, z1, 1), rect_z(z0, x0, x1, y0, y1, -1),
+                     rect_z(z1, x0, x1, y0, y1, 1)], hood)
+    s.point_light("hidden_light", (5.2, 1.35, 3.0), 8000.0)
+    s.sphere("glass_sphere", (3.6, 0.45, 3.0), 0.45, s.material("glass", (1, 1, 1), "glass", ior=1.5))
+    s.look_at((0.6, 1.8, 5.4), (3.4, 0.3, 2.7), 50, 4 / 3)
+    return s
+
+
+SCENES = [cornell_box, cornell_glass, rooms_10x10, door_slit, occluded_lights, indirect_caustic]
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else HERE
+    for make in SCENES:
+        s = make()
+        path = os.path.join(out, s.name + ".gltf")
+        s.write(path)
+        print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()

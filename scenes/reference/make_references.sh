@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Renders the Cycles references for every benchmark scene (shared/BENCHMARKS.md):
+# two renders with different seeds per scene; their mean is the reference and
+# half their difference's RMS is the reference's own noise.
+#   scenes/reference/make_references.sh [THREADS]
+# Output: scenes/reference/<scene>.seed1.exr and .seed2.exr (256x192).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+threads=${1:-0}
+render() {  # scene samples
+  for seed in 1 2; do
+    blender -b --factory-startup --python "$here/render_cycles.py" -- \
+      "$here/../$1.gltf" "$here/$1.seed$seed.exr" --width 256 --height 192 \
+      --samples "$2" --seed "$seed" --threads "$threads" 2>&1 | grep LANTERN_CYCLES_RENDER_SECONDS \
+      | sed "s/^/$1 seed $seed: /"
+  done
+}
+render cornell-box 2048
+render cornell-glass 2048
+render door-slit 1024
+render indirect-caustic 1024
+render rooms-10x10 1024
+render occluded-lights 1024

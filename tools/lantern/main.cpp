@@ -1,0 +1,265 @@
+// `lantern`: the command line host. A thin layer over the C API (lantern.h):
+// everything it does, any other host can do.
+//   lantern render SCENE.gltf -o OUT.exr|OUT.png [--spp N | --time S] ...
+//   lantern info SCENE.gltf
+#include <lantern/lantern.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+void on_sigint(int) { g_interrupted = true; }
+
+void log_warning(void*, const char* message) { std::fprintf(stderr, "lantern: warning: %s\n", message); }
+
+// Prints the thread's pending Lantern error and returns the exit code 1.
+int report(const char* what) {
+  const char* message = "";
+  LTNError e = ltnGetError(&message);
+  std::fprintf(stderr, "lantern: error: %s%s%s\n", what, e != LTN_ERROR_NONE ? ": " : "", e != LTN_ERROR_NONE ? message : "");
+  return 1;
+}
+
+std::string human_bytes(double b) {
+  char buf[64];
+  if (b >= 1 << 30) std::snprintf(buf, sizeof buf, "%.2f GiB", b / (1 << 30));
+  else std::snprintf(buf, sizeof buf, "%.1f MiB", b / (1 << 20));
+  return buf;
+}
+
+std::string seconds(double s) {
+  char buf[64];
+  if (s < 0) return "?";
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+  return buf;
+}
+
+const char* phase_label(LTNPhase p) {
+  switch (p) {
+    case LTN_PHASE_PREPROCESS: return "preprocess";
+    case LTN_PHASE_RENDER: return "render";
+    case LTN_PHASE_DONE: return "done";
+    case LTN_PHASE_CANCELLED: return "cancelled";
+    case LTN_PHASE_FAILED: return "failed";
+    default: return "starting";
+  }
+}
+
+// Applies one --set name=value, converting by the parameter's declared type.
+bool apply_set(LTNRenderer r, const std::string& assignment) {
+  size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    std::fprintf(stderr, "lantern: error: --set expects name=value, got '%s'\n", assignment.c_str());
+    return false;
+  }
+  std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  LTNParameterInfo info;
+  for (int i = 0; ltnGetParameterInfo(i, &info); ++i) {
+    if (name != info.name) continue;
+    char* end = nullptr;
+    LTNError e;
+    if (info.type == LTN_TYPE_STRING) {
+      e = ltnSetString(r, name.c_str(), value.c_str());
+    } else if (info.type == LTN_TYPE_BOOL) {
+      bool on = value == "on" || value == "true" || value == "1";
+      bool off = value == "off" || value == "false" || value == "0";
+      if (!on && !off) {
+        std::fprintf(stderr, "lantern: error: --set %s expects on or off, got '%s'\n", name.c_str(), value.c_str());
+        return false;
+      }
+      e = ltnSetBool(r, name.c_str(), on);
+    } else {
+      double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end) {
+        std::fprintf(stderr, "lantern: error: --set %s expects a number, got '%s'\n", name.c_str(), value.c_str());
+        return false;
+      }
+      e = info.type == LTN_TYPE_INT ? ltnSetInt(r, name.c_str(), int64_t(v)) : ltnSetFloat(r, name.c_str(), v);
+      if (info.type == LTN_TYPE_INT && v != double(int64_t(v))) {
+        std::fprintf(stderr, "lantern: error: --set %s expects a whole number, got '%s'\n", name.c_str(), value.c_str());
+        return false;
+      }
+    }
+    if (e != LTN_ERROR_NONE) {
+      report(("--set " + assignment).c_str());
+      return false;
+    }
+    return true;
+  }
+  std::string known;
+  for (int i = 0; ltnGetParameterInfo(i, &info); ++i) known += std::string(known.empty() ? "" : ", ") + info.name;
+  std::fprintf(stderr, "lantern: error: unknown parameter '%s' (known: %s)\n", name.c_str(), known.c_str());
+  return false;
+}
+
+void print_params() {
+  LTNParameterInfo info;
+  std::printf("Renderer parameters (set with --set name=value):\n");
+  for (int i = 0; ltnGetParameterInfo(i, &info); ++i)
+    std::printf("  %-16s %-7s default %-6s %s\n", info.name,
+                info.type == LTN_TYPE_INT ? "int" : info.type == LTN_TYPE_FLOAT ? "float" : info.type == LTN_TYPE_BOOL ? "on|off" : "string",
+                info.default_value, info.description);
+}
+
+// Loads and commits a glTF scene; prints the error and returns NULL on failure.
+LTNScene load_scene(LTNDevice device, const std::string& path, const std::string& camera) {
+  LTNScene scene = ltnNewScene(device);
+  if (!scene || ltnSceneLoadGLTF(scene, path.c_str(), camera.c_str()) != LTN_ERROR_NONE || ltnCommit(scene) != LTN_ERROR_NONE) {
+    report(("cannot load " + path).c_str());
+    ltnRelease(scene);
+    return nullptr;
+  }
+  return scene;
+}
+
+struct RenderOptions {
+  std::string scene, output, camera, integrator;
+  int spp = -1, width = 0, height = 0, threads = -1;
+  int64_t seed = -1;
+  double time = -1;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+int run_render(const RenderOptions& o) {
+  LTNDevice device = ltnNewDevice();
+  if (!device) return report("cannot create a device");
+  ltnSetDeviceLogFunction(device, log_warning, nullptr);
+  LTNScene scene = load_scene(device, o.scene, o.camera);
+  if (!scene) return 1;
+  LTNSceneInfo info;
+  ltnGetSceneInfo(scene, &info);
+  LTNRenderer r = ltnNewRenderer(device);
+  int width = o.width, height = o.height;
+  if (width <= 0 && height <= 0) width = 640;
+  float aspect = info.camera_aspect > 0 ? info.camera_aspect : 4.0f / 3.0f;
+  if (width <= 0) width = std::max(1, int(height * aspect + 0.5f));
+  if (height <= 0) height = std::max(1, int(width / aspect + 0.5f));
+  bool ok = ltnSetInt(r, "width", width) == LTN_ERROR_NONE && ltnSetInt(r, "height", height) == LTN_ERROR_NONE;
+  if (ok && o.time >= 0) ok = ltnSetFloat(r, "time_limit", o.time) == LTN_ERROR_NONE && (o.spp >= 0 || ltnSetInt(r, "spp", 0) == LTN_ERROR_NONE);
+  if (ok && o.spp >= 0) ok = ltnSetInt(r, "spp", o.spp) == LTN_ERROR_NONE;
+  if (ok && o.seed >= 0) ok = ltnSetInt(r, "seed", o.seed) == LTN_ERROR_NONE;
+  if (ok && o.threads >= 0) ok = ltnSetInt(r, "threads", o.threads) == LTN_ERROR_NONE;
+  if (ok && !o.integrator.empty()) ok = ltnSetString(r, "integrator", o.integrator.c_str()) == LTN_ERROR_NONE;
+  if (!ok) return report("invalid render option");
+  for (const std::string& s : o.sets)
+    if (!apply_set(r, s)) return 1;
+  if (ltnCommit(r) != LTN_ERROR_NONE) return report("invalid render settings");
+
+  std::signal(SIGINT, on_sigint);
+  if (ltnRenderAsync(r, scene) != LTN_ERROR_NONE) return report("cannot start rendering");
+  bool tty = isatty(STDERR_FILENO) && !o.quiet;
+  LTNProgress p;
+  for (;;) {
+    ltnGetProgress(r, &p);
+    if (p.phase == LTN_PHASE_DONE || p.phase == LTN_PHASE_CANCELLED || p.phase == LTN_PHASE_FAILED) break;
+    if (g_interrupted.exchange(false)) {
+      ltnCancel(r);
+      std::fprintf(stderr, "\nlantern: interrupted: stopping and writing the partial image\n");
+    }
+    if (tty) {
+      int filled = int(p.fraction * 30);
+      std::fprintf(stderr, "\r[%-30s] %3d%% %-10s %s elapsed, ETA %s   ", std::string(size_t(filled), '#').c_str(),
+                   int(p.fraction * 100), phase_label(p.phase), seconds(p.elapsed).c_str(), seconds(p.remaining).c_str());
+      std::fflush(stderr);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  LTNError result = ltnWait(r);
+  if (tty) std::fprintf(stderr, "\r%90s\r", "");
+  if (result != LTN_ERROR_NONE && result != LTN_ERROR_CANCELLED) return report("rendering failed");
+  ltnGetError(nullptr);  // a cancel is not a failure: the partial image is written
+  if (ltnWriteImage(r, o.output.c_str()) != LTN_ERROR_NONE) return report(("cannot write " + o.output).c_str());
+  LTNStatistics st;
+  ltnGetStatistics(r, &st);
+  double mrays = st.render_seconds > 0 ? double(st.rays) / st.render_seconds * 1e-6 : 0;
+  std::fprintf(stderr, "lantern: %s%d x %d, %d spp, render %.2f s, %.1f Mrays/s, peak memory %s -> %s\n",
+               result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", st.width, st.height, st.spp_done,
+               st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
+  if (st.invalid_samples)
+    std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
+                 (unsigned long long)st.invalid_samples);
+  ltnRelease(r);
+  ltnRelease(scene);
+  ltnRelease(device);
+  return result == LTN_ERROR_CANCELLED ? 130 : 0;
+}
+
+int run_info(const std::string& path, const std::string& camera) {
+  LTNDevice device = ltnNewDevice();
+  if (!device) return report("cannot create a device");
+  ltnSetDeviceLogFunction(device, log_warning, nullptr);
+  LTNScene scene = load_scene(device, path, camera);
+  if (!scene) return 1;
+  LTNSceneInfo i;
+  if (ltnGetSceneInfo(scene, &i) != LTN_ERROR_NONE) return report("cannot read scene info");
+  std::printf("scene       %s\n", path.c_str());
+  std::printf("triangles   %llu (%llu zero-area skipped) in %llu meshes\n", (unsigned long long)i.triangles,
+              (unsigned long long)i.skipped_triangles, (unsigned long long)i.meshes);
+  std::printf("materials   %llu\n", (unsigned long long)i.materials);
+  std::printf("lights      %llu emissive meshes, %llu point, %llu spot, %llu rect, %llu disk, %llu sun\n",
+              (unsigned long long)i.lights_mesh, (unsigned long long)i.lights_point, (unsigned long long)i.lights_spot,
+              (unsigned long long)i.lights_rect, (unsigned long long)i.lights_disk, (unsigned long long)i.lights_sun);
+  std::printf("bounds      (%g, %g, %g) .. (%g, %g, %g)\n", i.bounds_min[0], i.bounds_min[1], i.bounds_min[2], i.bounds_max[0],
+              i.bounds_max[1], i.bounds_max[2]);
+  std::printf("memory      %s\n", human_bytes(double(i.bytes)).c_str());
+  ltnRelease(scene);
+  ltnRelease(device);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Lantern: a physically based renderer (Keller & Wald photon maps)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::to_string(LANTERN_VERSION_MAJOR) + "." + std::to_string(LANTERN_VERSION_MINOR) + "." +
+                                        std::to_string(LANTERN_VERSION_PATCH));
+
+  RenderOptions ro;
+  bool help_params = false;
+  CLI::App* render = app.add_subcommand("render", "render a glTF scene to an image");
+  render->add_option("scene", ro.scene, "glTF 2.0 file (.gltf or .glb)");
+  render->add_option("-o,--output", ro.output, "output image: .exr (linear float) or .png (sRGB)");
+  render->add_option("--spp", ro.spp, "samples per pixel (default 16)")->check(CLI::NonNegativeNumber);
+  render->add_option("--time", ro.time, "render for this many seconds (samples unlimited unless --spp)")->check(CLI::NonNegativeNumber);
+  render->add_option("--width", ro.width, "image width (default 640, or from --height and the camera aspect)")->check(CLI::PositiveNumber);
+  render->add_option("--height", ro.height, "image height (default from the width and the camera aspect)")->check(CLI::PositiveNumber);
+  render->add_option("--integrator", ro.integrator, "light transport algorithm (path)");
+  render->add_option("--seed", ro.seed, "random seed")->check(CLI::NonNegativeNumber);
+  render->add_option("--threads", ro.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  render->add_option("--camera", ro.camera, "camera node or camera name in the file (default: the first)");
+  render->add_option("--set", ro.sets, "set a renderer parameter: name=value (see --help-params)");
+  render->add_flag("--help-params", help_params, "list every renderer parameter with its default and meaning");
+  render->add_flag("-q,--quiet", ro.quiet, "no progress bar");
+
+  std::string info_scene, info_camera;
+  CLI::App* info = app.add_subcommand("info", "print a scene's counts (triangles, lights, materials) and bounds");
+  info->add_option("scene", info_scene, "glTF 2.0 file")->required();
+  info->add_option("--camera", info_camera, "camera to check");
+
+  CLI11_PARSE(app, argc, argv);
+  if (*render) {
+    if (help_params) {
+      print_params();
+      return 0;
+    }
+    if (ro.scene.empty() || ro.output.empty()) {
+      std::fprintf(stderr, "lantern: error: render needs a SCENE and -o OUTPUT (see lantern render --help)\n");
+      return 2;
+    }
+    return run_render(ro);
+  }
+  return run_info(info_scene, info_camera);
+}
