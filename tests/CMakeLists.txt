@@ -1,1 +1,35 @@
+# Tests (ctest). Core unit tests link the core; everything else goes through
+# the public C API, as a host would.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(core_tests core/sampler_test.cpp core/distribution_test.cpp core/bsdf_test.cpp)
+target_link_libraries(core_tests PRIVATE lantern_core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(api_tests api/analytic_test.cpp api/misuse_test.cpp api/render_control_test.cpp)
+target_link_libraries(api_tests PRIVATE lantern GTest::gtest_main)
+target_compile_definitions(api_tests PRIVATE LANTERN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# lantern.h must compile as strict C99.
+add_library(header_c99 OBJECT api/header_c99.c)
+target_include_directories(header_c99 PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
+set_target_properties(header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(header_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+add_test(NAME header_is_c99 COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target header_c99)
+
+# Only ltn* symbols leave liblantern.so.
+add_test(NAME exported_symbols_are_ltn_only
+         COMMAND sh -c "! nm -D --defined-only $<TARGET_FILE:lantern> | awk '{print $3}' | grep -v '^ltn' | grep ."
+)
+
+add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/scenes)
+add_test(NAME c_example_cornell COMMAND cornell_c ${CMAKE_BINARY_DIR}/cornell_c.png 4)
+
+# Lantern `path` against Blender Cycles, an independent renderer.
+add_test(NAME cycles_crosscheck
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cycles/crosscheck.py
+                 --lantern $<TARGET_FILE:lantern_cli> --scenes ${PROJECT_SOURCE_DIR}/scenes
+                 --work ${CMAKE_BINARY_DIR}/cycles_crosscheck)
+set_tests_properties(cycles_crosscheck PROPERTIES TIMEOUT 900)

@@ -48,6 +48,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     BsdfSample bs;
     if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, Transport::Radiance, bs)) break;
     beta *= bs.weight;
+    if (is_black(beta)) break;  // a black surface ends the path: nothing more can arrive
     after_delta = bs.delta;
     prev_pdf = bs.pdf;
     prev_p = hit.p;

@@ -1,0 +1,224 @@
+// Light transport checked against answers known in closed form. Every scene
+// is built through the public C API. Tolerances come from the estimator's
+// noise at the sample counts used (seeds fixed), not from fitting results.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "test_scenes.h"
+
+using namespace test;
+
+namespace {
+
+// Closed diffuse enclosure of albedo a emitting E everywhere: the radiance is
+// E / (1 - a) everywhere (white furnace); a path tracer capped at D bounces
+// sees E (1 - a^(D+1)) / (1 - a), which also checks the depth convention.
+double furnace(float albedo, int max_depth, double& min_px, double& max_px) {
+  Device d;
+  Scene s(d);
+  int m = diffuse(d, s, albedo, 1.0f);
+  s.attach_mesh(mesh(d, box(-1, -1, -1, 1, 1, 1), m));
+  const float eye[3] = {0.1f, 0.2f, 0.3f}, at[3] = {0.5f, -0.3f, -1};
+  s.set_camera(look_at(d, eye, at, 1.2f));
+  s.commit();
+  Renderer r = renderer(d, 24, 24, 256, max_depth);
+  r.render(s);
+  ImageStats st = stats(r.framebuffer());
+  min_px = st.min;
+  max_px = st.max;
+  double L = (st.mean[0] + st.mean[1] + st.mean[2]) / 3;
+  std::printf("furnace albedo %.2f, max depth %d: mean %.5f, pixels %.4f..%.4f\n", albedo, max_depth, L, min_px, max_px);
+  return L;
+}
+
+}  // namespace
+
+TEST(Analytic, WhiteFurnaceHalfAlbedo) {
+  double lo, hi;
+  double L = furnace(0.5f, 100000, lo, hi);
+  EXPECT_NEAR(L, 2.0, 0.02) << "E/(1-a) = 2";
+  EXPECT_GT(lo, 2.0 * 0.9);
+  EXPECT_LT(hi, 2.0 * 1.1);
+}
+
+TEST(Analytic, WhiteFurnaceHighAlbedo) {
+  double lo, hi;
+  double L = furnace(0.9f, 100000, lo, hi);
+  EXPECT_NEAR(L, 10.0, 0.1) << "E/(1-a) = 10";
+}
+
+TEST(Analytic, FurnaceDepthCapIsATruncatedSeries) {
+  double lo, hi;
+  // D = 2 bounces: E (1 + a + a^2) = 1.75 for a = 0.5, with no roulette variance
+  // (it starts after 3 bounces), so only light-sampling noise remains.
+  double L = furnace(0.5f, 2, lo, hi);
+  EXPECT_NEAR(L, 1.75, 0.0175);
+  double L0 = furnace(0.5f, 0, lo, hi);
+  EXPECT_NEAR(L0, 1.0, 1e-6) << "0 bounces: emission only";
+  EXPECT_NEAR(lo, 1.0, 1e-6);
+}
+
+// Camera looking at the point below an emitter, from the side, with a narrow
+// field of view so the whole image covers ~1 cm around the axis.
+static double plane_radiance(Device& d, Scene& s) {
+  const float eye[3] = {0, 0.5f, 2}, at[3] = {0, 0, 0};
+  s.set_camera(look_at(d, eye, at, 0.01f));
+  s.commit();
+  Renderer r = renderer(d, 16, 16, 256);
+  r.render(s);
+  ImageStats st = stats(r.framebuffer());
+  std::printf("plane radiance: %.5f\n", st.mean[0]);
+  return st.mean[0];
+}
+
+static Geometry floor_plane() {
+  Geometry g;
+  const float q[12] = {-50, 0, -50, -50, 0, 50, 50, 0, 50, 50, 0, -50};
+  g.quad(q);
+  return g;
+}
+
+TEST(Analytic, PlaneUnderDiskLight) {
+  Device d;
+  Scene s(d);
+  const float rho = 0.5f, L = 10, R = 0.5f, h = 1;
+  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  Object disk = new_light(d, "disk");
+  disk.set("position", 0, h, 0).set("direction", 0, -1, 0).set("size_x", 2 * R).set("size_y", 2 * R).set("strength", L).commit();
+  s.attach_light(disk);
+  // E = pi L sin^2(theta), sin^2(theta) = R^2 / (R^2 + h^2); L_o = rho / pi * E
+  double expected = rho * L * R * R / (R * R + h * h);
+  EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
+}
+
+TEST(Analytic, PlaneUnderEmissiveRectangle) {
+  Device d;
+  Scene s(d);
+  const float rho = 0.7f, L = 5, a = 0.8f, b = 0.4f, h = 0.6f;
+  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  int lamp = diffuse(d, s, 0.0f, L);
+  Geometry g;
+  const float q[12] = {-a / 2, h, -b / 2, a / 2, h, -b / 2, a / 2, h, b / 2, -a / 2, h, b / 2};
+  g.quad(q);
+  s.attach_mesh(mesh(d, g, lamp));
+  // Form factor from a point to a parallel rectangle with its corner above it,
+  // F = 1/(2 pi) [A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + B/sqrt(1+B^2) atan(A/sqrt(1+B^2))];
+  // the centred rectangle is four such; E = pi L F.
+  double A = a / 2 / h, B = b / 2 / h;
+  double F = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+              B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * M_PI);
+  double expected = rho / M_PI * (M_PI * L * 4 * F);
+  EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
+}
+
+TEST(Analytic, SunOnAPlane) {
+  Device d;
+  Scene s(d);
+  const float rho = 0.6f, E = 3;
+  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  Object sun = new_light(d, "sun");
+  sun.set("direction", 0, -1, 0).set("strength", E).set("angle", 0.00918f).commit();
+  s.attach_light(sun);
+  double expected = rho / M_PI * E;  // the cone's cosine falloff is 1 - 5e-6
+  EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
+}
+
+// A glass sphere inside a uniformly emitting, black enclosure: every path
+// ends on the enclosure, so glass must return exactly its radiance. Roulette
+// is off, so any loss or gain shows up pixel by pixel.
+TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
+  Device d;
+  Scene s(d);
+  int wall = diffuse(d, s, 0.0f, 1.0f);
+  Object glass = new_material(d, "glass");
+  glass.set("base_color", 1.0f, 1.0f, 1.0f).set("ior", 1.5f).commit();
+  int g = s.attach_material(glass);
+  s.attach_mesh(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
+  s.attach_mesh(mesh(d, sphere(0, 0, 0, 0.7f), g));
+  const float eye[3] = {0.05f, 0.1f, 1.9f}, at[3] = {0, 0, 0};
+  s.set_camera(look_at(d, eye, at, 0.9f));
+  s.commit();
+  Renderer r(d);
+  r.set("width", 32).set("height", 32).set("spp", 16).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
+  r.render(s);
+  ImageStats st = stats(r.framebuffer());
+  std::printf("glass in enclosure: mean %.6f, pixels %.6f..%.6f\n", st.mean[0], st.min, st.max);
+  EXPECT_NEAR(st.mean[0], 1.0, 1e-3);
+  EXPECT_GT(st.min, 0.995);
+  EXPECT_LT(st.max, 1.005);
+}
+
+// A point light of I candela, d metres above a diffuse plane of albedo rho,
+// from a glTF file: L = rho / pi * (I / 683) / d^2.
+TEST(Analytic, PointLightUnitsFromGLTF) {
+  const double I = 2000, dist = 2, rho = 0.5;
+  std::string path = ::testing::TempDir() + "/point_units.gltf";
+  {
+    std::ofstream f(path);
+    // one quad y = 0 (positions as base64 of 4 float3 + 6 uint32 indices) is
+    // easier written through a data URI built here
+    float pos[12] = {-50, 0, -50, -50, 0, 50, 50, 0, 50, 50, 0, -50};
+    uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    std::string bytes(reinterpret_cast<const char*>(pos), sizeof pos);
+    bytes.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string enc;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+      uint32_t v = uint8_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? uint8_t(bytes[i + 1]) << 8 : 0) |
+                   (i + 2 < bytes.size() ? uint8_t(bytes[i + 2]) : 0);
+      enc += b64[v >> 18 & 63];
+      enc += b64[v >> 12 & 63];
+      enc += i + 1 < bytes.size() ? b64[v >> 6 & 63] : '=';
+      enc += i + 2 < bytes.size() ? b64[v & 63] : '=';
+    }
+    char buf[4096];
+    std::snprintf(buf, sizeof buf, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2]}],
+"nodes":[{"mesh":0},{"translation":[0,%g,0],"extensions":{"KHR_lights_punctual":{"light":0}}},
+ {"camera":0,"matrix":[1,0,0,0, 0,0.970143,-0.242536,0, 0,0.242536,0.970143,0, 0,0.5,2,1]}],
+"cameras":[{"type":"perspective","perspective":{"yfov":0.01,"znear":0.01}}],
+"extensionsUsed":["KHR_lights_punctual"],
+"extensions":{"KHR_lights_punctual":{"lights":[{"type":"point","intensity":%g}]}},
+"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[%g,%g,%g,1],"metallicFactor":0}}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-50,0,-50],"max":[50,0,50]},
+ {"bufferView":1,"componentType":5125,"count":6,"type":"SCALAR"}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],
+"buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,%s"}]})",
+                  dist, I, rho, rho, rho, enc.c_str());
+    f << buf;
+  }
+  Device d;
+  Scene s(d);
+  s.load_gltf(path);
+  s.commit();
+  Renderer r = renderer(d, 16, 16, 64);
+  r.render(s);
+  double expected = rho / M_PI * (I / 683) / (dist * dist);
+  double measured = stats(r.framebuffer()).mean[0];
+  std::printf("point light: %.6f, expected %.6f\n", measured, expected);
+  EXPECT_NEAR(measured, expected, 0.01 * expected);
+}
+
+TEST(Determinism, SameImageAtAnyThreadCount) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  std::vector<float> images[3];
+  int threads[3] = {1, 2, 3};
+  for (int i = 0; i < 3; ++i) {
+    Renderer r(d);
+    r.set("width", 48).set("height", 36).set("spp", 8).set("seed", 42).set("threads", threads[i]).commit();
+    r.render(s);
+    images[i] = r.framebuffer();
+  }
+  EXPECT_EQ(images[0], images[1]);
+  EXPECT_EQ(images[0], images[2]);
+  Renderer other(d);
+  other.set("width", 48).set("height", 36).set("spp", 8).set("seed", 43).commit();
+  other.render(s);
+  EXPECT_NE(images[0], other.framebuffer()) << "the seed must matter";
+}

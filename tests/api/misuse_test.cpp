@@ -1,0 +1,291 @@
+// Wrong use of the C API and bad scene data get an error code and a message
+// naming the problem; nothing crashes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "test_scenes.h"
+
+using namespace test;
+
+namespace {
+
+std::string take_error(LTNError* code = nullptr) {
+  const char* m = nullptr;
+  LTNError e = ltnGetError(&m);
+  if (code) *code = e;
+  return m ? m : "";
+}
+
+struct Log {
+  std::vector<std::string> lines;
+  static void fn(void* user, const char* message) { static_cast<Log*>(user)->lines.push_back(message); }
+  bool contains(const std::string& s) const {
+    for (const auto& l : lines)
+      if (l.find(s) != std::string::npos) return true;
+    return false;
+  }
+};
+
+std::string write_file(const std::string& name, const std::string& content) {
+  std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << content;
+  return path;
+}
+
+// Loads a glTF file into a fresh scene; returns the error and its message.
+LTNError load(const std::string& path, std::string& message) {
+  LTNDevice d = ltnNewDevice();
+  LTNScene s = ltnNewScene(d);
+  LTNError e = ltnSceneLoadGLTF(s, path.c_str(), nullptr);
+  if (e == LTN_ERROR_NONE) e = ltnCommit(s);
+  message = take_error();
+  ltnRelease(s);
+  ltnRelease(d);
+  return e;
+}
+
+const char* kTriangle = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+ {"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12}],
+"buffers":[{"byteLength":BYTES,"uri":"data:application/octet-stream;base64,URI"}]})";
+
+std::string triangle_gltf(const float pos[9], const uint32_t idx[3], size_t truncate_to = 48) {
+  std::string bytes(reinterpret_cast<const char*>(pos), 36);
+  bytes.append(reinterpret_cast<const char*>(idx), 12);
+  bytes.resize(truncate_to);
+  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string enc;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = uint8_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? uint8_t(bytes[i + 1]) << 8 : 0) | (i + 2 < bytes.size() ? uint8_t(bytes[i + 2]) : 0);
+    enc += b64[v >> 18 & 63];
+    enc += b64[v >> 12 & 63];
+    enc += i + 1 < bytes.size() ? b64[v >> 6 & 63] : '=';
+    enc += i + 2 < bytes.size() ? b64[v & 63] : '=';
+  }
+  std::string s = kTriangle;
+  s.replace(s.find("BYTES"), 5, std::to_string(bytes.size()));
+  s.replace(s.find("URI"), 3, enc);
+  return s;
+}
+
+}  // namespace
+
+TEST(Misuse, NullAndWrongKindHandles) {
+  take_error();
+  EXPECT_EQ(ltnCommit(nullptr), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("NULL"), std::string::npos);
+  LTNDevice d = ltnNewDevice();
+  LTNScene s = ltnNewScene(d);
+  LTNMaterial m = ltnNewMaterial(d, "diffuse");
+  EXPECT_EQ(ltnSceneAttachMesh(s, m), -1);
+  LTNError code;
+  EXPECT_NE(take_error(&code).find("expected a mesh"), std::string::npos);
+  EXPECT_EQ(code, LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ltnNewMaterial(d, "velvet"), nullptr);
+  EXPECT_NE(take_error().find("velvet"), std::string::npos);
+  EXPECT_EQ(ltnNewLight(nullptr, "point"), nullptr);
+  take_error();
+  ltnRelease(m);
+  ltnRelease(s);
+  ltnRelease(d);
+}
+
+TEST(Misuse, ReleaseTwiceAndUseAfterReleaseAreReported) {
+  LTNDevice d = ltnNewDevice();
+  LTNRenderer r = ltnNewRenderer(d);
+  ltnRelease(r);
+  take_error();
+  ltnRelease(r);  // second release: detected, not a crash
+  LTNError code;
+  EXPECT_NE(take_error(&code).find("released twice"), std::string::npos);
+  EXPECT_EQ(code, LTN_ERROR_INVALID_OPERATION);
+  EXPECT_EQ(ltnSetInt(r, "spp", 4), LTN_ERROR_INVALID_OPERATION);
+  take_error();
+  ltnRelease(d);
+}
+
+TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
+  LTNDevice d = ltnNewDevice();
+  LTNRenderer r = ltnNewRenderer(d);
+  EXPECT_EQ(ltnSetInt(r, "sppp", 4), LTN_ERROR_UNKNOWN_PARAMETER);
+  EXPECT_NE(take_error().find("'sppp'"), std::string::npos);
+  EXPECT_EQ(ltnSetString(r, "spp", "many"), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetInt(r, "width", 0), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("width"), std::string::npos);
+  EXPECT_EQ(ltnSetInt(r, "width", 100000), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetFloat(r, "time_limit", -1), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetFloat(r, "time_limit", NAN), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetString(r, "integrator", "magic"), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("magic"), std::string::npos);
+  EXPECT_EQ(ltnSetInt(r, "spp", 0), LTN_ERROR_NONE);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_INVALID_ARGUMENT) << "spp 0 needs a time limit";
+  EXPECT_NE(take_error().find("time_limit"), std::string::npos);
+  LTNMaterial glass = ltnNewMaterial(d, "glass");
+  ltnSetFloat(glass, "ior", -1);
+  EXPECT_EQ(ltnCommit(glass), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("IOR"), std::string::npos);
+  LTNLight l = ltnNewLight(d, "rect");
+  ltnSetFloat(l, "size_x", 0);
+  EXPECT_EQ(ltnCommit(l), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  ltnRelease(l);
+  ltnRelease(glass);
+  ltnRelease(r);
+  ltnRelease(d);
+}
+
+TEST(Misuse, FirstErrorPerThreadIsKeptAndCallbackSeesAll) {
+  LTNDevice d = ltnNewDevice();
+  struct Seen {
+    int count = 0;
+    static void fn(void* u, LTNError, const char*) { ++static_cast<Seen*>(u)->count; }
+  } seen;
+  ltnSetDeviceErrorFunction(d, Seen::fn, &seen);
+  LTNRenderer r = ltnNewRenderer(d);
+  take_error();
+  ltnSetInt(r, "first_bad", 1);
+  ltnSetInt(r, "second_bad", 1);
+  std::string m = take_error();
+  EXPECT_NE(m.find("first_bad"), std::string::npos);
+  EXPECT_EQ(ltnGetError(nullptr), LTN_ERROR_NONE) << "reading clears it";
+  EXPECT_EQ(seen.count, 2);
+  ltnRelease(r);
+  ltnRelease(d);
+}
+
+TEST(Misuse, RenderBeforeCommitAndSmallFramebuffer) {
+  LTNDevice d = ltnNewDevice();
+  LTNScene s = ltnNewScene(d);
+  LTNRenderer r = ltnNewRenderer(d);
+  EXPECT_EQ(ltnRender(r, s), LTN_ERROR_INVALID_OPERATION);
+  EXPECT_NE(take_error().find("renderer was not committed"), std::string::npos);
+  ltnSetInt(r, "width", 8);
+  ltnSetInt(r, "height", 8);
+  ltnSetInt(r, "spp", 1);
+  ltnCommit(r);
+  EXPECT_EQ(ltnRender(r, s), LTN_ERROR_INVALID_OPERATION);
+  EXPECT_NE(take_error().find("scene was not committed"), std::string::npos);
+  float px[4];
+  EXPECT_EQ(ltnReadFramebuffer(r, px, sizeof px, LTN_ROWS_TOP_DOWN), LTN_ERROR_INVALID_OPERATION);
+  take_error();
+  Log log;
+  ltnSetDeviceLogFunction(d, Log::fn, &log);
+  ASSERT_EQ(ltnCommit(s), LTN_ERROR_NONE);  // an empty scene is valid: black, with warnings
+  EXPECT_TRUE(log.contains("no lights"));
+  EXPECT_TRUE(log.contains("no camera"));
+  ASSERT_EQ(ltnRender(r, s), LTN_ERROR_NONE);
+  EXPECT_EQ(ltnReadFramebuffer(r, px, sizeof px, LTN_ROWS_TOP_DOWN), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("too small"), std::string::npos);
+  std::vector<float> img(8 * 8 * 4);
+  ASSERT_EQ(ltnReadFramebuffer(r, img.data(), img.size() * 4, LTN_ROWS_BOTTOM_UP), LTN_ERROR_NONE);
+  for (size_t i = 0; i < img.size(); i += 4) EXPECT_EQ(img[i], 0.0f);
+  ltnRelease(r);
+  ltnRelease(s);
+  ltnRelease(d);
+}
+
+TEST(BadScene, NaNPositionsIndexOutOfRangeAndZeroAreaTriangles) {
+  Device d;
+  Log log;
+  ltnSetDeviceLogFunction(d.get(), Log::fn, &log);
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, NAN, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  {
+    LTNScene s = ltnNewScene(d.get());
+    LTNMesh m = ltnNewMesh(d.get());
+    ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, pos, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
+    ltnCommit(m);
+    ltnSceneAttachMesh(s, m);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_INVALID_SCENE);
+    EXPECT_NE(take_error().find("position 2 is NaN"), std::string::npos);
+    ltnRelease(m);
+    ltnRelease(s);
+  }
+  {
+    pos[7] = 1;
+    uint32_t bad[3] = {0, 1, 7};
+    LTNScene s = ltnNewScene(d.get());
+    LTNMesh m = ltnNewMesh(d.get());
+    ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, pos, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, bad, 1);
+    ltnCommit(m);
+    ltnSceneAttachMesh(s, m);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_INVALID_SCENE);
+    EXPECT_NE(take_error().find("uses vertex 7"), std::string::npos);
+    ltnRelease(m);
+    ltnRelease(s);
+  }
+  {
+    float flat[9] = {0, 0, 0, 1, 0, 0, 2, 0, 0};
+    LTNScene s = ltnNewScene(d.get());
+    LTNMesh m = ltnNewMesh(d.get());
+    ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, flat, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
+    ltnCommit(m);
+    ltnSceneAttachMesh(s, m);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_NONE);
+    EXPECT_TRUE(log.contains("zero-area"));
+    LTNSceneInfo info;
+    ltnGetSceneInfo(s, &info);
+    EXPECT_EQ(info.skipped_triangles, 1u);
+    ltnRelease(m);
+    ltnRelease(s);
+  }
+  {
+    LTNMesh m = ltnNewMesh(d.get());
+    EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT) << "a mesh without positions";
+    EXPECT_NE(take_error().find("POSITION"), std::string::npos);
+    ltnRelease(m);
+  }
+}
+
+TEST(BadGLTF, EveryBrokenFileGetsAClearError) {
+  std::string msg;
+  EXPECT_EQ(load(::testing::TempDir() + "/does-not-exist.gltf", msg), LTN_ERROR_IO);
+  EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
+
+  EXPECT_EQ(load(write_file("broken.gltf", "{\"asset\": {\"version\": \"2.0\""), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("cannot load glTF"), std::string::npos) << msg;
+
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  EXPECT_EQ(load(write_file("ok.gltf", triangle_gltf(pos, idx)), msg), LTN_ERROR_NONE) << msg;
+
+  uint32_t out_of_range[3] = {0, 1, 9};
+  EXPECT_EQ(load(write_file("index.gltf", triangle_gltf(pos, out_of_range)), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("uses vertex 9"), std::string::npos) << msg;
+
+  float nan_pos[9] = {0, 0, 0, 1, 0, 0, 0, INFINITY, 0};
+  EXPECT_EQ(load(write_file("inf.gltf", triangle_gltf(nan_pos, idx)), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("NaN or infinite"), std::string::npos) << msg;
+
+  // the buffer declares 48 bytes but carries 40: tinygltf or our range check must refuse it
+  std::string shortbuf = triangle_gltf(pos, idx, 40);
+  shortbuf.replace(shortbuf.find("\"byteLength\":40"), 15, "\"byteLength\":48");
+  EXPECT_EQ(load(write_file("short.gltf", shortbuf), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_FALSE(msg.empty());
+
+  // a bufferView longer than its buffer
+  std::string longview = triangle_gltf(pos, idx);
+  longview.replace(longview.find("\"byteOffset\":36,\"byteLength\":12"), 31, "\"byteOffset\":36,\"byteLength\":99");
+  EXPECT_EQ(load(write_file("view.gltf", longview), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_FALSE(msg.empty());
+
+  std::string nocam = triangle_gltf(pos, idx);
+  LTNDevice d = ltnNewDevice();
+  LTNScene s = ltnNewScene(d);
+  EXPECT_EQ(ltnSceneLoadGLTF(s, write_file("cam.gltf", nocam).c_str(), "Nope"), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("no camera named 'Nope'"), std::string::npos);
+  ltnRelease(s);
+  ltnRelease(d);
+}

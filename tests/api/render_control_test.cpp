@@ -1,0 +1,84 @@
+// Asynchronous rendering: progress by phase, cancel, time limits. Latencies
+// are measured and printed; the asserts leave room for a loaded CI machine
+// (the 50 ms cancel target is measured in bench/, not asserted here).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "test_scenes.h"
+
+using namespace test;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+Scene cornell(const Device& d) {
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  return s;
+}
+}  // namespace
+
+TEST(RenderControl, ProgressThenCancelLeavesAValidImage) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r(d);
+  r.set("width", 128).set("height", 96).set("spp", 1 << 20).commit();
+  r.render_async(s);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  LTNProgress p = r.progress();
+  EXPECT_EQ(p.phase, LTN_PHASE_RENDER);
+  EXPECT_GT(p.samples, 0u);
+  EXPECT_EQ(ltnRenderAsync(r.get(), s.get()), LTN_ERROR_INVALID_OPERATION) << "one render at a time";
+  ltnGetError(nullptr);
+  auto t0 = Clock::now();
+  r.cancel();
+  EXPECT_EQ(r.wait(), LTN_ERROR_CANCELLED);
+  double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  std::printf("cancel took %.1f ms\n", ms);
+  EXPECT_LT(ms, 500);
+  ltnGetError(nullptr);
+  EXPECT_EQ(r.progress().phase, LTN_PHASE_CANCELLED);
+  std::vector<float> img = r.framebuffer();
+  double sum = 0;
+  for (float v : img) {
+    ASSERT_TRUE(std::isfinite(v));
+    sum += v;
+  }
+  EXPECT_GT(sum, 0);
+}
+
+TEST(RenderControl, TimeLimitStopsTheRender) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r(d);
+  r.set("width", 64).set("height", 48).set("spp", 0).set("time_limit", 0.5).commit();
+  auto t0 = Clock::now();
+  r.render(s);
+  double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  LTNStatistics st = r.statistics();
+  std::printf("time limit 0.5 s: rendered %.3f s, %d spp\n", st.render_seconds, st.spp_done);
+  EXPECT_GE(st.render_seconds, 0.5);
+  EXPECT_LT(seconds, 2.0);
+  EXPECT_GT(st.spp_done, 0);
+  EXPECT_EQ(r.progress().phase, LTN_PHASE_DONE);
+  EXPECT_EQ(r.progress().fraction, 1.0);
+}
+
+TEST(RenderControl, StatisticsCountWhatHappened) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r = renderer(d, 32, 24, 4);
+  r.render(s);
+  LTNStatistics st = r.statistics();
+  EXPECT_EQ(st.samples, 32u * 24u * 4u);
+  EXPECT_EQ(st.spp_done, 4);
+  EXPECT_GE(st.rays, st.samples) << "at least one camera ray per sample";
+  EXPECT_GT(st.peak_memory_bytes, 0u);
+  EXPECT_EQ(st.invalid_samples, 0u);
+  LTNSceneInfo info = s.info();
+  EXPECT_EQ(info.lights_mesh, 1u);
+  EXPECT_GT(info.triangles, 4000u);
+}

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The `lantern` command meets bad input with a clear message and a non-zero
+# exit, never a crash (exit codes >= 128 would be signals).
+#   bad_input_test.sh LANTERN_BINARY SCENES_DIR
+set -u
+lantern=$1
+scenes=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+
+# expect CODE-PATTERN MESSAGE-PATTERN -- command...
+expect() {
+  local want_code=$1 want_msg=$2
+  shift 3
+  local out code
+  out=$("$@" 2>&1)
+  code=$?
+  if [[ ! $code =~ ^($want_code)$ ]] || ! grep -qE -- "$want_msg" <<<"$out"; then
+    echo "FAIL: $* -> exit $code, wanted $want_code and /$want_msg/; output:"
+    echo "$out" | head -5
+    failures=$((failures + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+
+printf '{"asset": {"version": "2.0"' > "$tmp/broken.gltf"
+printf 'not json at all' > "$tmp/garbage.gltf"
+printf 'glTF\x02\x00\x00\x00\xff\xff\x00\x00' > "$tmp/truncated.glb"
+cat > "$tmp/nolights.gltf" <<'JSON'
+{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]}
+JSON
+cat > "$tmp/missingbin.gltf" <<'JSON'
+{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"missing.bin"}]}
+JSON
+
+ok="$scenes/cornell-box.gltf"
+expect 1 "cannot open" -- "$lantern" render "$tmp/nope.gltf" -o "$tmp/o.png"
+expect 1 "cannot load glTF" -- "$lantern" render "$tmp/broken.gltf" -o "$tmp/o.png"
+expect 1 "cannot load glTF" -- "$lantern" render "$tmp/garbage.gltf" -o "$tmp/o.png"
+expect 1 "cannot load glTF" -- "$lantern" render "$tmp/truncated.glb" -o "$tmp/o.png"
+expect 1 "missing.bin|cannot load" -- "$lantern" render "$tmp/missingbin.gltf" -o "$tmp/o.png"
+expect 0 "no lights" -- "$lantern" render "$tmp/nolights.gltf" -o "$tmp/black.png" --spp 1 --width 8
+expect 1 "unknown parameter 'bogus'" -- "$lantern" render "$ok" -o "$tmp/o.png" --set bogus=1
+expect 1 "expects a number" -- "$lantern" render "$ok" -o "$tmp/o.png" --set spp=lots
+expect 1 "outside" -- "$lantern" render "$ok" -o "$tmp/o.png" --set path.max_depth=-3
+expect 1 "name=value" -- "$lantern" render "$ok" -o "$tmp/o.png" --set spp
+expect 1 "unknown integrator|not one of" -- "$lantern" render "$ok" -o "$tmp/o.png" --integrator magic
+expect 1 "no image format|cannot write" -- "$lantern" render "$ok" -o "$tmp/o.unknownext" --spp 1 --width 8
+expect 1 "no camera named" -- "$lantern" render "$ok" -o "$tmp/o.png" --camera Nope
+expect 2 "needs a SCENE" -- "$lantern" render -o "$tmp/o.png"
+expect 105|106|107|108|109|2 "." -- "$lantern" render "$ok" -o "$tmp/o.png" --width -5
+expect 0 "spp" -- "$lantern" render --help-params
+expect 0 "triangles" -- "$lantern" info "$ok"
+expect 0 "1 x 1" -- "$lantern" render "$ok" -o "$tmp/tiny.exr" --spp 1 --width 1 --height 1
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "material/bsdf.h"
+#include "sample/warp.h"
+
+using namespace lantern;
+
+namespace {
+ShadingPoint point_for(const Material& m) {
+  ShadingPoint sp;
+  sp.material = &m;
+  sp.base_color = m.base_color;
+  sp.ng = sp.ns = Vec3(0, 0, 1);
+  return sp;
+}
+}  // namespace
+
+TEST(Fresnel, NormalIncidenceAndTotalInternalReflection) {
+  float eta = 1.5f;
+  float r0 = (eta - 1) * (eta - 1) / ((eta + 1) * (eta + 1));
+  EXPECT_NEAR(fresnel_dielectric(1.0f, eta), r0, 1e-6);
+  EXPECT_NEAR(fresnel_dielectric(-1.0f, eta), r0, 1e-6);  // from inside, same at normal incidence
+  // Beyond the critical angle asin(1/1.5) = 41.8 deg inside the glass: all reflected.
+  EXPECT_EQ(fresnel_dielectric(-std::cos(0.8f), eta), 1.0f);
+  EXPECT_LT(fresnel_dielectric(-std::cos(0.7f), eta), 1.0f);
+}
+
+// Glass neither creates nor destroys energy: the expected importance weight
+// of a sample is the tint, whatever the incident angle (importance transport
+// has no 1/eta^2 factor).
+TEST(Glass, ExpectedWeightIsTheTint) {
+  Material glass;
+  glass.kind = MaterialKind::Glass;
+  glass.base_color = Vec3(1.0f);
+  glass.ior = 1.5f;
+  ShadingPoint sp = point_for(glass);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (float theta : {0.0f, 0.5f, 1.0f, 1.4f}) {
+    for (float side : {1.0f, -1.0f}) {
+      Vec3 wo(std::sin(theta), 0, side * std::cos(theta));
+      double sum = 0;
+      int reflected = 0;
+      const int n = 20000;
+      for (int i = 0; i < n; ++i) {
+        BsdfSample s;
+        ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Importance, s));
+        ASSERT_NEAR(length(s.wi), 1.0f, 1e-4);
+        sum += s.weight.x;
+        reflected += !s.transmitted;
+      }
+      EXPECT_NEAR(sum / n, 1.0, 1e-6) << "theta " << theta;
+      double F = fresnel_dielectric(wo.z, 1.5f);
+      // Binomial bound, 4 sigma
+      EXPECT_NEAR(double(reflected) / n, F, 4 * std::sqrt(F * (1 - F) / n) + 1e-9) << "theta " << theta << " side " << side;
+    }
+  }
+}
+
+TEST(Glass, RefractionObeysSnell) {
+  Material glass;
+  glass.kind = MaterialKind::Glass;
+  glass.base_color = Vec3(1.0f);
+  ShadingPoint sp = point_for(glass);
+  Vec3 wo = normalize(Vec3(0.5f, 0, 1));
+  BsdfSample s;
+  ASSERT_TRUE(bsdf_sample(sp, wo, {0.5f, 0.5f}, 0.999f, Transport::Radiance, s));
+  ASSERT_TRUE(s.transmitted);
+  float sin_i = std::sqrt(1 - wo.z * wo.z), sin_t = std::sqrt(1 - s.wi.z * s.wi.z);
+  EXPECT_NEAR(sin_i, 1.5f * sin_t, 1e-5);
+  EXPECT_LT(s.wi.z, 0);
+  EXPECT_NEAR(s.weight.x, 1 / 2.25f, 1e-6);  // radiance compresses entering glass
+}
+
+TEST(Diffuse, SamplingMatchesEvaluation) {
+  Material m;
+  m.base_color = Vec3(0.5f);
+  ShadingPoint sp = point_for(m);
+  Vec3 wo = normalize(Vec3(0.3f, 0.2f, 1));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (int i = 0; i < 1000; ++i) {
+    BsdfSample s;
+    ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s));
+    Vec3 f = bsdf_eval(sp, wo, s.wi);
+    float pdf = bsdf_pdf(sp, wo, s.wi);
+    ASSERT_GT(pdf, 0);
+    EXPECT_NEAR(f.x / pdf, s.weight.x, 1e-4);
+    EXPECT_NEAR(pdf, s.pdf, 1e-4);
+  }
+  // no light through the surface
+  EXPECT_EQ(bsdf_eval(sp, wo, Vec3(0, 0, -1)).x, 0.0f);
+}
+
+TEST(Warp, ConcentricDiskStaysInDisk) {
+  for (float a = 0; a <= 1; a += 0.125f)
+    for (float b = 0; b <= 1; b += 0.125f) {
+      Vec2 d = concentric_disk({a, b});
+      EXPECT_LE(d.x * d.x + d.y * d.y, 1.0f + 1e-6f);
+    }
+}

@@ -1,0 +1,48 @@
+// The sampler is deterministic and stratified: the first 2^m samples of any
+// dimension pair form a (0, m, 2)-net, i.e. each elementary interval of area
+// 2^-m holds exactly one point (what Owen-scrambled Sobol guarantees).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sample/sampler.h"
+
+using namespace lantern;
+
+TEST(Sampler, ValuesAreInUnitIntervalAndDeterministic) {
+  for (uint32_t i = 0; i < 1000; ++i) {
+    Sampler a(7, 3, 4, i), b(7, 3, 4, i);
+    for (int d = 0; d < 20; ++d) {
+      Vec2 u = a.next_2d(), v = b.next_2d();
+      ASSERT_GE(u.x, 0.0f);
+      ASSERT_LT(u.x, 1.0f);
+      ASSERT_GE(u.y, 0.0f);
+      ASSERT_LT(u.y, 1.0f);
+      ASSERT_EQ(u.x, v.x);
+      ASSERT_EQ(u.y, v.y);
+    }
+  }
+}
+
+TEST(Sampler, FirstPowerOfTwoSamplesFormANetInEveryDimensionPair) {
+  const int m = 8, n = 1 << m;
+  for (int dim = 0; dim < 6; ++dim) {
+    for (int split = 0; split <= m; ++split) {  // intervals 2^-split x 2^-(m-split)
+      std::set<std::pair<int, int>> cells;
+      for (int i = 0; i < n; ++i) {
+        Sampler s(1, 10, 20, uint32_t(i));
+        Vec2 u;
+        for (int d = 0; d <= dim; ++d) u = s.next_2d();
+        cells.insert({int(u.x * (1 << split)), int(u.y * (1 << (m - split)))});
+      }
+      EXPECT_EQ(int(cells.size()), n) << "dimension pair " << dim << ", split " << split;
+    }
+  }
+}
+
+TEST(Sampler, PixelsAndSeedsDecorrelate) {
+  Sampler a(1, 0, 0, 0), b(1, 1, 0, 0), c(2, 0, 0, 0);
+  Vec2 ua = a.next_2d(), ub = b.next_2d(), uc = c.next_2d();
+  EXPECT_NE(ua.x, ub.x);
+  EXPECT_NE(ua.x, uc.x);
+}

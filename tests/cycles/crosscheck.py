@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""Lantern `path` against Blender Cycles, an independent renderer.
+
+For cornell-box and cornell-glass, both renderers render the same glTF at a
+small size with two seeds each. Checks:
+  - mean per channel within 2% (of Cycles' mean);
+  - per-pixel RMSE between the two renderers' two-seed means within what both
+    sample counts predict: the variance of a two-seed mean is estimated from
+    the seeds' difference, E[(a - b)^2] / 4, for each renderer, and the
+    renderers' difference must have RMSE <= 1.3 x sqrt(var_L + var_C)
+    (1.3 leaves room for the estimate's own noise; a bias of a few percent in
+    a bright region already breaks it).
+Prints one line per check and a closing 'N passed, N failed'.
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+import numpy as np
+import OpenImageIO as oiio
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def read_exr(path):
+    buf = oiio.ImageBuf(path)
+    if buf.has_error:
+        raise SystemExit("cannot read %s: %s" % (path, buf.geterror()))
+    px = buf.get_pixels(oiio.FLOAT)
+    return np.asarray(px, dtype=np.float64)[:, :, :3]
+
+
+def run(cmd):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if p.returncode != 0:
+        print(p.stdout[-3000:])
+        raise SystemExit("command failed (%d): %s" % (p.returncode, " ".join(cmd)))
+    return p.stdout
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lantern", required=True)
+    ap.add_argument("--scenes", required=True)
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--width", type=int, default=64)
+    ap.add_argument("--height", type=int, default=48)
+    ap.add_argument("--spp", type=int, default=512)
+    ap.add_argument("--blender", default="blender")
+    args = ap.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    cycles_script = os.path.join(args.scenes, "reference", "render_cycles.py")
+    passed = failed = 0
+
+    def check(ok, text):
+        nonlocal passed, failed
+        print(("PASS " if ok else "FAIL ") + text)
+        if ok:
+            passed += 1
+        else:
+            failed += 1
+
+    for scene in ("cornell-box", "cornell-glass"):
+        gltf = os.path.join(args.scenes, scene + ".gltf")
+        L, C = [], []
+        for seed in (1, 2):
+            out = os.path.join(args.work, "%s.lantern.%d.exr" % (scene, seed))
+            run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
+                 "--spp", str(args.spp), "--seed", str(seed), "--integrator", "path", "-q"])
+            L.append(read_exr(out))
+            out = os.path.join(args.work, "%s.cycles.%d.exr" % (scene, seed))
+            run([args.blender, "-b", "--factory-startup", "--python", cycles_script, "--", gltf, out,
+                 "--width", str(args.width), "--height", str(args.height), "--samples", str(args.spp),
+                 "--seed", str(seed)])
+            C.append(read_exr(out))
+        Lm, Cm = (L[0] + L[1]) / 2, (C[0] + C[1]) / 2
+        for c, name in enumerate("RGB"):
+            ml, mc = Lm[:, :, c].mean(), Cm[:, :, c].mean()
+            rel = abs(ml - mc) / mc
+            check(rel <= 0.02, "%s mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 2%%)" % (scene, name, ml, mc, 100 * rel))
+        var_l = np.mean((L[0] - L[1]) ** 2) / 4
+        var_c = np.mean((C[0] - C[1]) ** 2) / 4
+        rmse = np.sqrt(np.mean((Lm - Cm) ** 2))
+        predicted = np.sqrt(var_l + var_c)
+        check(rmse <= 1.3 * predicted,
+              "%s per-pixel RMSE %.5f, predicted by noise %.5f (Lantern %.5f, Cycles %.5f); ratio %.2f (limit 1.3)"
+              % (scene, rmse, predicted, np.sqrt(var_l), np.sqrt(var_c), rmse / predicted))
+    print("%d passed, %d failed" % (passed, failed))
+    return 0 if failed == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
