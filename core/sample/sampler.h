@@ -44,11 +44,26 @@ inline uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
 
 // First two Sobol dimensions: van der Corput, and the Pascal-matrix dimension.
 inline uint32_t sobol_dim0(uint32_t i) { return reverse_bits(i); }
+// The Pascal-matrix dimension, byte by byte from tables: indices are full
+// 32-bit numbers after the shuffle, and a bit loop would cost 32 steps.
+struct SobolDim1Table {
+  uint32_t byte[4][256];
+  SobolDim1Table() {
+    uint32_t dir[32];
+    uint32_t v = 1u << 31;
+    for (int k = 0; k < 32; ++k, v ^= v >> 1) dir[k] = v;
+    for (int b = 0; b < 4; ++b)
+      for (uint32_t x = 0; x < 256; ++x) {
+        uint32_t r = 0;
+        for (int k = 0; k < 8; ++k)
+          if (x >> k & 1) r ^= dir[8 * b + k];
+        byte[b][x] = r;
+      }
+  }
+};
 inline uint32_t sobol_dim1(uint32_t i) {
-  uint32_t r = 0;
-  for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
-    if (i & 1) r ^= v;
-  return r;
+  static const SobolDim1Table t;
+  return t.byte[0][i & 255] ^ t.byte[1][(i >> 8) & 255] ^ t.byte[2][(i >> 16) & 255] ^ t.byte[3][i >> 24];
 }
 
 inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }  // in [0, 1)
@@ -59,12 +74,15 @@ class Sampler {
       : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), index_(sample_index) {}
 
   // The next 2D sample: one (0,2)-sequence pair per call, each pair with its
-  // own index shuffle and value scrambles.
+  // own index shuffle and value scrambles (five bit reversals, shared where
+  // the shuffle's output is the first dimension's input).
   Vec2 next_2d() {
-    uint32_t s = hash_combine(pixel_seed_, dimension_++);
-    uint32_t i = nested_uniform_scramble(index_, s);
-    return {u32_to_unit_float(nested_uniform_scramble(sobol_dim0(i), hash_combine(s, 1))),
-            u32_to_unit_float(nested_uniform_scramble(sobol_dim1(i), hash_combine(s, 2)))};
+    uint32_t s = hash_u32(pixel_seed_ + 0x68e31da4u * ++dimension_);
+    uint32_t sx = hash_u32(s), sy = hash_u32(sx);
+    uint32_t i = nested_uniform_scramble(index_, s);  // shuffled index
+    uint32_t x = nested_uniform_scramble(sobol_dim0(i), sx);
+    uint32_t y = nested_uniform_scramble(sobol_dim1(i), sy);
+    return {u32_to_unit_float(x), u32_to_unit_float(y)};
   }
   float next_1d() { return next_2d().x; }
 

@@ -19,11 +19,12 @@ Camera::Camera(const CameraDesc& d, int width, int height) : ortho_(d.orthograph
   forward_ = normalize(d.to_world.vector({0, 0, -1}));
   right_ = rx * half_w;
   up_ = ry * half_h;
+  shift_ = rx * offset_x_ + ry * offset_y_;
 }
 
 void Camera::generate(float x, float y, Vec3& origin, Vec3& dir) const {
   float sx = 2 * x / width_ - 1, sy = 1 - 2 * y / height_;
-  Vec3 plane = right_ * sx + up_ * sy + normalize(right_) * offset_x_ + normalize(up_) * offset_y_;
+  Vec3 plane = right_ * sx + up_ * sy + shift_;
   if (ortho_) {
     origin = origin_ + plane + forward_ * near_;
     dir = forward_;

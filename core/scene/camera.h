@@ -18,6 +18,7 @@ class Camera {
  private:
   bool ortho_ = false;
   Vec3 origin_, right_, up_, forward_;  // right_/up_ scaled to the half extents
+  Vec3 shift_;                          // lens shift, in the view plane
   float width_ = 1, height_ = 1, offset_x_ = 0, offset_y_ = 0, near_ = 0;
 };
 

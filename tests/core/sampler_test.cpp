@@ -46,3 +46,14 @@ TEST(Sampler, PixelsAndSeedsDecorrelate) {
   EXPECT_NE(ua.x, ub.x);
   EXPECT_NE(ua.x, uc.x);
 }
+
+// The table form of the second Sobol dimension equals the generator matrix
+// applied bit by bit.
+TEST(Sampler, SobolSecondDimensionTableMatchesBitLoop) {
+  for (uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 65535u, 0x12345678u, 0xffffffffu}) {
+    uint32_t r = 0, x = i;
+    for (uint32_t v = 1u << 31; x; x >>= 1, v ^= v >> 1)
+      if (x & 1) r ^= v;
+    EXPECT_EQ(sobol_dim1(i), r) << i;
+  }
+}

@@ -1,0 +1,158 @@
+#!/usr/bin/python3
+"""Equal-time error against the Cycles reference: Lantern vs Blender Cycles.
+
+  bench/equal_time.py [--scenes cornell-box cornell-glass] [--budgets 1 2 4 8]
+                      [--integrators path]
+
+Both renderers get the same render time (Lantern's --time, Cycles'
+cycles.time_limit) at 256x192 on this machine, in one run, seed 3 (the
+references used seeds 1 and 2, so errors and reference noise are
+independent). Start-up and scene load are excluded from the budget and
+reported apart. Errors are measured against the mean of the two committed
+reference renders (scenes/reference/<scene>.seed{1,2}.exr); the reference's
+own noise (half the RMS of their difference) is printed beside them.
+
+Writes bench/results/equal_time.md, equal_time_<scene>.png (convergence)
+and error_<scene>.png (false-colour error at the largest budget); prints the
+table last.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import time
+
+import numpy as np
+import OpenImageIO as oiio
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "bench", "results")
+LANTERN = os.path.join(ROOT, "build", "bin", "lantern")
+CYCLES_SCRIPT = os.path.join(ROOT, "scenes", "reference", "render_cycles.py")
+
+
+def read_rgb(path):
+    buf = oiio.ImageBuf(path)
+    if buf.has_error:
+        raise SystemExit("cannot read %s: %s" % (path, buf.geterror()))
+    return np.asarray(buf.get_pixels(oiio.FLOAT), dtype=np.float64)[:, :, :3]
+
+
+def reference(scene):
+    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
+    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
+    return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
+
+
+def errors(img, ref):
+    rmse = float(np.sqrt(np.mean((img - ref) ** 2)))
+    rel = float(np.mean((img - ref) ** 2 / (ref ** 2 + 0.01)))
+    return rmse, rel
+
+
+def render_lantern(scene, seconds, integrator, out):
+    t0 = time.time()
+    p = subprocess.run([LANTERN, "render", os.path.join(ROOT, "scenes", scene + ".gltf"), "-o", out,
+                        "--width", "256", "--height", "192", "--time", str(seconds), "--seed", "3",
+                        "--integrator", integrator, "-q"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - t0
+    if p.returncode != 0:
+        raise SystemExit(p.stdout)
+    m = re.search(r"(\d+) spp, render ([\d.]+) s", p.stdout)
+    return float(m.group(2)), int(m.group(1)), wall
+
+
+def render_cycles(scene, seconds, out):
+    t0 = time.time()
+    p = subprocess.run(["blender", "-b", "--factory-startup", "--python", CYCLES_SCRIPT, "--",
+                        os.path.join(ROOT, "scenes", scene + ".gltf"), out, "--width", "256", "--height", "192",
+                        "--samples", "1000000", "--seed", "3", "--time-limit", str(seconds)],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - t0
+    if p.returncode != 0:
+        raise SystemExit(p.stdout[-3000:])
+    render = float(re.search(r"LANTERN_CYCLES_RENDER_SECONDS ([\d.]+)", p.stdout).group(1))
+    samples = re.findall(r"Sample (\d+)/", p.stdout)
+    return render, int(samples[-1]) if samples else -1, wall
+
+
+def false_colour(err, path, title, vmax):
+    plt.figure(figsize=(4, 3.3))
+    plt.imshow(err, cmap="inferno", vmin=0, vmax=vmax)
+    plt.colorbar(fraction=0.046, pad=0.04)
+    plt.title(title, fontsize=8)
+    plt.axis("off")
+    plt.tight_layout()
+    plt.savefig(path, dpi=110)
+    plt.close()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scenes", nargs="+", default=["cornell-box", "cornell-glass"])
+    ap.add_argument("--budgets", nargs="+", type=float, default=[1, 2, 4, 8])
+    ap.add_argument("--integrators", nargs="+", default=["path"])
+    args = ap.parse_args()
+    os.makedirs(RESULTS, exist_ok=True)
+    tmp = os.path.join(ROOT, "build", "bench_tmp")
+    os.makedirs(tmp, exist_ok=True)
+    rows = []
+    for scene in args.scenes:
+        ref, ref_noise = reference(scene)
+        curves = {}
+        last = {}
+        for budget in args.budgets:
+            for name in args.integrators + ["cycles"]:
+                out = os.path.join(tmp, "%s_%s_%g.exr" % (scene, name, budget))
+                if name == "cycles":
+                    render, spp, wall = render_cycles(scene, budget, out)
+                else:
+                    render, spp, wall = render_lantern(scene, budget, name, out)
+                img = read_rgb(out)
+                rmse, rel = errors(img, ref)
+                curves.setdefault(name, []).append((render, rmse))
+                last[name] = img
+                rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise))
+                print("%s %gs %s: rmse %.5f relMSE %.5f spp %d" % (scene, budget, name, rmse, rel, spp), flush=True)
+        plt.figure(figsize=(5, 3.6))
+        for name, pts in curves.items():
+            t, e = zip(*pts)
+            plt.loglog(t, e, "o-", label="Lantern " + name if name != "cycles" else "Cycles 3.4")
+        plt.axhline(ref_noise, color="gray", ls=":", label="reference noise")
+        plt.xlabel("render seconds")
+        plt.ylabel("RMSE vs reference")
+        plt.title(scene + ", 256x192, equal time")
+        plt.legend(fontsize=8)
+        plt.grid(True, which="both", alpha=0.3)
+        plt.tight_layout()
+        plt.savefig(os.path.join(RESULTS, "equal_time_%s.png" % scene), dpi=110)
+        plt.close()
+        vmax = max(float(np.percentile(np.abs(img - ref).mean(axis=2), 99)) for img in last.values())
+        for name, img in last.items():
+            false_colour(np.abs(img - ref).mean(axis=2), os.path.join(RESULTS, "error_%s_%s.png" % (scene, name)),
+                         "%s %s |error| at %gs" % (scene, name, args.budgets[-1]), vmax)
+
+    lines = ["# Equal-time error against the Cycles reference", "",
+             "256x192, seed 3, both renderers on all cores of this machine in one run. "
+             "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
+             "'overhead' is start-up and scene load outside the render budget.", "",
+             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    cyc = {(r[0], r[1]): r[6] for r in rows if r[2] == "cycles"}
+    for r in rows:
+        ratio = r[6] / cyc[(r[0], r[1])]
+        lines.append("| %s | %g | %s | %.2f | %.2f | %d | %.5f | %.5f | %.5f | %.2f |" % (r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], ratio))
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(RESULTS, "equal_time.md"), "w") as f:
+        f.write(text)
+    print()
+    print(text)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
