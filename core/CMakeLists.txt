@@ -15,6 +15,11 @@ add_library(lantern_core STATIC
   render/renderer.cpp
   integrator/integrator.cpp
   integrator/path.cpp
+  integrator/photon.cpp
+  photon/importance.cpp
+  photon/photon_tracer.cpp
+  photon/radiance_estimate.cpp
+  photon/radiance_cache.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb TinyGLTF::TinyGLTF PkgConfig::OIIO)

@@ -17,6 +17,7 @@
 
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
+#include "photon/photon.h"
 #include "lantern/lantern.h"
 #include "render/params.h"
 #include "render/renderer.h"
@@ -362,7 +363,7 @@ std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
   if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
   if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is already rendering (ltnWait or ltnCancel first)");
   if (r->worker.joinable()) r->worker.join();
-  auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings);
+  auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
   std::lock_guard<std::mutex> lock(r->mutex);
   r->current = job;
   return job;
@@ -420,7 +421,8 @@ void set_param(LTNObject o, const char* cname, PValue v) {
   if (o->kind == Kind::Device) throw Error(ErrorCode::UnknownParameter, "devices have no parameter '" + name + "'");
   auto* r = static_cast<RendererImpl*>(o);
   if (v.type == PType::String) r->params.set_string(name, v.s);
-  else if (v.type == PType::Int || v.type == PType::Bool) r->params.set_number(name, ParamType::Int, v.v[0]);
+  else if (v.type == PType::Bool) r->params.set_number(name, ParamType::Bool, v.v[0]);
+  else if (v.type == PType::Int) r->params.set_number(name, ParamType::Int, v.v[0]);
   else if (v.type == PType::Float) r->params.set_number(name, ParamType::Float, v.v[0]);
   else throw Error(ErrorCode::InvalidArgument, "renderer parameter '" + name + "' is not an array");
   r->committed = false;
@@ -833,7 +835,10 @@ LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
     std::shared_ptr<RenderJob> j = rendered_job(r);
     RenderStats s = j->stats();
     *stats = LTNStatistics{s.samples, s.rays, s.invalid_samples, s.preprocess_seconds, s.render_seconds,
-                           s.film_bytes, s.scene_bytes, s.peak_rss_bytes, s.spp_done, j->settings().width, j->settings().height};
+                           s.film_bytes, s.scene_bytes, s.peak_rss_bytes, s.spp_done, j->settings().width, j->settings().height,
+                           s.integrator.importons, s.integrator.photons_traced, s.integrator.global_photons,
+                           s.integrator.caustic_photons, s.integrator.photon_bytes, s.integrator.importon_bytes,
+                           uint32_t(sizeof(Photon)), s.integrator.importance_scale};
   });
 }
 

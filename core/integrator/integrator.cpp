@@ -1,6 +1,7 @@
 #include "integrator/integrator.h"
 
 #include "integrator/path.h"
+#include "integrator/photon.h"
 #include "material/bsdf.h"
 #include "render/settings.h"
 #include "scene/scene.h"
@@ -10,7 +11,8 @@ namespace lantern {
 
 std::unique_ptr<Integrator> make_integrator(const RenderSettings& s) {
   if (s.integrator == "path") return std::make_unique<PathIntegrator>(s);
-  throw Error(ErrorCode::InvalidArgument, "unknown integrator '" + s.integrator + "' (available: path)");
+  if (s.integrator == "photon") return std::make_unique<PhotonIntegrator>(s);
+  throw Error(ErrorCode::InvalidArgument, "unknown integrator '" + s.integrator + "' (available: path, photon)");
 }
 
 ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {

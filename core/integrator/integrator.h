@@ -2,6 +2,7 @@
 // class that composes the shared pieces (BSDFs, light sampling, later photon
 // maps); the renderer owns tiles, threads and the film.
 #pragma once
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -17,12 +18,46 @@ struct RenderSettings;
 struct SurfaceHit;
 struct ShadingPoint;
 
+// Phases of a render, as hosts see them (values are the C API's LTNPhase).
+enum class Phase : int {
+  Idle = 0, Preprocess = 1, Render = 2, Done = 3, Cancelled = 4, Failed = 5,
+  Importons = 6, Photons = 7, Build = 8
+};
+const char* phase_name(Phase p);
+
+// What an integrator's preprocess may touch: the phase shown to the host,
+// progress within it, the cancel flag and the warning sink.
+struct PreprocessContext {
+  PreprocessContext(std::atomic<int>& p, const std::atomic<bool>& c) : phase(p), cancel(c) {}
+  std::atomic<int>& phase;
+  const std::atomic<bool>& cancel;
+  std::atomic<uint64_t> done{0}, total{0};
+  void (*warn_fn)(void*, const std::string&) = nullptr;
+  void* warn_user = nullptr;
+  void set_phase(Phase p, uint64_t work) {
+    done = 0;
+    total = work;
+    phase = int(p);
+  }
+  void warn(const std::string& m) const {
+    if (warn_fn) warn_fn(warn_user, m);
+  }
+};
+
+// Numbers an integrator reports in the render statistics.
+struct IntegratorStats {
+  uint64_t importons = 0, photons_traced = 0, global_photons = 0, caustic_photons = 0;
+  uint64_t photon_bytes = 0, importon_bytes = 0;
+  float importance_scale = 0;
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  // Work before the first pixel (photon tracing); may poll `cancelled`.
-  virtual void preprocess(const Scene&, const RenderSettings&) {}
+  // Work before the first pixel (photon tracing); polls ctx.cancel.
+  virtual void preprocess(const Scene&, const RenderSettings&, PreprocessContext&) {}
   virtual Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const = 0;
+  virtual void statistics(IntegratorStats&) const {}
 };
 
 std::unique_ptr<Integrator> make_integrator(const RenderSettings& settings);

@@ -41,7 +41,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
 
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
-    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, hit, sp, wo, sampler, counter);
+    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, hit, sp, wo, sampler, counter, true);
 
     Vec2 u_dir = sampler.next_2d();
     Vec2 u_lobe_rr = sampler.next_2d();

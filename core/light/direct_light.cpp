@@ -6,7 +6,7 @@
 namespace lantern {
 
 Vec3 sample_direct_light(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, Sampler& sampler,
-                         RayCounter& counter) {
+                         RayCounter& counter, bool mis) {
   Vec2 u_pick = sampler.next_2d();
   Vec2 u_point = sampler.next_2d();
   const Distribution1D& power = scene.light_power();
@@ -24,7 +24,7 @@ Vec3 sample_direct_light(const Scene& scene, const SurfaceHit& hit, const Shadin
   ++counter.rays;
   if (scene.occluded(origin, ls.wi, tmax)) return Vec3(0.0f);
   float pdf = p_pick * ls.pdf;
-  if (ls.delta) return f * ls.Li / pdf;
+  if (ls.delta || !mis) return f * ls.Li / pdf;
   float w = power_heuristic(pdf, bsdf_pdf(sp, wo, ls.wi));
   return f * ls.Li * (w / pdf);
 }

@@ -19,9 +19,10 @@ struct RayCounter {
 
 // One light-sampling estimate of reflected direct light towards wo (includes
 // the BSDF and cosine). Picks one light by power (as Cycles 3.4 / pbrt's
-// PowerLightSampler).
+// PowerLightSampler). With `mis`, weighted against BSDF sampling (the caller
+// then counts emission its BSDF rays hit); without, the full estimate.
 Vec3 sample_direct_light(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, Sampler& sampler,
-                         RayCounter& counter);
+                         RayCounter& counter, bool mis = true);
 
 // Solid-angle density with which sample_direct_light would pick the light point
 // a BSDF-sampled ray from `from` just hit: P(light) * pdf(point).

@@ -176,4 +176,59 @@ bool sample_light(const Scene& scene, const Light& l, Vec3 p, Vec2 u, LightSampl
   return false;
 }
 
+bool sample_emission(const Scene& scene, const Light& l, Vec2 u_pos, Vec2 u_dir, EmissionSample& e) {
+  switch (l.kind) {
+    case LightKind::Point:
+    case LightKind::Spot: {
+      // A sphere's light leaves its centre for photon purposes: the radius
+      // only softens shadows, which the photons do not carry.
+      e.origin = l.position;
+      if (l.kind == LightKind::Point) {
+        e.dir = uniform_sphere(u_dir);
+        e.power = l.emission * (l.radius > 0 ? kPi * l.radius * l.radius : 1.0f) * (4 * kPi);
+        return true;
+      }
+      float cos_max = l.cos_spot;
+      e.dir = Frame(l.normal).to_world(uniform_cone(u_dir, cos_max));
+      float mask = spot_attenuation(l, e.dir);
+      if (mask <= 0) return false;
+      e.power = l.emission * (l.radius > 0 ? kPi * l.radius * l.radius : 1.0f) * (mask / uniform_cone_pdf(cos_max));
+      return true;
+    }
+    case LightKind::Rect:
+    case LightKind::Disk: {
+      if (l.kind == LightKind::Rect) {
+        e.origin = l.position + l.axis_x * (2 * u_pos.x - 1) + l.axis_y * (2 * u_pos.y - 1);
+      } else {
+        Vec2 c = concentric_disk(u_pos);
+        e.origin = l.position + l.axis_x * c.x + l.axis_y * c.y;
+      }
+      e.dir = Frame(l.normal).to_world(cosine_hemisphere(u_dir));
+      e.power = l.emission * (kPi * l.area);  // L cos / ((1/A) (cos/pi))
+      return true;
+    }
+    case LightKind::Mesh: {
+      Vec3 n;
+      // u_pos.x picks the triangle and, rescaled, the point; u_dir.x the side.
+      e.origin = scene.sample_mesh_light(l, u_pos, n);
+      float side = u_dir.x < 0.5f ? 1.0f : -1.0f;
+      Vec2 ud{u_dir.x < 0.5f ? 2 * u_dir.x : 2 * u_dir.x - 1, u_dir.y};
+      e.dir = Frame(n * side).to_world(cosine_hemisphere(ud));
+      e.power = l.emission * (2 * kPi * l.area);  // both sides: pdf of the direction halves
+      return true;
+    }
+    case LightKind::Sun: {
+      // Photons from a disk covering the scene, perpendicular to the sun.
+      float R = scene.bounding_radius() * 1.01f;
+      Frame f(l.normal);
+      Vec2 c = concentric_disk(u_pos);
+      e.origin = scene.bounding_center() - l.normal * (2 * R) + (f.s * c.x + f.t * c.y) * R;
+      e.dir = l.cos_sun < 1 ? f.to_world(uniform_cone(u_dir, l.cos_sun)) : l.normal;
+      e.power = l.sun_irradiance * (kPi * R * R);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace lantern

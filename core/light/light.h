@@ -56,6 +56,14 @@ Vec3 sun_radiance(const Light& l, Vec3 d, float& pdf);
 // cosine to the axis (that is what Cycles' spot_attenuation returns).
 float spot_attenuation(const Light& l, Vec3 dir_from_light);
 
+// A photon leaving a light: where, which way, and the power it carries
+// (emitted radiance x cos / (pdf of the position x pdf of the direction)),
+// before dividing by the light's selection probability and the photon count.
+struct EmissionSample {
+  Vec3 origin, dir, power;
+};
+bool sample_emission(const Scene& scene, const Light& l, Vec2 u_pos, Vec2 u_dir, EmissionSample& out);
+
 // Builds a committed light from its description (not for mesh lights).
 Light make_light(const LightDesc& d, float scene_radius);
 

@@ -8,7 +8,8 @@ namespace lantern {
 
 const std::vector<ParamSpec>& renderer_param_specs() {
   static const std::vector<ParamSpec> specs = {
-      {"integrator", ParamType::String, "path", 0, 0, "path", "light transport algorithm: path (unbiased path tracing)"},
+      {"integrator", ParamType::String, "path", 0, 0, "path|photon",
+       "light transport algorithm: path (unbiased path tracing) or photon (importance-driven photon maps)"},
       {"width", ParamType::Int, "640", 1, 16384, "", "image width in pixels"},
       {"height", ParamType::Int, "480", 1, 16384, "", "image height in pixels"},
       {"spp", ParamType::Int, "16", 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},
@@ -17,6 +18,18 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads; 0 = all cores"},
       {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
       {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
+      {"photon.count", ParamType::Int, "200000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},
+      {"photon.q", ParamType::Float, "0.25", 1e-6, 1, "", "share of trajectories that also fill the global map; the caustic map gets 1/q times its resolution"},
+      {"photon.importance", ParamType::Bool, "1", 0, 1, "", "store photons where the camera will see them (off: the standard photon map)"},
+      {"photon.importons", ParamType::Int, "0", 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
+      {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
+      {"photon.eps", ParamType::Float, "0.01", 1e-9, 1, "", "smallest deposition probability"},
+      {"photon.eps_mode", ParamType::String, "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
+      {"photon.gather_rays", ParamType::Int, "16", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit"},
+      {"photon.global_neighbours", ParamType::Int, "64", 1, 512, "", "photons in each global map radiance estimate"},
+      {"photon.caustic_neighbours", ParamType::Int, "48", 1, 512, "", "photons in each caustic map radiance estimate"},
+      {"photon.max_radius", ParamType::Float, "0", 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},
+      {"photon.visualize", ParamType::Bool, "0", 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
   };
   return specs;
 }
@@ -41,7 +54,8 @@ static const char* type_name(ParamType t) {
 
 void ParamSet::set_number(const std::string& name, ParamType type, double value) {
   const ParamSpec& s = spec(name);
-  bool ok = s.type == type || (s.type == ParamType::Float && type == ParamType::Int);
+  bool ok = s.type == type || (s.type == ParamType::Float && type == ParamType::Int) ||
+            (s.type == ParamType::Bool && type == ParamType::Int && (value == 0 || value == 1));
   if (!ok) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' is " + type_name(s.type));
   if (!std::isfinite(value)) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' must be finite");
   if (value < s.min || value > s.max) {

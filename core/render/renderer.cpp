@@ -19,6 +19,9 @@ const char* phase_name(Phase p) {
     case Phase::Done: return "done";
     case Phase::Cancelled: return "cancelled";
     case Phase::Failed: return "failed";
+    case Phase::Importons: return "importons";
+    case Phase::Photons: return "photons";
+    case Phase::Build: return "build";
   }
   return "?";
 }
@@ -40,8 +43,13 @@ static Film checked_film(const RenderSettings& s) {
   return Film(s.width, s.height);
 }
 
-RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings)
-    : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), film_(checked_film(settings)) {}
+RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings)
+    : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
+      film_(checked_film(settings)) {
+  pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
+  pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
+  pre_->warn_user = &warnings_;
+}
 
 double RenderJob::seconds_since(std::chrono::steady_clock::time_point t) const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -54,7 +62,7 @@ bool RenderJob::out_of_time() const {
 void RenderJob::run() {
   start_ = render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Preprocess);
-  integrator_->preprocess(*scene_, settings_);
+  integrator_->preprocess(*scene_, settings_, *pre_);
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
@@ -122,6 +130,11 @@ ProgressInfo RenderJob::progress() const {
   p.elapsed = seconds_since(start_);
   double pixels = double(settings_.width) * settings_.height;
   double f_spp = settings_.spp > 0 ? p.samples / (pixels * settings_.spp) : 0;
+  if (p.phase == Phase::Importons || p.phase == Phase::Photons || p.phase == Phase::Build) {
+    uint64_t total = pre_->total.load();
+    p.fraction = total ? double(pre_->done.load()) / double(total) : 0;  // of the current phase
+    return p;
+  }
   double f_time = 0;
   if (p.phase == Phase::Render && settings_.time_limit > 0) f_time = seconds_since(render_start_) / settings_.time_limit;
   p.fraction = std::min(1.0, std::max(f_spp, f_time));
@@ -144,6 +157,7 @@ RenderStats RenderJob::stats() const {
   s.scene_bytes = scene_->stats().bytes;
   s.peak_rss_bytes = peak_rss_bytes();
   s.spp_done = spp_done_.load();
+  integrator_->statistics(s.integrator);
   return s;
 }
 

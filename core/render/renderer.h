@@ -15,8 +15,6 @@ namespace lantern {
 
 class Scene;
 
-enum class Phase : int { Idle = 0, Preprocess = 1, Render = 2, Done = 3, Cancelled = 4, Failed = 5 };
-const char* phase_name(Phase p);
 
 struct ProgressInfo {
   Phase phase = Phase::Idle;
@@ -32,11 +30,12 @@ struct RenderStats {
   size_t film_bytes = 0, scene_bytes = 0;
   size_t peak_rss_bytes = 0;
   int spp_done = 0;  // complete passes over every pixel
+  IntegratorStats integrator;
 };
 
 class RenderJob {
  public:
-  RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings);
+  RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings = Warnings{});
   // Blocks until done, cancelled or the limits are reached. Throws Error.
   void run();
   void cancel() { cancel_.store(true, std::memory_order_relaxed); }
@@ -53,6 +52,8 @@ class RenderJob {
   std::shared_ptr<const Scene> scene_;
   RenderSettings settings_;
   std::unique_ptr<Integrator> integrator_;
+  Warnings warnings_;
+  std::unique_ptr<PreprocessContext> pre_;
   Film film_;
   std::atomic<bool> cancel_{false};
   std::atomic<int> phase_{int(Phase::Idle)};

@@ -7,6 +7,20 @@
 
 namespace lantern {
 
+struct PhotonParams {
+  int64_t count = 200000;
+  float q = 0.25f;
+  bool importance = true;
+  int64_t importons = 0;  // 0: the pixel count
+  int importon_neighbours = 32;
+  float eps = 0.01f;
+  bool eps_discard = false;
+  int gather_rays = 16;
+  int global_neighbours = 64, caustic_neighbours = 48;
+  float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
+  bool visualize = false;
+};
+
 struct RenderSettings {
   std::string integrator = "path";
   int width = 640, height = 480;
@@ -16,6 +30,7 @@ struct RenderSettings {
   int threads = 0;
   int max_depth = 32;
   int rr_depth = 3;
+  PhotonParams photon;
 
   static RenderSettings from(const ParamSet& p);  // throws on inconsistent values
 };

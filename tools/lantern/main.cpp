@@ -52,6 +52,9 @@ const char* phase_label(LTNPhase p) {
     case LTN_PHASE_DONE: return "done";
     case LTN_PHASE_CANCELLED: return "cancelled";
     case LTN_PHASE_FAILED: return "failed";
+    case LTN_PHASE_IMPORTONS: return "importons";
+    case LTN_PHASE_PHOTONS: return "photons";
+    case LTN_PHASE_BUILD: return "build";
     default: return "starting";
   }
 }
@@ -187,6 +190,11 @@ int run_render(const RenderOptions& o) {
   std::fprintf(stderr, "lantern: %s%d x %d, %d spp, render %.2f s, %.1f Mrays/s, peak memory %s -> %s\n",
                result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", st.width, st.height, st.spp_done,
                st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
+  if (st.photons_traced)
+    std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%u B each, maps %s), %llu importons, preprocess %.2f s\n",
+                 (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons,
+                 (unsigned long long)st.caustic_photons, st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(),
+                 (unsigned long long)st.importons, st.preprocess_seconds);
   if (st.invalid_samples)
     std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
                  (unsigned long long)st.invalid_samples);
@@ -236,7 +244,7 @@ int main(int argc, char** argv) {
   render->add_option("--time", ro.time, "render for this many seconds (samples unlimited unless --spp)")->check(CLI::NonNegativeNumber);
   render->add_option("--width", ro.width, "image width (default 640, or from --height and the camera aspect)")->check(CLI::PositiveNumber);
   render->add_option("--height", ro.height, "image height (default from the width and the camera aspect)")->check(CLI::PositiveNumber);
-  render->add_option("--integrator", ro.integrator, "light transport algorithm (path)");
+  render->add_option("--integrator", ro.integrator, "light transport algorithm: path or photon");
   render->add_option("--seed", ro.seed, "random seed")->check(CLI::NonNegativeNumber);
   render->add_option("--threads", ro.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   render->add_option("--camera", ro.camera, "camera node or camera name in the file (default: the first)");

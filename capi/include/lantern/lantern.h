@@ -156,7 +156,7 @@ LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info);
 /* ---- rendering ----------------------------------------------------------- */
 
 /* Renderers. Parameters (see ltnGetParameterInfo): integrator, width, height,
- * spp, time_limit, seed, threads, path.max_depth, path.rr_depth. */
+ * spp, time_limit, seed, threads, path.*, photon.* */
 LTN_API LTNRenderer ltnNewRenderer(LTNDevice device);
 
 typedef enum LTNParameterType { LTN_TYPE_INT = 0, LTN_TYPE_FLOAT = 1, LTN_TYPE_STRING = 2, LTN_TYPE_BOOL = 3 } LTNParameterType;
@@ -182,11 +182,14 @@ LTN_API LTNError ltnWait(LTNRenderer renderer);
 
 typedef enum LTNPhase {
   LTN_PHASE_IDLE = 0, LTN_PHASE_PREPROCESS = 1, LTN_PHASE_RENDER = 2,
-  LTN_PHASE_DONE = 3, LTN_PHASE_CANCELLED = 4, LTN_PHASE_FAILED = 5
+  LTN_PHASE_DONE = 3, LTN_PHASE_CANCELLED = 4, LTN_PHASE_FAILED = 5,
+  LTN_PHASE_IMPORTONS = 6, /* photon integrator: tracing importons from the camera */
+  LTN_PHASE_PHOTONS = 7,   /* photon integrator: tracing photons and building the maps */
+  LTN_PHASE_BUILD = 8
 } LTNPhase;
 typedef struct LTNProgress {
   LTNPhase phase;
-  double fraction;   /* 0..1 of the whole render */
+  double fraction;   /* 0..1 of the current phase */
   double elapsed;    /* seconds */
   double remaining;  /* estimated seconds, -1 if unknown */
   uint64_t samples;  /* pixel samples so far */
@@ -209,6 +212,12 @@ typedef struct LTNStatistics {
   uint64_t film_bytes, scene_bytes, peak_memory_bytes;
   int spp_done;              /* complete passes over every pixel */
   int width, height;
+  /* photon integrator (0 otherwise) */
+  uint64_t importons, photons_traced, global_photons, caustic_photons;
+  uint64_t photon_map_bytes;   /* both maps, kd-tree included */
+  uint64_t importon_map_bytes;
+  uint32_t photon_record_bytes; /* bytes per stored photon */
+  float importance_scale;      /* f of Keller-Wald 2.2 */
 } LTNStatistics;
 LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
 

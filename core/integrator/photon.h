@@ -1,0 +1,33 @@
+#pragma once
+#include <memory>
+
+#include "integrator/integrator.h"
+#include "photon/importance.h"
+#include "photon/photon_tracer.h"
+#include "photon/radiance_cache.h"
+#include "photon/radiance_estimate.h"
+
+namespace lantern {
+
+class PhotonIntegrator final : public Integrator {
+ public:
+  explicit PhotonIntegrator(const RenderSettings& settings);
+  void preprocess(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx) override;
+  Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const override;
+  void statistics(IntegratorStats& out) const override { out = stats_; }
+  const PhotonMaps& maps() const { return maps_; }
+  const ImportanceMap* importance() const { return importance_.get(); }
+
+ private:
+  Vec3 map_radiance(const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, bool include_global) const;
+
+  int gather_rays_;
+  bool visualize_;
+  EstimateSettings global_est_, caustic_est_;
+  std::unique_ptr<ImportanceMap> importance_;
+  PhotonMaps maps_;
+  RadianceCache cache_;
+  IntegratorStats stats_;
+};
+
+}  // namespace lantern

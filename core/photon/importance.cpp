@@ -1,0 +1,118 @@
+#include "photon/importance.h"
+
+#include <tbb/parallel_for.h>
+
+#include "integrator/integrator.h"
+#include "material/bsdf.h"
+#include "sample/sampler.h"
+#include "sample/warp.h"
+#include "scene/scene.h"
+
+namespace lantern {
+
+bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth) {
+  Ray ray{o, d, 1e30f};
+  for (int depth = 0; depth < max_depth; ++depth) {
+    if (!scene.intersect(ray, hit) || hit.is_area_light) return false;
+    ShadingPoint sp = shading_point(scene, hit);
+    if (!sp.material->is_delta()) return true;
+    Vec2 u = sampler.next_2d();
+    BsdfSample bs;
+    if (!bsdf_sample(sp, -ray.d, u, u.x, Transport::Importance, bs)) return false;
+    weight *= bs.weight;
+    ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+  }
+  return false;
+}
+
+namespace {
+
+// Sampler streams: importons and test rays use their own "pixels" so they
+// never share numbers with camera samples or photons.
+constexpr uint32_t kImportonStream = 0xfffffff0u, kTestStream = 0xfffffff1u;
+
+Vec3 facing(Vec3 ng, Vec3 towards) { return dot(ng, towards) >= 0 ? ng : -ng; }
+
+}  // namespace
+
+ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width, int height, const ImportanceSettings& s,
+                             const std::atomic<bool>& cancel)
+    : settings_(s) {
+  // Importon paths in fixed chunks merged in order: deterministic at any thread count.
+  const uint64_t chunk = 4096;
+  uint64_t chunks = (s.count + chunk - 1) / chunk;
+  std::vector<std::vector<Importon>> parts(chunks);
+  float w0 = 1.0f / float(s.count);  // each path carries 1/M of the image's importance
+  tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {
+    if (cancel.load(std::memory_order_relaxed)) return;
+    std::vector<Importon>& out = parts[c];
+    out.reserve(chunk * 2);
+    for (uint64_t i = c * chunk; i < std::min(s.count, (c + 1) * chunk); ++i) {
+      Sampler sampler(s.seed, kImportonStream, uint32_t(i >> 32), uint32_t(i));
+      Vec2 px = sampler.next_2d();
+      Ray ray;
+      camera.generate(px.x * width, px.y * height, ray.o, ray.d);
+      Vec3 w(w0);
+      for (int depth = 0; depth < s.max_depth; ++depth) {
+        SurfaceHit hit;
+        if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth)) break;
+        Vec3 n = facing(hit.ng, -ray.d);
+        float weight = max_component(w);
+        out.push_back(Importon{{hit.p.x, hit.p.y, hit.p.z}, {n.x, n.y, n.z}, weight});
+        // Continue diffusely with Russian roulette by albedo: importance
+        // reaches the surfaces that light what the camera sees.
+        ShadingPoint sp = shading_point(scene, hit);
+        float q = std::min(0.95f, max_component(sp.base_color));
+        Vec2 u = sampler.next_2d();
+        Vec2 ur = sampler.next_2d();
+        if (ur.x >= q) break;
+        w *= sp.base_color / q;
+        Vec3 wi = Frame(facing(hit.ns, -ray.d)).to_world(cosine_hemisphere(u));
+        ray = Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f};
+      }
+    }
+  });
+  size_t total = 0;
+  for (auto& p : parts) total += p.size();
+  std::vector<Importon> all;
+  all.reserve(total);
+  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  tree_ = KdTree<Importon>(std::move(all));
+
+  // f = 1 / min W over the first diffuse hits of a few hundred camera rays.
+  float min_w = 1e30f;
+  for (uint32_t i = 0; i < 256; ++i) {
+    Sampler sampler(s.seed, kTestStream, 0, i);
+    Vec2 px = sampler.next_2d();
+    Ray ray;
+    camera.generate(px.x * width, px.y * height, ray.o, ray.d);
+    SurfaceHit hit;
+    Vec3 w(1.0f);
+    if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth)) continue;
+    Vec3 n = facing(hit.ng, -ray.d);
+    test_points_.push_back({hit.p, n});
+    float W = density(hit.p, n);
+    if (W > 0) min_w = std::min(min_w, W);
+  }
+  scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
+}
+
+float ImportanceMap::density(Vec3 x, Vec3 n) const {
+  constexpr int kMax = 256;
+  Neighbour heap[kMax];
+  int k = std::min(settings_.neighbours, kMax);
+  float r2max = settings_.max_radius * settings_.max_radius;
+  int found = tree_.nearest(x, k, r2max, heap);
+  if (found == 0) return 0;
+  float sum = 0;
+  for (int i = 0; i < found; ++i) {
+    const Importon& imp = tree_.items()[heap[i].index];
+    if (imp.normal[0] * n.x + imp.normal[1] * n.y + imp.normal[2] * n.z > settings_.cos_agree) sum += imp.weight;
+  }
+  // The area is that of the disc holding the n nearest; with fewer found,
+  // the search disc itself.
+  float r2 = found == k ? heap[0].dist2 : r2max;
+  return sum / (kPi * std::max(r2, 1e-12f));
+}
+
+}  // namespace lantern

@@ -1,0 +1,69 @@
+// Visual importance for photon deposition (Keller-Wald 2.1, 2.2).
+// Importons are traced from the camera, pass through specular surfaces and
+// are deposited at diffuse hits carrying their share of the image's
+// importance. A photon landing at x is then stored with probability
+//   p(x) = min(1, f W(x)),  W(x) = sum_i W_i / (pi r^2)
+// over the n nearest importons whose surface normal agrees with the photon's
+// (beyond the paper: no importance through thin walls), f = 1 / min W over
+// camera test rays, so p = 1 wherever the camera looks directly.
+#pragma once
+#include <atomic>
+#include <cstdint>
+
+#include "photon/kdtree.h"
+
+namespace lantern {
+
+class Scene;
+class Camera;
+
+struct Importon {
+  float pos[3];
+  float normal[3];  // geometric normal on the side the importon arrived from
+  float weight;     // W_i; all importons sum to 1
+  Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
+};
+
+struct ImportanceSettings {
+  uint64_t count = 0;     // importon paths
+  int neighbours = 32;    // n
+  float max_radius = 0;   // search radius bound (world units)
+  float cos_agree = 0.866f;  // normals within 30 degrees agree
+  uint32_t seed = 0;
+  int max_depth = 8;
+};
+
+class ImportanceMap {
+ public:
+  // Traces the importons and the test rays; `cancel` stops it early.
+  ImportanceMap(const Scene& scene, const Camera& camera, int width, int height, const ImportanceSettings& s,
+                const std::atomic<bool>& cancel);
+
+  // Importance density W(x) at a point with normal n (facing the arrival side).
+  float density(Vec3 x, Vec3 n) const;
+  // Deposition probability min(1, f W(x)) (before eps handling).
+  float probability(Vec3 x, Vec3 n) const { return std::min(1.0f, scale_ * density(x, n)); }
+
+  float scale() const { return scale_; }
+  size_t size() const { return tree_.size(); }
+  size_t bytes() const { return tree_.bytes(); }
+  const KdTree<Importon>& tree() const { return tree_; }
+  // Test points (first diffuse hits of camera rays) with their normals, for checks.
+  const std::vector<std::pair<Vec3, Vec3>>& test_points() const { return test_points_; }
+
+ private:
+  KdTree<Importon> tree_;
+  ImportanceSettings settings_;
+  float scale_ = 1;
+  std::vector<std::pair<Vec3, Vec3>> test_points_;
+};
+
+// Follows a camera ray through specular surfaces to its first diffuse hit
+// (choosing reflection or refraction by Fresnel, from `sampler`); returns
+// false if it leaves the scene or dies first. `weight` accumulates the
+// specular chain's throughput.
+struct SurfaceHit;
+class Sampler;
+bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth);
+
+}  // namespace lantern

@@ -1,0 +1,126 @@
+// A balanced kd-tree over points, stored as the points themselves reordered:
+// the node of range [lo, hi) is the median element at (lo + hi) / 2, split on
+// the axis recorded for it. No pointers, no per-query allocation (the k
+// nearest go into a caller-provided heap). Used for importons and photons.
+#pragma once
+#include <tbb/parallel_invoke.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "math/vec.h"
+
+namespace lantern {
+
+struct Neighbour {
+  float dist2;
+  uint32_t index;
+  bool operator<(const Neighbour& o) const { return dist2 < o.dist2; }  // max-heap on distance
+};
+
+template <typename T>  // T has Vec3 position() const
+class KdTree {
+ public:
+  KdTree() = default;
+  explicit KdTree(std::vector<T> items) : items_(std::move(items)), axis_(items_.size(), 0) {
+    build(0, items_.size(), 0);
+  }
+
+  const std::vector<T>& items() const { return items_; }
+  size_t size() const { return items_.size(); }
+  size_t bytes() const { return items_.capacity() * sizeof(T) + axis_.capacity(); }
+
+  // The k nearest items within sqrt(max_dist2) of p, into heap[0..k) (a
+  // max-heap on dist2, not sorted). Returns how many were found.
+  int nearest(Vec3 p, int k, float max_dist2, Neighbour* heap) const {
+    int found = 0;
+    float bound = max_dist2;
+    struct Entry {
+      uint32_t lo, hi;
+      float d2;
+    } stack[64];
+    int sp = 0;
+    stack[sp++] = {0, uint32_t(items_.size()), 0};
+    while (sp) {
+      Entry e = stack[--sp];
+      if (e.d2 >= bound || e.lo >= e.hi) continue;
+      uint32_t mid = (e.lo + e.hi) / 2;
+      Vec3 q = items_[mid].position();
+      Vec3 d = q - p;
+      float d2 = dot(d, d);
+      if (d2 < bound) {
+        if (found < k) {
+          heap[found++] = {d2, mid};
+          std::push_heap(heap, heap + found);
+          if (found == k) bound = heap[0].dist2;
+        } else {
+          std::pop_heap(heap, heap + k);
+          heap[k - 1] = {d2, mid};
+          std::push_heap(heap, heap + k);
+          bound = heap[0].dist2;
+        }
+      }
+      int a = axis_[mid];
+      float delta = p[a] - q[a];
+      Entry near_side = delta < 0 ? Entry{e.lo, mid, e.d2} : Entry{mid + 1, e.hi, e.d2};
+      Entry far_side = delta < 0 ? Entry{mid + 1, e.hi, delta * delta} : Entry{e.lo, mid, delta * delta};
+      if (far_side.d2 < bound && sp < 63) stack[sp++] = far_side;
+      stack[sp++] = near_side;
+    }
+    return found;
+  }
+
+  // Calls f(index, dist2) for every item within sqrt(r2) of p.
+  template <typename F>
+  void within(Vec3 p, float r2, F&& f) const {
+    struct Entry {
+      uint32_t lo, hi;
+    } stack[64];
+    int sp = 0;
+    stack[sp++] = {0, uint32_t(items_.size())};
+    while (sp) {
+      Entry e = stack[--sp];
+      if (e.lo >= e.hi) continue;
+      uint32_t mid = (e.lo + e.hi) / 2;
+      Vec3 q = items_[mid].position();
+      Vec3 d = q - p;
+      float d2 = dot(d, d);
+      if (d2 <= r2) f(mid, d2);
+      int a = axis_[mid];
+      float delta = p[a] - q[a];
+      if (delta < 0 || delta * delta <= r2) stack[sp++] = {e.lo, mid};
+      if (delta >= 0 || delta * delta <= r2) stack[sp++] = {mid + 1, e.hi};
+    }
+  }
+
+ private:
+  void build(size_t lo, size_t hi, int depth) {
+    if (hi - lo <= 1) return;
+    Vec3 bmin(1e30f), bmax(-1e30f);
+    for (size_t i = lo; i < hi; ++i) {
+      Vec3 q = items_[i].position();
+      bmin = vmin(bmin, q);
+      bmax = vmax(bmax, q);
+    }
+    Vec3 ext = bmax - bmin;
+    int a = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    size_t mid = (lo + hi) / 2;
+    std::nth_element(items_.begin() + lo, items_.begin() + mid, items_.begin() + hi,
+                     [a](const T& x, const T& y) { return x.position()[a] < y.position()[a]; });
+    axis_[mid] = uint8_t(a);
+    // The two halves are independent; nth_element is deterministic, so the
+    // tree is the same at any thread count.
+    if (hi - lo > 20000 && depth < 12)
+      tbb::parallel_invoke([&] { build(lo, mid, depth + 1); }, [&] { build(mid + 1, hi, depth + 1); });
+    else {
+      build(lo, mid, depth + 1);
+      build(mid + 1, hi, depth + 1);
+    }
+  }
+
+  std::vector<T> items_;
+  std::vector<uint8_t> axis_;
+};
+
+}  // namespace lantern

@@ -1,0 +1,35 @@
+// Photon tracing (Keller-Wald 2.1-2.4): the classic random walk from the
+// lights, with what is stored decided by importance and by path type.
+#pragma once
+#include <atomic>
+#include <cstdint>
+
+#include "photon/kdtree.h"
+#include "photon/photon.h"
+
+namespace lantern {
+
+class Scene;
+class ImportanceMap;
+
+struct PhotonSettings {
+  uint64_t count = 0;        // N trajectories
+  float q = 0.25f;           // the first q N trajectories also fill the global map
+  float eps = 0.01f;         // smallest deposition probability
+  bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
+  uint32_t seed = 0;
+  int max_depth = 32;
+};
+
+struct PhotonMaps {
+  KdTree<Photon> global, caustic;
+  uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
+  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 4th global photon: position, normal (radiance cache)
+};
+
+// `importance` may be null: the standard photon map (p = 1 everywhere).
+// `done` counts finished trajectories, for progress.
+PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
+                         const std::atomic<bool>& cancel, std::atomic<uint64_t>& done);
+
+}  // namespace lantern

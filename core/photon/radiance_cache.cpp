@@ -1,0 +1,40 @@
+#include "photon/radiance_cache.h"
+
+#include <tbb/parallel_for.h>
+
+namespace lantern {
+
+RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, const KdTree<Photon>& global,
+                             const KdTree<Photon>& caustic, const EstimateSettings& global_est,
+                             const EstimateSettings& caustic_est, const std::atomic<bool>& cancel) {
+  std::vector<CacheSite> out(sites.size());
+  tbb::parallel_for(size_t(0), sites.size(), [&](size_t i) {
+    if (cancel.load(std::memory_order_relaxed)) return;
+    Vec3 x = sites[i].first, n = sites[i].second;
+    Vec3 e = irradiance_estimate(global, x, n, global_est) + irradiance_estimate(caustic, x, n, caustic_est);
+    out[i] = CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}};
+  });
+  tree_ = KdTree<CacheSite>(std::move(out));
+}
+
+bool RadianceCache::lookup(Vec3 x, Vec3 n, float max_dist2, Vec3& irradiance) const {
+  constexpr int k = 8;
+  Neighbour heap[k];
+  int found = tree_.nearest(x, k, max_dist2, heap);
+  float best = max_dist2;
+  int pick = -1;
+  for (int i = 0; i < found; ++i) {
+    const CacheSite& s = tree_.items()[heap[i].index];
+    if (s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z < 0.9f) continue;
+    if (heap[i].dist2 < best) {
+      best = heap[i].dist2;
+      pick = int(heap[i].index);
+    }
+  }
+  if (pick < 0) return false;
+  const CacheSite& s = tree_.items()[uint32_t(pick)];
+  irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
+  return true;
+}
+
+}  // namespace lantern

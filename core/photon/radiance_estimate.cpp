@@ -1,0 +1,34 @@
+#include "photon/radiance_estimate.h"
+
+#include "photon/radiance_cache.h"
+
+namespace lantern {
+
+Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 albedo, const EstimateSettings& s) {
+  return albedo * irradiance_estimate(map, x, n, s) * kInvPi;
+}
+
+Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s) {
+  constexpr int kMax = 512;
+  Neighbour heap[kMax];
+  int k = std::min(s.neighbours, kMax);
+  float r2max = s.max_radius * s.max_radius;
+  if (map.size() == 0) return Vec3(0.0f);
+  int found = map.nearest(x, k, r2max, heap);
+  if (found == 0) return Vec3(0.0f);
+  float r2 = found == k ? heap[0].dist2 : r2max;
+  float r = std::sqrt(r2);
+  Vec3 sum(0.0f);
+  for (int i = 0; i < found; ++i) {
+    const Photon& ph = map.items()[heap[i].index];
+    Vec3 d = ph.position() - x;
+    if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface
+    if (dot(ph.incoming(), n) <= 0) continue;       // arrived on the other side
+    float w = 1 - std::sqrt(heap[i].dist2) / r;     // cone filter
+    sum += ph.power() * w;
+  }
+  // sum / ((1 - 2/3) pi r^2); the radiance is this times albedo / pi
+  return sum * (3.0f * kInvPi / std::max(r2, 1e-20f));
+}
+
+}  // namespace lantern
