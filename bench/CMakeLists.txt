@@ -5,3 +5,14 @@ target_link_libraries(ray_throughput PRIVATE lantern lantern_core)
 
 add_executable(cancel_latency cancel_latency.cpp)
 target_link_libraries(cancel_latency PRIVATE lantern)
+
+add_executable(photon_share photon_share.cpp)
+target_link_libraries(photon_share PRIVATE lantern_core)
+
+find_path(NANOFLANN_INCLUDE nanoflann.hpp)
+if(NANOFLANN_INCLUDE)
+  add_executable(kdtree_vs_nanoflann kdtree_vs_nanoflann.cpp)
+  target_include_directories(kdtree_vs_nanoflann PRIVATE ${NANOFLANN_INCLUDE})
+  target_link_libraries(kdtree_vs_nanoflann PRIVATE lantern_core)
+  target_compile_definitions(kdtree_vs_nanoflann PRIVATE LANTERN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endif()

@@ -77,8 +77,7 @@ def render_cycles(scene, seconds, out):
     if p.returncode != 0:
         raise SystemExit(p.stdout[-3000:])
     render = float(re.search(r"LANTERN_CYCLES_RENDER_SECONDS ([\d.]+)", p.stdout).group(1))
-    samples = re.findall(r"Sample (\d+)/", p.stdout)
-    return render, int(samples[-1]) if samples else -1, wall
+    return render, -1, wall  # Cycles records only the requested count, not what a time limit reached
 
 
 def false_colour(err, path, title, vmax):
@@ -146,7 +145,8 @@ def main():
     cyc = {(r[0], r[1]): r[6] for r in rows if r[2] == "cycles"}
     for r in rows:
         ratio = r[6] / cyc[(r[0], r[1])]
-        lines.append("| %s | %g | %s | %.2f | %.2f | %d | %.5f | %.5f | %.5f | %.2f |" % (r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], ratio))
+        spp = str(r[5]) if r[5] >= 0 else "-"
+        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f |" % (r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, "equal_time.md"), "w") as f:
         f.write(text)

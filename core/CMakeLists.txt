@@ -20,6 +20,7 @@ add_library(lantern_core STATIC
   photon/photon_tracer.cpp
   photon/radiance_estimate.cpp
   photon/radiance_cache.cpp
+  photon/top_view.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb TinyGLTF::TinyGLTF PkgConfig::OIIO)

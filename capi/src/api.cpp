@@ -17,7 +17,9 @@
 
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
+#include "integrator/photon.h"
 #include "photon/photon.h"
+#include "photon/top_view.h"
 #include "lantern/lantern.h"
 #include "render/params.h"
 #include "render/renderer.h"
@@ -839,6 +841,38 @@ LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
                            s.integrator.importons, s.integrator.photons_traced, s.integrator.global_photons,
                            s.integrator.caustic_photons, s.integrator.photon_bytes, s.integrator.importon_bytes,
                            uint32_t(sizeof(Photon)), s.integrator.importance_scale};
+  });
+}
+
+static const PhotonIntegrator& photon_integrator(RendererImpl* r) {
+  std::shared_ptr<RenderJob> j = rendered_job(r);
+  auto* p = dynamic_cast<const PhotonIntegrator*>(&j->integrator());
+  if (!p) throw Error(ErrorCode::InvalidOperation, "the last render did not use the photon integrator");
+  return *p;
+}
+
+LTN_API LTNError ltnReadPhotons(LTNRenderer renderer, LTNPhotonMap map, float* xyz, size_t capacity, size_t* count) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (map != LTN_PHOTON_MAP_GLOBAL && map != LTN_PHOTON_MAP_CAUSTIC) throw Error(ErrorCode::InvalidArgument, "unknown photon map");
+    if (!xyz && capacity) throw Error(ErrorCode::InvalidArgument, "xyz is NULL");
+    if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is still rendering");
+    const PhotonIntegrator& p = photon_integrator(r);
+    const KdTree<Photon>& m = map == LTN_PHOTON_MAP_GLOBAL ? p.maps().global : p.maps().caustic;
+    if (count) *count = m.size();
+    for (size_t i = 0; i < std::min(capacity, m.size()); ++i)
+      for (int c = 0; c < 3; ++c) xyz[3 * i + c] = m.items()[i].pos[c];
+  });
+}
+
+LTN_API LTNError ltnWritePhotonTopView(LTNRenderer renderer, const char* path, int width) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (width < 8 || width > 16384) throw Error(ErrorCode::InvalidArgument, "top view width must be in [8, 16384]");
+    if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is still rendering");
+    const PhotonIntegrator& p = photon_integrator(r);
+    const SceneStats& st = r->job()->scene().stats();
+    write_photon_top_view(p.maps(), st.bounds_min, st.bounds_max, width, str(path, "path"));
   });
 }
 

@@ -21,6 +21,10 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
   bool after_delta = true;  // the camera "bounce" counts as specular: emission seen directly is not MIS-weighted
   float prev_pdf = 0;
   Vec3 prev_p = ray.o;
+  // Radiance compresses by 1/eta^2 entering glass and expands leaving it;
+  // roulette must not see that (pbrt-v4's etaScale), or paths inside glass die
+  // young and the survivors come out as fireflies.
+  float eta_scale = 1;
   for (int depth = 0;; ++depth) {
     SurfaceHit hit;
     ++counter.rays;
@@ -49,6 +53,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, Transport::Radiance, bs)) break;
     beta *= bs.weight;
     if (is_black(beta)) break;  // a black surface ends the path: nothing more can arrive
+    eta_scale *= bs.eta * bs.eta;
     after_delta = bs.delta;
     prev_pdf = bs.pdf;
     prev_p = hit.p;
@@ -57,7 +62,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     ray.tmax = 1e30f;
 
     if (depth + 1 >= rr_depth_) {
-      float q = std::min(0.95f, max_component(beta));
+      float q = std::min(0.95f, max_component(beta) * eta_scale);
       if (u_lobe_rr.y >= q) break;
       beta *= 1 / q;
     }

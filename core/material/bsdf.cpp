@@ -80,6 +80,7 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mo
       s.weight = sp.base_color;
       if (mode == Transport::Radiance) s.weight *= 1 / (eta * eta);
       s.transmitted = true;
+      s.eta = eta;
       return true;
     }
   }

@@ -21,6 +21,7 @@ struct BsdfSample {
   float pdf = 0;    // solid angle; meaningless for delta lobes
   bool delta = false;
   bool transmitted = false;
+  float eta = 1;    // refraction: n on the far side / n on wo's side (1 otherwise)
 };
 
 // The shading context of a hit: frame, base colour after textures, material.

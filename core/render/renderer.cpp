@@ -55,8 +55,10 @@ double RenderJob::seconds_since(std::chrono::steady_clock::time_point t) const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The time limit covers the whole render, preprocess (photon tracing) included:
+// an equal-time comparison must charge an integrator for all its work.
 bool RenderJob::out_of_time() const {
-  return settings_.time_limit > 0 && seconds_since(render_start_) >= settings_.time_limit;
+  return settings_.time_limit > 0 && seconds_since(start_) >= settings_.time_limit;
 }
 
 void RenderJob::run() {
@@ -136,7 +138,7 @@ ProgressInfo RenderJob::progress() const {
     return p;
   }
   double f_time = 0;
-  if (p.phase == Phase::Render && settings_.time_limit > 0) f_time = seconds_since(render_start_) / settings_.time_limit;
+  if (p.phase == Phase::Render && settings_.time_limit > 0) f_time = seconds_since(start_) / settings_.time_limit;
   p.fraction = std::min(1.0, std::max(f_spp, f_time));
   if (p.phase == Phase::Done) p.fraction = 1;
   if (p.phase == Phase::Render && p.fraction > 0) {

@@ -44,6 +44,8 @@ class RenderJob {
   RenderStats stats() const;
   const Film& film() const { return film_; }
   const RenderSettings& settings() const { return settings_; }
+  const Integrator& integrator() const { return *integrator_; }
+  const Scene& scene() const { return *scene_; }
 
  private:
   bool out_of_time() const;

@@ -59,8 +59,9 @@ TEST(RenderControl, TimeLimitStopsTheRender) {
   r.render(s);
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   LTNStatistics st = r.statistics();
-  std::printf("time limit 0.5 s: rendered %.3f s, %d spp\n", st.render_seconds, st.spp_done);
-  EXPECT_GE(st.render_seconds, 0.5);
+  double total = st.preprocess_seconds + st.render_seconds;  // the limit covers both
+  std::printf("time limit 0.5 s: rendered %.3f s, %d spp\n", total, st.spp_done);
+  EXPECT_GE(total, 0.5);
   EXPECT_LT(seconds, 2.0);
   EXPECT_GT(st.spp_done, 0);
   EXPECT_EQ(r.progress().phase, LTN_PHASE_DONE);

@@ -187,9 +187,10 @@ int run_render(const RenderOptions& o) {
   LTNStatistics st;
   ltnGetStatistics(r, &st);
   double mrays = st.render_seconds > 0 ? double(st.rays) / st.render_seconds * 1e-6 : 0;
+  // "render" is everything after the scene was loaded: preprocess (photons) + pixels.
   std::fprintf(stderr, "lantern: %s%d x %d, %d spp, render %.2f s, %.1f Mrays/s, peak memory %s -> %s\n",
                result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", st.width, st.height, st.spp_done,
-               st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
+               st.preprocess_seconds + st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
   if (st.photons_traced)
     std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%u B each, maps %s), %llu importons, preprocess %.2f s\n",
                  (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons,
@@ -202,6 +203,34 @@ int run_render(const RenderOptions& o) {
   ltnRelease(scene);
   ltnRelease(device);
   return result == LTN_ERROR_CANCELLED ? 130 : 0;
+}
+
+// Traces the photon maps as a photon render would (one sample, no gathering)
+// and draws the stored photons from above.
+int run_photons(const std::string& path, const std::string& out, int width, const std::vector<std::string>& sets) {
+  LTNDevice device = ltnNewDevice();
+  if (!device) return report("cannot create a device");
+  ltnSetDeviceLogFunction(device, log_warning, nullptr);
+  LTNScene scene = load_scene(device, path, "");
+  if (!scene) return 1;
+  LTNRenderer r = ltnNewRenderer(device);
+  ltnSetString(r, "integrator", "photon");
+  ltnSetInt(r, "spp", 1);
+  ltnSetInt(r, "photon.gather_rays", 0);
+  for (const std::string& s : sets)
+    if (!apply_set(r, s)) return 1;
+  if (ltnCommit(r) != LTN_ERROR_NONE) return report("invalid settings");
+  if (ltnRender(r, scene) != LTN_ERROR_NONE) return report("photon tracing failed");
+  if (ltnWritePhotonTopView(r, out.c_str(), width) != LTN_ERROR_NONE) return report(("cannot write " + out).c_str());
+  LTNStatistics st;
+  ltnGetStatistics(r, &st);
+  std::fprintf(stderr, "lantern: %llu trajectories, %llu global + %llu caustic photons stored (%u B each, maps %s), %llu importons -> %s\n",
+               (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons, (unsigned long long)st.caustic_photons,
+               st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(), (unsigned long long)st.importons, out.c_str());
+  ltnRelease(r);
+  ltnRelease(scene);
+  ltnRelease(device);
+  return 0;
 }
 
 int run_info(const std::string& path, const std::string& camera) {
@@ -257,7 +286,17 @@ int main(int argc, char** argv) {
   info->add_option("scene", info_scene, "glTF 2.0 file")->required();
   info->add_option("--camera", info_camera, "camera to check");
 
+  std::string ph_scene, ph_out;
+  int ph_width = 800;
+  std::vector<std::string> ph_sets;
+  CLI::App* photons = app.add_subcommand("photons", "trace the photon maps and draw the stored photons from above");
+  photons->add_option("scene", ph_scene, "glTF 2.0 file")->required();
+  photons->add_option("--top-view", ph_out, "output image (.png)")->required();
+  photons->add_option("--size", ph_width, "image width in pixels")->check(CLI::Range(8, 16384));
+  photons->add_option("--set", ph_sets, "renderer parameter name=value, e.g. photon.importance=off");
+
   CLI11_PARSE(app, argc, argv);
+  if (*photons) return run_photons(ph_scene, ph_out, ph_width, ph_sets);
   if (*render) {
     if (help_params) {
       print_params();

@@ -221,6 +221,16 @@ typedef struct LTNStatistics {
 } LTNStatistics;
 LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
 
+/* ---- photon maps (integrator "photon") ------------------------------------ */
+
+typedef enum LTNPhotonMap { LTN_PHOTON_MAP_GLOBAL = 0, LTN_PHOTON_MAP_CAUSTIC = 1 } LTNPhotonMap;
+/* Copies up to `capacity` stored photon positions (3 floats each) of the last
+ * render's photon map; *count receives how many the map holds. */
+LTN_API LTNError ltnReadPhotons(LTNRenderer renderer, LTNPhotonMap map, float* xyz, size_t capacity, size_t* count);
+/* Writes the stored photons seen from above (XZ plane; global blue, caustic
+ * orange) as an image `width` pixels wide: Keller & Wald's Figures 1, 2, 4. */
+LTN_API LTNError ltnWritePhotonTopView(LTNRenderer renderer, const char* path, int width);
+
 #ifdef __cplusplus
 }
 #endif

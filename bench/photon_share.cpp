@@ -1,0 +1,109 @@
+// Where do the stored photons go? Share of stored photons in the regions the
+// camera sees or gathers from, standard photon map vs importance-driven
+// deposition (Keller & Wald Figures 1, 2, 4). Target: >= 90% importance-driven.
+//   photon_share SCENE.gltf [N]
+// The region is an independent oracle: the first diffuse hits of 200k camera
+// rays (through specular surfaces) and the diffuse hits of one cosine gather
+// ray from each. A photon counts as inside if an oracle point within 0.25 m
+// lies on the same side of the surface (the photon arrived from it).
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cstdio>
+#include <string>
+
+#include "io/gltf_loader.h"
+#include "material/bsdf.h"
+#include "photon/importance.h"
+#include "photon/photon_tracer.h"
+#include "sample/sampler.h"
+#include "sample/warp.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
+
+using namespace lantern;
+
+namespace {
+struct OraclePoint {
+  Vec3 p, n;
+  Vec3 position() const { return p; }
+};
+
+double share_inside(const KdTree<Photon>& map, const KdTree<OraclePoint>& oracle, float r) {
+  if (map.size() == 0) return 0;
+  size_t inside = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, map.size()), size_t(0),
+      [&](const tbb::blocked_range<size_t>& range, size_t acc) {
+        for (size_t i = range.begin(); i != range.end(); ++i) {
+          const Photon& ph = map.items()[i];
+          Vec3 in = ph.incoming();
+          bool hit = false;
+          oracle.within(ph.position(), r * r, [&](uint32_t j, float) { hit = hit || dot(oracle.items()[j].n, in) > 0; });
+          acc += hit;
+        }
+        return acc;
+      },
+      [](size_t a, size_t b) { return a + b; });
+  return double(inside) / double(map.size());
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: photon_share SCENE.gltf [N]\n");
+    return 2;
+  }
+  std::string path = argv[1];
+  uint64_t n = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000000;
+  const int width = 256, height = 192;
+  RTCDevice dev = rtcNewDevice("verbose=0");
+  SceneDesc desc;
+  load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
+  Scene scene(dev, desc, Warnings{});
+  Camera camera(scene.camera_desc(), width, height);
+
+  std::vector<OraclePoint> pts;
+  for (uint32_t i = 0; i < 200000; ++i) {
+    Sampler s(12345, 0xabcdef01u, 0, i);
+    Vec2 px = s.next_2d();
+    Ray ray;
+    camera.generate(px.x * width, px.y * height, ray.o, ray.d);
+    SurfaceHit hit;
+    Vec3 w(1.0f);
+    if (!first_diffuse_hit(scene, ray.o, ray.d, s, hit, w, 16)) continue;
+    Vec3 n0 = dot(hit.ng, ray.d) < 0 ? hit.ng : -hit.ng;
+    pts.push_back({hit.p, n0});
+    Vec3 wi = Frame(n0).to_world(cosine_hemisphere(s.next_2d()));
+    SurfaceHit g;
+    if (scene.intersect(Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f}, g) && !g.is_area_light &&
+        !scene.material(g.material).is_delta())
+      pts.push_back({g.p, dot(g.ng, wi) < 0 ? g.ng : -g.ng});
+  }
+  KdTree<OraclePoint> oracle(std::move(pts));
+
+  std::atomic<bool> no{false};
+  std::atomic<uint64_t> done{0};
+  PhotonSettings ps;
+  ps.count = n;
+  ps.q = 0.25f;
+  ps.seed = 1;
+  PhotonMaps standard = trace_photons(scene, nullptr, ps, no, done);
+  ImportanceSettings is;
+  is.count = uint64_t(width) * height;
+  is.max_radius = 0.2f * scene.bounding_radius();
+  is.seed = 1;
+  ImportanceMap importance(scene, camera, width, height, is, no);
+  PhotonMaps driven = trace_photons(scene, &importance, ps, no, done);
+
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  auto row = [&](const char* kind, const PhotonMaps& m) {
+    size_t stored = m.global.size() + m.caustic.size();
+    std::printf("| %s | %s | %llu | %zu | %.1f MiB | %.1f%% | %.1f%% |\n", name.c_str(), kind, (unsigned long long)n, stored,
+                stored * sizeof(Photon) / 1048576.0, 100 * share_inside(m.global, oracle, 0.25f),
+                100 * share_inside(m.caustic, oracle, 0.25f));
+  };
+  row("standard", standard);
+  row("importance", driven);
+  rtcReleaseDevice(dev);
+  return 0;
+}
