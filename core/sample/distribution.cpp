@@ -27,9 +27,16 @@ Distribution1D::Distribution1D(const std::vector<double>& weights) {
 }
 
 uint32_t Distribution1D::sample(float& u) const {
-  // first index whose cdf exceeds u
-  auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  uint32_t i = uint32_t(std::min<std::ptrdiff_t>(it - cdf_.begin(), std::ptrdiff_t(cdf_.size()) - 1));
+  // first index whose cdf exceeds u: a scan for the few-entry case (one light,
+  // a quad's two triangles), bisection otherwise
+  uint32_t i;
+  if (cdf_.size() <= 8) {
+    i = 0;
+    while (i + 1 < cdf_.size() && cdf_[i] <= u) ++i;
+  } else {
+    auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+    i = uint32_t(std::min<std::ptrdiff_t>(it - cdf_.begin(), std::ptrdiff_t(cdf_.size()) - 1));
+  }
   while (pmf_[i] == 0 && i > 0) --i;  // never return a zero-probability entry
   float lo = i == 0 ? 0.0f : cdf_[i - 1];
   u = std::min((u - lo) / std::max(pmf_[i], 1e-30f), 0x1.fffffep-1f);

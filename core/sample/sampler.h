@@ -45,9 +45,11 @@ inline uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
 // First two Sobol dimensions: van der Corput, and the Pascal-matrix dimension.
 inline uint32_t sobol_dim0(uint32_t i) { return reverse_bits(i); }
 // The Pascal-matrix dimension, byte by byte from tables: indices are full
-// 32-bit numbers after the shuffle, and a bit loop would cost 32 steps.
+// 32-bit numbers after the shuffle, and a bit loop would cost 32 steps. The
+// `reversed` tables hold bit-reversed entries: reversal commutes with XOR, so
+// they give reverse_bits(sobol_dim1(i)) at no extra cost.
 struct SobolDim1Table {
-  uint32_t byte[4][256];
+  uint32_t byte[4][256], reversed[4][256];
   SobolDim1Table() {
     uint32_t dir[32];
     uint32_t v = 1u << 31;
@@ -58,12 +60,21 @@ struct SobolDim1Table {
         for (int k = 0; k < 8; ++k)
           if (x >> k & 1) r ^= dir[8 * b + k];
         byte[b][x] = r;
+        reversed[b][x] = reverse_bits(r);
       }
+  }
+  static const SobolDim1Table& get() {
+    static const SobolDim1Table t;
+    return t;
   }
 };
 inline uint32_t sobol_dim1(uint32_t i) {
-  static const SobolDim1Table t;
+  const SobolDim1Table& t = SobolDim1Table::get();
   return t.byte[0][i & 255] ^ t.byte[1][(i >> 8) & 255] ^ t.byte[2][(i >> 16) & 255] ^ t.byte[3][i >> 24];
+}
+inline uint32_t sobol_dim1_reversed(uint32_t i) {
+  const SobolDim1Table& t = SobolDim1Table::get();
+  return t.reversed[0][i & 255] ^ t.reversed[1][(i >> 8) & 255] ^ t.reversed[2][(i >> 16) & 255] ^ t.reversed[3][i >> 24];
 }
 
 inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }  // in [0, 1)
@@ -71,24 +82,25 @@ inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; } 
 class Sampler {
  public:
   Sampler(uint32_t seed, uint32_t px, uint32_t py, uint32_t sample_index)
-      : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), index_(sample_index) {}
+      : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), reversed_index_(reverse_bits(sample_index)) {}
 
   // The next 2D sample: one (0,2)-sequence pair per call, each pair with its
-  // own index shuffle and value scrambles (five bit reversals, shared where
-  // the shuffle's output is the first dimension's input).
+  // own index shuffle and value scrambles. In reversed bit order the
+  // reversals cancel: shuffled i = reverse(LK(reverse(index))), and
+  // owen(sobol0(i)) = reverse(LK(i)), owen(sobol1(i)) = reverse(LK(reverse(sobol1(i)))).
   Vec2 next_2d() {
     uint32_t s = hash_u32(pixel_seed_ + 0x68e31da4u * ++dimension_);
     uint32_t sx = hash_u32(s), sy = hash_u32(sx);
-    uint32_t i = nested_uniform_scramble(index_, s);  // shuffled index
-    uint32_t x = nested_uniform_scramble(sobol_dim0(i), sx);
-    uint32_t y = nested_uniform_scramble(sobol_dim1(i), sy);
+    uint32_t i = reverse_bits(laine_karras_permutation(reversed_index_, s));
+    uint32_t x = reverse_bits(laine_karras_permutation(i, sx));
+    uint32_t y = reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy));
     return {u32_to_unit_float(x), u32_to_unit_float(y)};
   }
   float next_1d() { return next_2d().x; }
 
  private:
   uint32_t pixel_seed_;
-  uint32_t index_;
+  uint32_t reversed_index_;
   uint32_t dimension_ = 0;
 };
 

@@ -246,6 +246,7 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
         total += area;
         tri_light_[t] = int32_t(lights_.size());
         light_triangles_.push_back(t);
+        light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a))});
       }
       l.area = float(total);
       l.power = float(2 * kPi * total * luminance(l.emission));  // emits from both sides
@@ -317,7 +318,8 @@ void Scene::build_bvh() {
                 "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
   stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + uvs_.capacity() * sizeof(Vec2) +
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
-                 light_triangles_.capacity() * 4 + lights_.capacity() * sizeof(Light);
+                 light_triangles_.capacity() * 4 + light_tri_geometry_.capacity() * sizeof(LightTriangle) +
+                 lights_.capacity() * sizeof(Light);
   for (const Texture& t : textures_) stats_.bytes += t.rgb.capacity() * sizeof(float);
   for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();
 }
@@ -399,12 +401,10 @@ bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
 Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const {
   float ux = u.x;
   uint32_t k = mesh_light_area_[l.mesh_index].sample(ux);
-  uint32_t t = light_triangles_[l.tri_begin + k];
-  const uint32_t* v = &triangles_[3 * t];
-  Vec3 a = positions_[v[0]], b = positions_[v[1]], c = positions_[v[2]];
+  const LightTriangle& t = light_tri_geometry_[l.tri_begin + k];
   Vec2 bc = uniform_triangle({ux, u.y});
-  n = normalize(cross(b - a, c - a));
-  return a * (1 - bc.x - bc.y) + b * bc.x + c * bc.y;
+  n = t.n;
+  return t.a + t.e1 * bc.x + t.e2 * bc.y;
 }
 
 }  // namespace lantern

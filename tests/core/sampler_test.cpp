@@ -57,3 +57,21 @@ TEST(Sampler, SobolSecondDimensionTableMatchesBitLoop) {
     EXPECT_EQ(sobol_dim1(i), r) << i;
   }
 }
+
+// The fast form of next_2d equals Burley's definition written out.
+TEST(Sampler, FastPathEqualsTheDefinition) {
+  for (uint32_t index : {0u, 1u, 7u, 1000u, 123456u}) {
+    Sampler s(3, 5, 9, index);
+    uint32_t pixel_seed = hash_combine(hash_combine(hash_u32(3), 5), 9);
+    for (uint32_t dim = 1; dim <= 6; ++dim) {
+      uint32_t seed = hash_u32(pixel_seed + 0x68e31da4u * dim);
+      uint32_t sx = hash_u32(seed), sy = hash_u32(sx);
+      uint32_t i = nested_uniform_scramble(index, seed);
+      float x = u32_to_unit_float(nested_uniform_scramble(sobol_dim0(i), sx));
+      float y = u32_to_unit_float(nested_uniform_scramble(sobol_dim1(i), sy));
+      Vec2 u = s.next_2d();
+      ASSERT_EQ(u.x, x);
+      ASSERT_EQ(u.y, y);
+    }
+  }
+}
