@@ -49,6 +49,20 @@ def reference(scene):
     return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
 
 
+# Where each scene's caustic lives (pixel boxes x0, x1, y0, y1 at 256x192),
+# chosen by looking at the references: under the glass sphere in
+# cornell-glass; the floor on the camera side of the sphere in
+# indirect-caustic (light reaches it only through the glass from the lit wall).
+CAUSTIC_REGION = {"cornell-glass": (135, 195, 158, 186), "indirect-caustic": (100, 160, 105, 140)}
+
+
+def region_mse(img, ref, scene):
+    if scene not in CAUSTIC_REGION:
+        return float("nan")
+    x0, x1, y0, y1 = CAUSTIC_REGION[scene]
+    return float(np.mean((img[y0:y1, x0:x1] - ref[y0:y1, x0:x1]) ** 2))
+
+
 def errors(img, ref):
     rmse = float(np.sqrt(np.mean((img - ref) ** 2)))
     rel = float(np.mean((img - ref) ** 2 / (ref ** 2 + 0.01)))
@@ -116,7 +130,7 @@ def main():
                 rmse, rel = errors(img, ref)
                 curves.setdefault(name, []).append((render, rmse))
                 last[name] = img
-                rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise))
+                rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise, region_mse(img, ref, scene)))
                 print("%s %gs %s: rmse %.5f relMSE %.5f spp %d" % (scene, budget, name, rmse, rel, spp), flush=True)
         plt.figure(figsize=(5, 3.6))
         for name, pts in curves.items():
@@ -140,13 +154,17 @@ def main():
              "256x192, seed 3, both renderers on all cores of this machine in one run. "
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
              "'overhead' is start-up and scene load outside the render budget.", "",
-             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | caustic-region MSE | Cycles / this caustic MSE |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     cyc = {(r[0], r[1]): r[6] for r in rows if r[2] == "cycles"}
+    cyc_region = {(r[0], r[1]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
         ratio = r[6] / cyc[(r[0], r[1])]
+        region = "-" if np.isnan(r[9]) else "%.6f" % r[9]
+        region_ratio = "-" if np.isnan(r[9]) else "%.1fx" % (cyc_region[(r[0], r[1])] / r[9])
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f |" % (r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio))
+        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %s | %s |" % (
+            r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, region, region_ratio))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, "equal_time.md"), "w") as f:
         f.write(text)

@@ -1,7 +1,7 @@
 // Where do the stored photons go? Share of stored photons in the regions the
 // camera sees or gathers from, standard photon map vs importance-driven
 // deposition (Keller & Wald Figures 1, 2, 4). Target: >= 90% importance-driven.
-//   photon_share SCENE.gltf [N]
+//   photon_share SCENE.gltf [N] [EPS] [clamp|discard]
 // The region is an independent oracle: the first diffuse hits of 200k camera
 // rays (through specular surfaces) and the diffuse hits of one cosine gather
 // ray from each. A photon counts as inside if an oracle point within 0.25 m
@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   }
   std::string path = argv[1];
   uint64_t n = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000000;
+  float eps = argc > 3 ? float(std::atof(argv[3])) : 0.001f;
+  bool discard = argc > 4 && std::string(argv[4]) == "discard";
   const int width = 256, height = 192;
   RTCDevice dev = rtcNewDevice("verbose=0");
   SceneDesc desc;
@@ -87,6 +89,8 @@ int main(int argc, char** argv) {
   ps.count = n;
   ps.q = 0.25f;
   ps.seed = 1;
+  ps.eps = eps;
+  ps.eps_discard = discard;
   PhotonMaps standard = trace_photons(scene, nullptr, ps, no, done);
   ImportanceSettings is;
   is.count = uint64_t(width) * height;
@@ -98,7 +102,8 @@ int main(int argc, char** argv) {
   std::string name = path.substr(path.find_last_of('/') + 1);
   auto row = [&](const char* kind, const PhotonMaps& m) {
     size_t stored = m.global.size() + m.caustic.size();
-    std::printf("| %s | %s | %llu | %zu | %.1f MiB | %.1f%% | %.1f%% |\n", name.c_str(), kind, (unsigned long long)n, stored,
+    std::printf("| %s | %s | eps %g %s | %llu | %zu | %.1f MiB | %.1f%% | %.1f%% |\n", name.c_str(), kind, eps,
+                discard ? "discard" : "clamp", (unsigned long long)n, stored,
                 stored * sizeof(Photon) / 1048576.0, 100 * share_inside(m.global, oracle, 0.25f),
                 100 * share_inside(m.caustic, oracle, 0.25f));
   };

@@ -840,7 +840,8 @@ LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
                            s.film_bytes, s.scene_bytes, s.peak_rss_bytes, s.spp_done, j->settings().width, j->settings().height,
                            s.integrator.importons, s.integrator.photons_traced, s.integrator.global_photons,
                            s.integrator.caustic_photons, s.integrator.photon_bytes, s.integrator.importon_bytes,
-                           uint32_t(sizeof(Photon)), s.integrator.importance_scale};
+                           uint32_t(sizeof(Photon)), s.integrator.importance_scale,
+                           s.integrator.photon_trace_seconds, s.integrator.photon_build_seconds};
   });
 }
 

@@ -49,6 +49,7 @@ struct IntegratorStats {
   uint64_t importons = 0, photons_traced = 0, global_photons = 0, caustic_photons = 0;
   uint64_t photon_bytes = 0, importon_bytes = 0;
   float importance_scale = 0;
+  double photon_trace_seconds = 0, photon_build_seconds = 0;
 };
 
 class Integrator {

@@ -51,6 +51,8 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   ps.seed = s.seed;
   maps_ = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done);
   stats_.photons_traced = maps_.traced;
+  stats_.photon_trace_seconds = maps_.trace_seconds;
+  stats_.photon_build_seconds = maps_.build_seconds;
   stats_.global_photons = maps_.global.size();
   stats_.caustic_photons = maps_.caustic.size();
   if (ctx.cancel.load()) return;

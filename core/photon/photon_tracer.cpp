@@ -3,6 +3,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include <chrono>
+
 #include "integrator/integrator.h"
 #include "material/bsdf.h"
 #include "photon/importance.h"
@@ -27,6 +29,7 @@ struct ChunkOutput {
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
                          const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
   PhotonMaps maps;
+  auto t0 = std::chrono::steady_clock::now();
   const Distribution1D& power = scene.light_power();
   if (power.empty() || s.count == 0) return maps;
   const uint64_t both_maps = uint64_t(double(s.q) * double(s.count) + 0.5);  // Keller-Wald 2.4: first qN fill both maps
@@ -62,7 +65,8 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           // Keller-Wald 2.3: classify by the last scattering event. L S+ D and
           // L D S+ D (indirect caustics) are caustic photons; the rest global.
           const bool caustic = after_specular;
-          if (caustic || fills_global) {
+          // A black surface reflects nothing: a photon there would only cost memory.
+          if ((caustic || fills_global) && max_component(sp.base_color) > 0) {
             float p = 1;
             if (importance) {
               p = importance->probability(hit.p, dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng);
@@ -127,8 +131,11 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     p = ChunkOutput{};
   }
   maps.traced = s.count;
+  auto t1 = std::chrono::steady_clock::now();
+  maps.trace_seconds = std::chrono::duration<double>(t1 - t0).count();
   tbb::parallel_invoke([&] { maps.global = KdTree<Photon>(std::move(global)); },
                        [&] { maps.caustic = KdTree<Photon>(std::move(caustic)); });
+  maps.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return maps;
 }
 

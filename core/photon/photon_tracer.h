@@ -15,7 +15,7 @@ class ImportanceMap;
 struct PhotonSettings {
   uint64_t count = 0;        // N trajectories
   float q = 0.25f;           // the first q N trajectories also fill the global map
-  float eps = 0.01f;         // smallest deposition probability
+  float eps = 1e-4f;         // smallest deposition probability
   bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
   uint32_t seed = 0;
   int max_depth = 32;
@@ -25,6 +25,7 @@ struct PhotonMaps {
   KdTree<Photon> global, caustic;
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
   std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 4th global photon: position, normal (radiance cache)
+  double trace_seconds = 0, build_seconds = 0;
 };
 
 // `importance` may be null: the standard photon map (p = 1 everywhere).

@@ -23,7 +23,7 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"photon.importance", ParamType::Bool, "1", 0, 1, "", "store photons where the camera will see them (off: the standard photon map)"},
       {"photon.importons", ParamType::Int, "0", 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
       {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
-      {"photon.eps", ParamType::Float, "0.01", 1e-9, 1, "", "smallest deposition probability"},
+      {"photon.eps", ParamType::Float, "0.0001", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps)"},
       {"photon.eps_mode", ParamType::String, "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
       {"photon.gather_rays", ParamType::Int, "16", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit"},
       {"photon.global_neighbours", ParamType::Int, "64", 1, 512, "", "photons in each global map radiance estimate"},

@@ -13,7 +13,7 @@ struct PhotonParams {
   bool importance = true;
   int64_t importons = 0;  // 0: the pixel count
   int importon_neighbours = 32;
-  float eps = 0.01f;
+  float eps = 1e-4f;
   bool eps_discard = false;
   int gather_rays = 16;
   int global_neighbours = 64, caustic_neighbours = 48;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Lantern `path` against Blender Cycles, an independent renderer.
+"""Lantern `path` and `photon` against Blender Cycles, an independent renderer.
 
 For cornell-box and cornell-glass, both renderers render the same glTF at a
 small size with two seeds each. Checks:
@@ -9,7 +9,9 @@ small size with two seeds each. Checks:
     the seeds' difference, E[(a - b)^2] / 4, for each renderer, and the
     renderers' difference must have RMSE <= 1.3 x sqrt(var_L + var_C)
     (1.3 leaves room for the estimate's own noise; a bias of a few percent in
-    a bright region already breaks it).
+    a bright region already breaks it);
+  - the photon integrator (biased by design: density estimation blurs) has
+    its mean per channel within 3%.
 Prints one line per check and a closing 'N passed, N failed'.
 """
 import argparse
@@ -74,7 +76,15 @@ def main():
                  "--width", str(args.width), "--height", str(args.height), "--samples", str(args.spp),
                  "--seed", str(seed)])
             C.append(read_exr(out))
+        out = os.path.join(args.work, "%s.photon.exr" % scene)
+        run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
+             "--spp", "16", "--seed", "1", "--integrator", "photon", "-q"])
+        P = read_exr(out)
         Lm, Cm = (L[0] + L[1]) / 2, (C[0] + C[1]) / 2
+        for c, name in enumerate("RGB"):
+            mp, mc = P[:, :, c].mean(), Cm[:, :, c].mean()
+            rel = abs(mp - mc) / mc
+            check(rel <= 0.03, "%s photon mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 3%%)" % (scene, name, mp, mc, 100 * rel))
         for c, name in enumerate("RGB"):
             ml, mc = Lm[:, :, c].mean(), Cm[:, :, c].mean()
             rel = abs(ml - mc) / mc

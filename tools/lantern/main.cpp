@@ -192,10 +192,11 @@ int run_render(const RenderOptions& o) {
                result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", st.width, st.height, st.spp_done,
                st.preprocess_seconds + st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
   if (st.photons_traced)
-    std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%u B each, maps %s), %llu importons, preprocess %.2f s\n",
+    std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%u B each, maps %s), %llu importons, "
+                 "preprocess %.2f s (tracing %.2f s, kd-trees %.2f s)\n",
                  (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons,
                  (unsigned long long)st.caustic_photons, st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(),
-                 (unsigned long long)st.importons, st.preprocess_seconds);
+                 (unsigned long long)st.importons, st.preprocess_seconds, st.photon_trace_seconds, st.photon_build_seconds);
   if (st.invalid_samples)
     std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
                  (unsigned long long)st.invalid_samples);

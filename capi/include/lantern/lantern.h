@@ -218,6 +218,7 @@ typedef struct LTNStatistics {
   uint64_t importon_map_bytes;
   uint32_t photon_record_bytes; /* bytes per stored photon */
   float importance_scale;      /* f of Keller-Wald 2.2 */
+  double photon_trace_seconds, photon_build_seconds; /* tracing photons; building their kd-trees */
 } LTNStatistics;
 LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
 

@@ -1,0 +1,110 @@
+// The photon integrator through the public API: bad parameters, a scene it
+// cannot store photons in, statistics, determinism, top views.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "test_scenes.h"
+
+using namespace test;
+
+namespace {
+std::string take_error() {
+  const char* m = nullptr;
+  ltnGetError(&m);
+  return m ? m : "";
+}
+struct Log {
+  std::vector<std::string> lines;
+  static void fn(void* user, const char* message) { static_cast<Log*>(user)->lines.push_back(message); }
+};
+}  // namespace
+
+TEST(PhotonParameters, BadValuesAreRefused) {
+  LTNDevice d = ltnNewDevice();
+  LTNRenderer r = ltnNewRenderer(d);
+  take_error();
+  EXPECT_EQ(ltnSetFloat(r, "photon.q", 0), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("photon.q"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat(r, "photon.q", 1.5), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetFloat(r, "photon.eps", 0), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetFloat(r, "photon.eps", -1), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  EXPECT_EQ(ltnSetString(r, "photon.eps_mode", "sometimes"), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("clamp|discard"), std::string::npos);
+  EXPECT_EQ(ltnSetBool(r, "photon.importance", 0), LTN_ERROR_NONE);
+  EXPECT_EQ(ltnSetInt(r, "photon.importance", 3), LTN_ERROR_INVALID_ARGUMENT);
+  take_error();
+  ltnSetString(r, "integrator", "photon");
+  ltnSetInt(r, "photon.count", 0);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("photon.count = 0"), std::string::npos);
+  ltnRelease(r);
+  ltnRelease(d);
+}
+
+TEST(PhotonScene, NoDiffuseSurfaceWarnsAndRenders) {
+  Device d;
+  Log log;
+  ltnSetDeviceLogFunction(d.get(), Log::fn, &log);
+  Scene s(d);
+  Object glass = new_material(d, "glass");
+  glass.commit();
+  int g = s.attach_material(glass);
+  s.attach_mesh(mesh(d, sphere(0, 0, 0, 0.5f, 8, 16), g));
+  Object light = new_light(d, "point");
+  light.set("position", 0, 2, 0).set("strength", 1.0f).commit();
+  s.attach_light(light);
+  const float eye[3] = {0, 0, 3}, at[3] = {0, 0, 0};
+  s.set_camera(look_at(d, eye, at, 0.8f));
+  s.commit();
+  Renderer r(d);
+  r.set("integrator", "photon").set("width", 16).set("height", 16).set("spp", 1).commit();
+  r.render(s);
+  bool warned = false;
+  for (const auto& l : log.lines) warned |= l.find("no diffuse surface") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (float v : r.framebuffer()) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(PhotonRender, StatisticsDeterminismAndTopView) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  std::vector<float> img[2];
+  for (int i = 0; i < 2; ++i) {
+    Renderer r(d);
+    r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", 2).set("threads", i + 1);
+    r.set("photon.count", 20000).set("photon.gather_rays", 4).commit();
+    r.render(s);
+    img[i] = r.framebuffer();
+    LTNStatistics st = r.statistics();
+    EXPECT_EQ(st.photons_traced, 20000u);
+    EXPECT_GT(st.global_photons, 0u);
+    EXPECT_GT(st.caustic_photons, 0u);
+    EXPECT_EQ(st.photon_record_bytes, 24u);
+    EXPECT_GT(st.photon_map_bytes, (st.global_photons + st.caustic_photons) * 24);
+    EXPECT_GT(st.importons, 0u);
+    if (i == 0) {
+      std::string path = ::testing::TempDir() + "/topview.png";
+      r.write_image(::testing::TempDir() + "/photon.png");
+      ASSERT_EQ(ltnWritePhotonTopView(r.get(), path.c_str(), 64), LTN_ERROR_NONE) << take_error();
+      EXPECT_TRUE(std::ifstream(path).good());
+      size_t count = 0;
+      std::vector<float> xyz(30);
+      ASSERT_EQ(ltnReadPhotons(r.get(), LTN_PHOTON_MAP_CAUSTIC, xyz.data(), 10, &count), LTN_ERROR_NONE);
+      EXPECT_EQ(count, st.caustic_photons);
+      EXPECT_LT(xyz[1], 2.0f);  // inside the box
+    }
+  }
+  EXPECT_EQ(img[0], img[1]) << "photon renders are the same at any thread count";
+  Renderer path_only(d);
+  path_only.set("width", 8).set("height", 8).set("spp", 1).commit();
+  path_only.render(s);
+  EXPECT_EQ(ltnWritePhotonTopView(path_only.get(), "/tmp/x.png", 64), LTN_ERROR_INVALID_OPERATION);
+  take_error();
+}
