@@ -12,7 +12,7 @@ reported apart. Errors are measured against the mean of the two committed
 reference renders (scenes/reference/<scene>.seed{1,2}.exr); the reference's
 own noise (half the RMS of their difference) is printed beside them.
 
-Writes bench/results/equal_time.md, equal_time_<scene>.png (convergence)
+Writes bench/results/<name>.md, equal_time_<scene>.png (convergence)
 and error_<scene>.png (false-colour error at the largest budget); prints the
 table last.
 """
@@ -110,6 +110,7 @@ def main():
     ap.add_argument("--scenes", nargs="+", default=["cornell-box", "cornell-glass"])
     ap.add_argument("--budgets", nargs="+", type=float, default=[1, 2, 4, 8])
     ap.add_argument("--integrators", nargs="+", default=["path"])
+    ap.add_argument("--name", default="equal_time", help="results file name (without .md)")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     tmp = os.path.join(ROOT, "build", "bench_tmp")
@@ -166,7 +167,7 @@ def main():
         lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %s | %s |" % (
             r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, region, region_ratio))
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(RESULTS, "equal_time.md"), "w") as f:
+    with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
         f.write(text)
     print()
     print(text)

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   std::atomic<bool> no{false};
   std::atomic<uint64_t> done{0};
   PhotonSettings ps;
-  ps.count = 7000000;
+  ps.count = 13000000;  // ~0.8 stored per trajectory: enough for 10M
   ps.q = 1;
   ps.seed = 1;
   auto t = Clock::now();

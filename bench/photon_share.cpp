@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   }
   std::string path = argv[1];
   uint64_t n = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000000;
-  float eps = argc > 3 ? float(std::atof(argv[3])) : 0.001f;
+  float eps = argc > 3 ? float(std::atof(argv[3])) : 1e-4f;  // the product default
   bool discard = argc > 4 && std::string(argv[4]) == "discard";
   const int width = 256, height = 192;
   RTCDevice dev = rtcNewDevice("verbose=0");
@@ -102,10 +102,15 @@ int main(int argc, char** argv) {
   std::string name = path.substr(path.find_last_of('/') + 1);
   auto row = [&](const char* kind, const PhotonMaps& m) {
     size_t stored = m.global.size() + m.caustic.size();
-    std::printf("| %s | %s | eps %g %s | %llu | %zu | %.1f MiB | %.1f%% | %.1f%% |\n", name.c_str(), kind, eps,
-                discard ? "discard" : "clamp", (unsigned long long)n, stored,
-                stored * sizeof(Photon) / 1048576.0, 100 * share_inside(m.global, oracle, 0.25f),
-                100 * share_inside(m.caustic, oracle, 0.25f));
+    auto share = [&](const KdTree<Photon>& map) {
+      if (!map.size()) return std::string("- (empty)");
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1f%%", 100 * share_inside(map, oracle, 0.25f));
+      return std::string(buf);
+    };
+    std::printf("| %s | %s | eps %g %s | %llu | %zu | %.1f MiB | %s | %s |\n", name.c_str(), kind, eps,
+                discard ? "discard" : "clamp", (unsigned long long)n, stored, stored * sizeof(Photon) / 1048576.0,
+                share(m.global).c_str(), share(m.caustic).c_str());
   };
   row("standard", standard);
   row("importance", driven);

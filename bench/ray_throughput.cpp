@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   scene.load_gltf(path);
   scene.commit();
   lantern_api::Renderer renderer(device);
-  renderer.set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
+  renderer.set("integrator", "path").set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
   renderer.render(scene);
   LTNStatistics st = renderer.statistics();
   double lantern_mrays = st.rays / st.render_seconds * 1e-6;

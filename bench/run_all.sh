@@ -1,22 +1,38 @@
 #!/usr/bin/env bash
 # Runs every benchmark and writes its tables and figures under bench/results/.
-# Benchmarks are programs, not tests: run them on a quiet machine.
+# Benchmarks are programs, not tests: run them on a quiet machine (~25 min on 2 cores).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install_deps.sh" --with-blender
+dpkg-query -W -f='${Status}' libnanoflann-dev 2>/dev/null | grep -q "install ok installed" || \
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends libnanoflann-dev >&2
 "$root/tools/build.sh" >/dev/null
-mkdir -p "$root/bench/results"
-out="$root/bench/results/throughput.md"
+results="$root/bench/results"
+mkdir -p "$results"
+bin="$root/build/bin"
 {
   echo "# Ray throughput: Lantern path (full render) vs raw Embree rtcIntersect1/rtcOccluded1"
   echo
   echo "| scene | size | Lantern Mrays/s | raw Embree Mrays/s | Lantern / raw | note |"
   echo "|---|---|---|---|---|---|"
-  for s in cornell-box cornell-glass rooms-10x10; do
-    "$root/build/bin/ray_throughput" "$root/scenes/$s.gltf" --spp 64
-  done
+  for s in cornell-box cornell-glass rooms-10x10; do "$bin/ray_throughput" "$root/scenes/$s.gltf" --spp 64; done
   echo
-  "$root/build/bin/cancel_latency" "$root/scenes/cornell-glass.gltf" 20
-} > "$out"
-/usr/bin/python3 "$root/bench/equal_time.py" "$@"
-cat "$out"
+  "$bin/cancel_latency" "$root/scenes/cornell-glass.gltf" 20
+} > "$results/throughput.md"
+# issue 2: path vs Cycles; issue 3: photon vs path vs Cycles on the photon scenes
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --name equal_time
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-glass indirect-caustic door-slit --budgets 2 4 8 16 \
+  --integrators path photon --name equal_time_photon_scenes
+{
+  echo "# Stored photons in the regions the camera sees or gathers from"
+  echo
+  echo "Region: first diffuse hits of 200k camera rays and one cosine gather bounce from each (an oracle independent of the importons); inside = an oracle point within 0.25 m on the photon's side."
+  echo
+  echo "| scene | deposition | eps | trajectories | stored | memory | global in region | caustic in region |"
+  echo "|---|---|---|---|---|---|---|---|"
+  for s in rooms-10x10 door-slit; do "$bin/photon_share" "$root/scenes/$s.gltf" 1000000; done
+} > "$results/photon_share.md"
+/usr/bin/python3 "$root/bench/photon_memory.py"
+/usr/bin/python3 "$root/bench/photon_scaling.py"
+if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then "$bin/kdtree_vs_nanoflann" > "$results/kdtree.md"; fi
+cat "$results"/*.md

@@ -17,7 +17,8 @@
 
 namespace lantern {
 
-PhotonIntegrator::PhotonIntegrator(const RenderSettings& s) : gather_rays_(s.photon.gather_rays), visualize_(s.photon.visualize) {
+PhotonIntegrator::PhotonIntegrator(const RenderSettings& s)
+    : gather_rays_(s.photon.gather_rays), visualize_(s.photon.visualize), precompute_(s.photon.precompute) {
   global_est_.neighbours = s.photon.global_neighbours;
   caustic_est_.neighbours = s.photon.caustic_neighbours;
 }
@@ -124,7 +125,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       if (gsp.material->is_delta()) continue;
       // Christensen's precomputed estimate where a site agrees, the maps otherwise.
       Vec3 gn = dot(gh.ng, wi) <= 0 ? gh.ng : -gh.ng, E;
-      if (cache_.lookup(gh.p, gn, global_est_.max_radius * global_est_.max_radius, E))
+      if (precompute_ && cache_.lookup(gh.p, gn, E))
         gathered += gsp.base_color * E * kInvPi;
       else
         gathered += map_radiance(gh, gsp, -wi, true);

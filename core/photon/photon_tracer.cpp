@@ -84,7 +84,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
               Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
               uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
               (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
-              if (!caustic && out.global.size() % 4 == 1) out.sites.push_back({hit.p, dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng});
+              if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng});
             } else if (p > 0) {
               ++out.rejected;
             }

@@ -24,7 +24,7 @@ struct PhotonSettings {
 struct PhotonMaps {
   KdTree<Photon> global, caustic;
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
-  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 4th global photon: position, normal (radiance cache)
+  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 2nd global photon: position, normal (radiance cache)
   double trace_seconds = 0, build_seconds = 0;
 };
 

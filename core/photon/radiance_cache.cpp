@@ -11,21 +11,23 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
   tbb::parallel_for(size_t(0), sites.size(), [&](size_t i) {
     if (cancel.load(std::memory_order_relaxed)) return;
     Vec3 x = sites[i].first, n = sites[i].second;
-    Vec3 e = irradiance_estimate(global, x, n, global_est) + irradiance_estimate(caustic, x, n, caustic_est);
-    out[i] = CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}};
+    float r2 = 0;
+    Vec3 e = irradiance_estimate(global, x, n, global_est, &r2) + irradiance_estimate(caustic, x, n, caustic_est);
+    out[i] = CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 16};
   });
+  for (const CacheSite& s : out) max_reach2_ = std::max(max_reach2_, s.reach2);
   tree_ = KdTree<CacheSite>(std::move(out));
 }
 
-bool RadianceCache::lookup(Vec3 x, Vec3 n, float max_dist2, Vec3& irradiance) const {
-  constexpr int k = 8;
+bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance) const {
+  constexpr int k = 4;
   Neighbour heap[k];
-  int found = tree_.nearest(x, k, max_dist2, heap);
-  float best = max_dist2;
+  int found = tree_.nearest(x, k, max_reach2_, heap);
+  float best = 1e30f;
   int pick = -1;
   for (int i = 0; i < found; ++i) {
     const CacheSite& s = tree_.items()[heap[i].index];
-    if (s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z < 0.9f) continue;
+    if (s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z < 0.9f || heap[i].dist2 > s.reach2) continue;
     if (heap[i].dist2 < best) {
       best = heap[i].dist2;
       pick = int(heap[i].index);

@@ -3,6 +3,11 @@
 // at a subset of global photon sites; final gathering then reads the nearest
 // site whose normal agrees instead of running two k-nearest queries per ray.
 // Stored without the albedo, so textured surfaces stay sharp.
+// Sites sit at photon positions, so they are densest where it is brightest:
+// the nearest site to a gather hit leans towards the bright side of every
+// gradient (measured: +6.7% on indirect-caustic). A site is therefore used
+// only within a quarter of its own estimate radius, which bounds that bias by
+// the irradiance change over r/4; elsewhere the caller estimates from the maps.
 #pragma once
 #include <atomic>
 #include <vector>
@@ -17,6 +22,7 @@ struct CacheSite {
   float pos[3];
   float normal[3];       // on the side the photon arrived from
   float irradiance[3];   // sum(phi w) / (norm pi r^2): times albedo/pi gives radiance
+  float reach2;          // (r / 4)^2, r the estimate's radius
   Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
 };
 
@@ -28,15 +34,17 @@ class RadianceCache {
                 const EstimateSettings& global_est, const EstimateSettings& caustic_est, const std::atomic<bool>& cancel);
   // The cached irradiance term at x (normal n); false if no agreeing site is
   // near enough (the caller then estimates from the maps).
-  bool lookup(Vec3 x, Vec3 n, float max_dist2, Vec3& irradiance) const;
+  bool lookup(Vec3 x, Vec3 n, Vec3& irradiance) const;
   size_t size() const { return tree_.size(); }
   size_t bytes() const { return tree_.bytes(); }
 
  private:
   KdTree<CacheSite> tree_;
+  float max_reach2_ = 0;
 };
 
-// The irradiance term of diffuse_radiance_estimate: the estimate without albedo/pi.
-Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s);
+// The irradiance term of diffuse_radiance_estimate: the estimate without
+// albedo/pi; `radius2` (optional) receives the squared radius it used.
+Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2 = nullptr);
 
 }  // namespace lantern

@@ -8,7 +8,7 @@ Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 a
   return albedo * irradiance_estimate(map, x, n, s) * kInvPi;
 }
 
-Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s) {
+Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2) {
   constexpr int kMax = 512;
   Neighbour heap[kMax];
   int k = std::min(s.neighbours, kMax);
@@ -17,6 +17,7 @@ Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const Estima
   int found = map.nearest(x, k, r2max, heap);
   if (found == 0) return Vec3(0.0f);
   float r2 = found == k ? heap[0].dist2 : r2max;
+  if (radius2) *radius2 = r2;
   float r = std::sqrt(r2);
   Vec3 sum(0.0f);
   for (int i = 0; i < found; ++i) {

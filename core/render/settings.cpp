@@ -26,6 +26,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.caustic_neighbours = int(p.number("photon.caustic_neighbours"));
   ph.max_radius = float(p.number("photon.max_radius"));
   ph.visualize = p.number("photon.visualize") != 0;
+  ph.precompute = p.number("photon.precompute") != 0;
   if (s.integrator == "photon" && ph.count == 0)
     throw Error(ErrorCode::InvalidArgument, "photon.count = 0: the photon integrator needs photons (or use integrator path)");
   if (s.spp == 0 && s.time_limit <= 0)

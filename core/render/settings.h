@@ -8,17 +8,18 @@
 namespace lantern {
 
 struct PhotonParams {
-  int64_t count = 200000;
+  int64_t count = 500000;
   float q = 0.25f;
   bool importance = true;
   int64_t importons = 0;  // 0: the pixel count
   int importon_neighbours = 32;
   float eps = 1e-4f;
   bool eps_discard = false;
-  int gather_rays = 16;
+  int gather_rays = 4;
   int global_neighbours = 64, caustic_neighbours = 48;
   float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
   bool visualize = false;
+  bool precompute = true;
 };
 
 struct RenderSettings {

@@ -142,7 +142,7 @@ TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
   s.set_camera(look_at(d, eye, at, 0.9f));
   s.commit();
   Renderer r(d);
-  r.set("width", 32).set("height", 32).set("spp", 16).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
+  r.set("integrator", "path").set("width", 32).set("height", 32).set("spp", 16).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
   r.render(s);
   ImageStats st = stats(r.framebuffer());
   std::printf("glass in enclosure: mean %.6f, pixels %.6f..%.6f\n", st.mean[0], st.min, st.max);
@@ -211,14 +211,14 @@ TEST(Determinism, SameImageAtAnyThreadCount) {
   int threads[3] = {1, 2, 3};
   for (int i = 0; i < 3; ++i) {
     Renderer r(d);
-    r.set("width", 48).set("height", 36).set("spp", 8).set("seed", 42).set("threads", threads[i]).commit();
+    r.set("integrator", "path").set("width", 48).set("height", 36).set("spp", 8).set("seed", 42).set("threads", threads[i]).commit();
     r.render(s);
     images[i] = r.framebuffer();
   }
   EXPECT_EQ(images[0], images[1]);
   EXPECT_EQ(images[0], images[2]);
   Renderer other(d);
-  other.set("width", 48).set("height", 36).set("spp", 8).set("seed", 43).commit();
+  other.set("integrator", "path").set("width", 48).set("height", 36).set("spp", 8).set("seed", 43).commit();
   other.render(s);
   EXPECT_NE(images[0], other.framebuffer()) << "the seed must matter";
 }

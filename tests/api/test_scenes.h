@@ -83,6 +83,7 @@ inline Object look_at(const Device& d, const float eye[3], const float target[3]
 
 inline Renderer renderer(const Device& d, int w, int h, int spp, int max_depth = 32, uint32_t seed = 0) {
   Renderer r(d);
+  r.set("integrator", "path");  // the analytic checks are of the unbiased path tracer
   r.set("width", w).set("height", h).set("spp", spp).set("path.max_depth", max_depth).set("seed", int64_t(seed));
   r.commit();
   return r;
