@@ -1,14 +1,15 @@
-// Lantern's ray throughput against raw Embree on the same scene.
+// Lantern's ray throughput against raw Embree on the same scene and rays.
 //
 //   ray_throughput SCENE.gltf [--width W --height H --spp N --threads T]
 //
 // 1. Lantern: a full `path` render through the C API; rays / render seconds
 //    (all the work: sampling, shading, light sampling, film).
-// 2. Raw Embree: the same kinds of rays (camera, diffuse bounces, shadow rays
-//    to the lights) are first collected with a minimal path walk, then traced
-//    again with nothing but rtcIntersect1 / rtcOccluded1 in a TBB loop: the
-//    ceiling a renderer on Embree's single-ray API can reach.
-// Prints a markdown table row; the target is Lantern >= 50% of raw Embree.
+// 2. Raw Embree: the exact rays of a Lantern render of the same image
+//    (recorded through Scene::record_rays, one thread, up to 20M rays) traced
+//    again with nothing but rtcIntersect1 / rtcOccluded1 in a TBB loop on the
+//    same threads: the ceiling a renderer on Embree's single-ray API can reach.
+// Best of three runs each. Prints a markdown table row; the target is
+// Lantern >= 50% of raw Embree.
 #include <embree3/rtcore.h>
 #include <lantern/lantern.hpp>
 #include <tbb/global_control.h>
@@ -22,17 +23,11 @@
 #include <vector>
 
 #include "io/gltf_loader.h"
-#include "sample/warp.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 
 using namespace lantern;
 using Clock = std::chrono::steady_clock;
-
-struct StoredRay {
-  Vec3 o, d;
-  float tmax;
-  bool shadow;
-};
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -55,45 +50,36 @@ int main(int argc, char** argv) {
   lantern_api::Scene scene(device);
   scene.load_gltf(path);
   scene.commit();
-  lantern_api::Renderer renderer(device);
-  renderer.set("integrator", "path").set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
-  renderer.render(scene);
-  LTNStatistics st = renderer.statistics();
-  double lantern_mrays = st.rays / st.render_seconds * 1e-6;
+  // Best of three for both sides: this machine's speed drifts between runs.
+  LTNStatistics st{};
+  double lantern_mrays = 0;
+  for (int run = 0; run < 3; ++run) {
+    lantern_api::Renderer renderer(device);
+    renderer.set("integrator", "path").set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
+    renderer.render(scene);
+    st = renderer.statistics();
+    lantern_mrays = std::max(lantern_mrays, st.rays / st.render_seconds * 1e-6);
+  }
 
   // --- 2. raw Embree on the same geometry -------------------------------------
   RTCDevice rtc = rtcNewDevice("verbose=0");
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
   Scene core(rtc, desc, Warnings{});
-  Camera camera(core.camera_desc(), width, height);
-  // Collect rays the way a diffuse path tracer makes them (4 bounces, one
-  // shadow ray per bounce), with core's intersect for the walk itself.
-  std::vector<StoredRay> rays;
-  size_t target = size_t(st.rays);
-  if (target > 20000000) target = 20000000;
-  rays.reserve(target);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<float> U(0, 1);
-  while (rays.size() < target) {
-    Ray ray;
-    camera.generate(U(rng) * width, U(rng) * height, ray.o, ray.d);
-    for (int depth = 0; depth < 5 && rays.size() < target; ++depth) {
-      rays.push_back({ray.o, ray.d, 1e30f, false});
-      SurfaceHit hit;
-      if (!core.intersect(ray, hit) || hit.is_area_light) break;
-      if (!core.light_power().empty()) {
-        float u = U(rng);
-        const Light& l = core.lights()[core.light_power().sample(u)];
-        LightSample ls;
-        if (sample_light(core, l, hit.p, {U(rng), U(rng)}, ls) && rays.size() < target)
-          rays.push_back({Scene::offset_origin(hit.p, hit.ng, ls.wi), ls.wi, ls.dist * (1 - 1e-4f), true});
-      }
-      Vec3 n = dot(hit.ng, ray.d) < 0 ? hit.ng : -hit.ng;
-      Vec3 wi = Frame(n).to_world(cosine_hemisphere({U(rng), U(rng)}));
-      ray.o = Scene::offset_origin(hit.p, hit.ng, wi);
-      ray.d = wi;
-    }
+  // Record the rays of a Lantern render of the same image (one thread, so the
+  // log needs no lock; the ray sequence is what any thread count traces).
+  std::vector<RecordedRay> rays;
+  rays.reserve(std::min<uint64_t>(st.rays, 20000000));
+  {
+    RenderSettings rs;
+    rs.width = width;
+    rs.height = height;
+    rs.spp = std::max(1, int(std::min<uint64_t>(spp, 20000000ull * spp / std::max<uint64_t>(st.rays, 1))));
+    rs.threads = 1;
+    RenderJob job(std::shared_ptr<const Scene>(&core, [](const Scene*) {}), rs);
+    core.record_rays(&rays);
+    job.run();
+    core.record_rays(nullptr);
   }
   // Trace them again with nothing but Embree.
   RTCScene rs = rtcNewScene(rtc);
@@ -110,13 +96,15 @@ int main(int argc, char** argv) {
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
   std::atomic<uint64_t> hits{0};
+  double raw_seconds = 1e30;
+  for (int run = 0; run < 3; ++run) {
   auto t0 = Clock::now();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     uint64_t local = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      const StoredRay& s = rays[i];
+      const RecordedRay& s = rays[i];
       if (s.shadow) {
         RTCRay q{s.o.x, s.o.y, s.o.z, 0, s.d.x, s.d.y, s.d.z, 0, s.tmax, 0xffffffffu, 0, 0};
         rtcOccluded1(rs, &ctx, &q);
@@ -131,11 +119,12 @@ int main(int argc, char** argv) {
     }
     hits += local;
   });
-  double raw_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  raw_seconds = std::min(raw_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
   double raw_mrays = rays.size() / raw_seconds * 1e-6;
   size_t shadow = 0;
-  for (const StoredRay& s : rays) shadow += s.shadow;
-  std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays in the raw set |\n", path.substr(path.find_last_of('/') + 1).c_str(),
+  for (const RecordedRay& s : rays) shadow += s.shadow;
+  std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) |\n", path.substr(path.find_last_of('/') + 1).c_str(),
               width, height, spp, lantern_mrays, raw_mrays, 100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size());
   rtcReleaseScene(rs);
   return hits.load() == 0;  // something must have been hit, or the comparison means nothing

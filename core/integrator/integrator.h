@@ -66,4 +66,11 @@ std::unique_ptr<Integrator> make_integrator(const RenderSettings& settings);
 // The shading context of a hit: material, textured base colour, normals.
 ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit);
 
+// Follows a specular (delta) bounce at `hit`: picks the lobe, multiplies
+// `weight` by it and moves `ray` on. False when the path is absorbed (or its
+// weight became black). Camera paths, importons and photons all pass through
+// mirrors and glass this way.
+enum class Transport : uint8_t;
+bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Transport mode, Vec3& weight, Ray& ray);
+
 }  // namespace lantern

@@ -89,12 +89,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
     if (sp.material->is_delta()) {
-      Vec2 u = sampler.next_2d();
-      BsdfSample bs;
-      if (!bsdf_sample(sp, wo, u, u.x, Transport::Radiance, bs)) break;
-      beta *= bs.weight;
-      if (is_black(beta)) break;
-      ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+      if (!follow_specular(hit, sp, sampler, Transport::Radiance, beta, ray)) break;
       continue;
     }
     // The first diffuse hit.

@@ -16,11 +16,7 @@ bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, Sur
     if (!scene.intersect(ray, hit) || hit.is_area_light) return false;
     ShadingPoint sp = shading_point(scene, hit);
     if (!sp.material->is_delta()) return true;
-    Vec2 u = sampler.next_2d();
-    BsdfSample bs;
-    if (!bsdf_sample(sp, -ray.d, u, u.x, Transport::Importance, bs)) return false;
-    weight *= bs.weight;
-    ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+    if (!follow_specular(hit, sp, sampler, Transport::Importance, weight, ray)) return false;
   }
   return false;
 }

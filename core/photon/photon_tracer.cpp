@@ -101,12 +101,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           ray = Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f};
           after_specular = false;
         } else {
-          Vec2 ub = sampler.next_2d();
-          BsdfSample bs;
-          if (!bsdf_sample(sp, wo, ub, ub.x, Transport::Importance, bs)) break;
-          phi *= bs.weight;
-          if (is_black(phi)) break;
-          ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+          if (!follow_specular(hit, sp, sampler, Transport::Importance, phi, ray)) break;
           after_specular = true;
         }
       }

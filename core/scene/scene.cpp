@@ -331,6 +331,7 @@ Vec3 Scene::offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
 }
 
 bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
+  if (ray_log_) ray_log_->push_back({ray.o, ray.d, ray.tmax, false});
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -380,6 +381,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
 }
 
 bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
+  if (ray_log_) ray_log_->push_back({o, d, tmax, true});
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;

@@ -42,6 +42,13 @@ struct SceneStats {
   size_t bytes = 0;
 };
 
+// A traced ray as the throughput benchmark replays it through raw Embree.
+struct RecordedRay {
+  Vec3 o, d;
+  float tmax;
+  bool shadow;
+};
+
 class Scene {
  public:
   // Validates `desc` (throws Error naming what is wrong) and builds the BVH.
@@ -69,6 +76,9 @@ class Scene {
   // Mesh lights: uniform point on the light's triangles (area-proportional).
   Vec3 sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const;
   const std::vector<Vec3>& positions() const { return positions_; }
+  // Benchmarks only: every ray traced from now on is appended to `log` (set
+  // null to stop). Not thread-safe: record with one thread.
+  void record_rays(std::vector<RecordedRay>* log) const { ray_log_ = log; }
   const std::vector<uint32_t>& triangles() const { return triangles_; }
 
  private:
@@ -102,6 +112,7 @@ class Scene {
   CameraDesc camera_desc_;
   Vec3 world_color_;
   SceneStats stats_;
+  mutable std::vector<RecordedRay>* ray_log_ = nullptr;
   float bound_radius_ = 1;
   Vec3 bound_center_;
   friend struct AreaLightGeometry;
