@@ -11,9 +11,11 @@ results="$root/bench/results"
 mkdir -p "$results"
 bin="$root/build/bin"
 {
-  echo "# Ray throughput: Lantern path (full render) vs raw Embree rtcIntersect1/rtcOccluded1"
+  echo "# Ray throughput: Lantern path (full render) vs raw Embree rtcIntersect1/rtcOccluded1 on Lantern's own rays"
   echo
-  echo "| scene | size | Lantern Mrays/s | raw Embree Mrays/s | Lantern / raw | note |"
+  echo "Best of three runs each, all cores. The raw side replays the exact rays a Lantern render of the same image traced (recorded on one thread, up to 20M)."
+  echo
+  echo "| scene | size | Lantern Mrays/s | raw Embree Mrays/s | Lantern / raw | ray mix |"
   echo "|---|---|---|---|---|---|"
   for s in cornell-box cornell-glass rooms-10x10; do "$bin/ray_throughput" "$root/scenes/$s.gltf" --spp 64; done
   echo

@@ -28,6 +28,9 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   float radius = p.max_radius > 0 ? p.max_radius : 0.05f * scene.bounding_radius();
   global_est_.max_radius = radius;
   caustic_est_.max_radius = 0.5f * radius;
+  global_est_.visibility = &scene;  // the global map's estimates: no light through thin walls
+  indirect_est_ = global_est_;
+  indirect_est_.skip_primary = true;
   if (scene.lights().empty()) return;
   if (p.importance) {
     ctx.set_phase(Phase::Importons, 1);
@@ -120,12 +123,19 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       if (gsp.material->is_delta()) continue;
       // Christensen's precomputed estimate where a site agrees, the maps otherwise.
       Vec3 gn = dot(gh.ng, wi) <= 0 ? gh.ng : -gh.ng, E;
-      if (precompute_ && cache_.lookup(gh.p, gn, E))
+      if (precompute_ && cache_.lookup(gh.p, gn, E, &scene))
         gathered += gsp.base_color * E * kInvPi;
       else
         gathered += map_radiance(gh, gsp, -wi, true);
     }
-    if (gather_rays_ > 0) L += beta * sp.base_color * gathered / float(gather_rays_);  // rho/pi * cos / (cos/pi)
+    if (gather_rays_ > 0) {
+      L += beta * sp.base_color * gathered / float(gather_rays_);  // rho/pi * cos / (cos/pi)
+    } else {
+      // No gathering: indirect light read from the global map at x itself,
+      // primary photons (direct light, already sampled above) left out.
+      Vec3 nx = dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng;
+      L += beta * diffuse_radiance_estimate(maps_.global, hit.p, nx, sp.base_color, indirect_est_);
+    }
     break;
   }
   return L;

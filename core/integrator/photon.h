@@ -24,7 +24,7 @@ class PhotonIntegrator final : public Integrator {
   int gather_rays_;
   bool visualize_;
   bool precompute_;
-  EstimateSettings global_est_, caustic_est_;
+  EstimateSettings global_est_, caustic_est_, indirect_est_;
   std::unique_ptr<ImportanceMap> importance_;
   PhotonMaps maps_;
   RadianceCache cache_;

@@ -19,7 +19,7 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
   tree_ = KdTree<CacheSite>(std::move(out));
 }
 
-bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance) const {
+bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene) const {
   constexpr int k = 4;
   Neighbour heap[k];
   int found = tree_.nearest(x, k, max_reach2_, heap);
@@ -35,6 +35,7 @@ bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance) const {
   }
   if (pick < 0) return false;
   const CacheSite& s = tree_.items()[uint32_t(pick)];
+  if (scene && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * 4)) return false;
   irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
   return true;
 }

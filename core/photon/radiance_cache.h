@@ -34,7 +34,8 @@ class RadianceCache {
                 const EstimateSettings& global_est, const EstimateSettings& caustic_est, const std::atomic<bool>& cancel);
   // The cached irradiance term at x (normal n); false if no agreeing site is
   // near enough (the caller then estimates from the maps).
-  bool lookup(Vec3 x, Vec3 n, Vec3& irradiance) const;
+  // With `scene`, the site must also be visible from x (no reading across a wall).
+  bool lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene = nullptr) const;
   size_t size() const { return tree_.size(); }
   size_t bytes() const { return tree_.bytes(); }
 

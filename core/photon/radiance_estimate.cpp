@@ -1,8 +1,18 @@
 #include "photon/radiance_estimate.h"
 
 #include "photon/radiance_cache.h"
+#include "scene/scene.h"
 
 namespace lantern {
+
+bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
+  Vec3 lift = n * (0.01f * radius + 1e-5f * (1 + max_component(vmax(x, -x))));
+  Vec3 a = x + lift, b = p + lift;
+  Vec3 d = b - a;
+  float len = length(d);
+  if (len < 1e-7f) return true;
+  return !scene.occluded(a, d / len, len);
+}
 
 Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 albedo, const EstimateSettings& s) {
   return albedo * irradiance_estimate(map, x, n, s) * kInvPi;
@@ -25,6 +35,8 @@ Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const Estima
     Vec3 d = ph.position() - x;
     if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface
     if (dot(ph.incoming(), n) <= 0) continue;       // arrived on the other side
+    if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
+    if (s.visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
     float w = 1 - std::sqrt(heap[i].dist2) / r;     // cone filter
     sum += ph.power() * w;
   }

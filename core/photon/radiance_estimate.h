@@ -8,10 +8,22 @@
 
 namespace lantern {
 
+class Scene;
+
 struct EstimateSettings {
   int neighbours = 64;
   float max_radius = 0.1f;
+  bool skip_primary = false;  // leave out direct light (primary photons): indirect only
+  // When set, a photon counts only if it is visible from the query point (a
+  // shadow ray between the two, lifted off the surface): without it, light
+  // leaks under thin walls wherever one plane (a floor) runs through two
+  // rooms; door-slit was 23% too bright along its wall.
+  const Scene* visibility = nullptr;
 };
+
+// Whether a photon at p is visible from x across the surface (normal n): the
+// segment between them, lifted by a hair, hits nothing.
+bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius);
 
 // n faces the side the radiance leaves towards; albedo is the surface's.
 Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 albedo, const EstimateSettings& s);

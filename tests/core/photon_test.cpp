@@ -13,6 +13,7 @@
 #include "io/gltf_loader.h"
 #include "photon/importance.h"
 #include "photon/photon_tracer.h"
+#include "photon/radiance_cache.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 
@@ -205,4 +206,26 @@ TEST(PhotonDeterminism, SameMapsAtAnyThreadCount) {
   ASSERT_EQ(a.caustic.size(), b.caustic.size());
   for (size_t i = 0; i < a.global.size(); ++i)
     ASSERT_EQ(std::memcmp(&a.global.items()[i], &b.global.items()[i], sizeof(Photon)), 0);
+}
+
+// Light must not leak under a thin wall: door-slit's floor runs through both
+// rooms, and 5 cm from the wall on the dark side a plain k-nearest estimate
+// picks up the lit room's photons. With the visibility test it must not.
+TEST(RadianceEstimate, NoLightThroughThinWalls) {
+  Fixture f;
+  auto scene = f.load("door-slit.gltf");
+  PhotonMaps maps = photons(*scene, nullptr, 400000, 1.0f, 4);
+  EstimateSettings blind;
+  blind.neighbours = 64;
+  blind.max_radius = 0.25f;
+  EstimateSettings seeing = blind;
+  seeing.visibility = scene.get();
+  Vec3 up(0, 1, 0);
+  Vec3 dark{3.95f, 0, 1.0f}, lit{4.05f, 0, 1.0f};  // either side of the wall x = 4, far from the slit
+  float e_lit = luminance(irradiance_estimate(maps.global, lit, up, seeing));
+  float e_dark_blind = luminance(irradiance_estimate(maps.global, dark, up, blind));
+  float e_dark = luminance(irradiance_estimate(maps.global, dark, up, seeing));
+  std::printf("lit side %.4f, dark side without visibility %.4f, with %.4f\n", e_lit, e_dark_blind, e_dark);
+  EXPECT_GT(e_dark_blind, 3 * e_dark) << "the leak this test guards against should show without visibility";
+  EXPECT_LT(e_dark, 0.05f * e_lit);
 }
