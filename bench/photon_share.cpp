@@ -98,6 +98,12 @@ int main(int argc, char** argv) {
   is.seed = 1;
   ImportanceMap importance(scene, camera, width, height, is, no);
   PhotonMaps driven = trace_photons(scene, &importance, ps, no, done);
+  // The paper's own density (every importon counts, whatever its normal):
+  // importance leaks through thin walls (its Figure 4); ours filters by normal.
+  ImportanceSettings leaky = is;
+  leaky.cos_agree = -2;
+  ImportanceMap importance_leaky(scene, camera, width, height, leaky, no);
+  PhotonMaps driven_leaky = trace_photons(scene, &importance_leaky, ps, no, done);
 
   std::string name = path.substr(path.find_last_of('/') + 1);
   auto row = [&](const char* kind, const PhotonMaps& m) {
@@ -114,6 +120,7 @@ int main(int argc, char** argv) {
   };
   row("standard", standard);
   row("importance", driven);
+  row("importance, no normal filter (paper)", driven_leaky);
   rtcReleaseDevice(dev);
   return 0;
 }
