@@ -29,6 +29,8 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Lantern never reads errno: without this GCC guards every sqrtf with a call path.
+add_compile_options(-fno-math-errno)
 
 add_subdirectory(core)
 add_subdirectory(capi)
