@@ -22,7 +22,7 @@ struct Light {
   float cos_spot = -1, spot_smooth = 0;  // spot cone (Cycles' spot_attenuation)
   float cos_sun = 1;      // cos of the sun's angular radius (1: a delta direction)
   Vec3 sun_irradiance;
-  uint32_t tri_begin = 0, tri_count = 0;  // mesh lights: range in Scene's light triangles
+  uint32_t tri_begin = 0, tri_count = 0;  // mesh lights: range in the scene's light triangles
   uint32_t mesh_index = 0;                // mesh lights: which area distribution
   float power = 0;        // scalar emitted power, for power-proportional selection
   bool is_delta() const {

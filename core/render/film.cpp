@@ -18,10 +18,4 @@ void Film::read_rgba(float* out, bool bottom_up) const {
   }
 }
 
-uint64_t Film::total_samples() const {
-  uint64_t s = 0;
-  for (uint32_t c : count_) s += c;
-  return s;
-}
-
 }  // namespace lantern

@@ -23,7 +23,6 @@ class Film {
   }
   // RGBA float32, alpha 1; pixels without samples are black.
   void read_rgba(float* out, bool bottom_up) const;
-  uint64_t total_samples() const;
   static size_t bytes_for(int width, int height) { return size_t(width) * height * (3 * sizeof(double) + sizeof(uint32_t)); }
 
  private:

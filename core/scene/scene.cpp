@@ -234,7 +234,7 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       Light l;
       l.kind = LightKind::Mesh;
       l.emission = materials_[mat].emission;
-      l.tri_begin = uint32_t(light_triangles_.size());
+      l.tri_begin = uint32_t(light_tri_geometry_.size());
       l.tri_count = uint32_t(tris.size());
       l.mesh_index = uint32_t(mesh_light_area_.size());
       std::vector<double> areas;
@@ -245,7 +245,6 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
         areas.push_back(area);
         total += area;
         tri_light_[t] = int32_t(lights_.size());
-        light_triangles_.push_back(t);
         light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a))});
       }
       l.area = float(total);
@@ -318,7 +317,7 @@ void Scene::build_bvh() {
                 "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
   stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + uvs_.capacity() * sizeof(Vec2) +
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
-                 light_triangles_.capacity() * 4 + light_tri_geometry_.capacity() * sizeof(LightTriangle) +
+                 light_tri_geometry_.capacity() * sizeof(LightTriangle) +
                  lights_.capacity() * sizeof(Light);
   for (const Texture& t : textures_) stats_.bytes += t.rgb.capacity() * sizeof(float);
   for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();

@@ -95,11 +95,10 @@ class Scene {
   std::vector<uint32_t> triangles_;  // 3 per triangle
   std::vector<uint32_t> tri_material_;
   std::vector<int32_t> tri_light_;
-  std::vector<uint32_t> light_triangles_;  // mesh lights' triangles, grouped per light
   struct LightTriangle {
     Vec3 a, e1, e2, n;  // corner, edges, unit normal: what sampling a point needs
   };
-  std::vector<LightTriangle> light_tri_geometry_;  // parallel to light_triangles_
+  std::vector<LightTriangle> light_tri_geometry_;  // mesh lights' triangles, grouped per light (Light::tri_begin)
   std::vector<Distribution1D> mesh_light_area_;  // per mesh light, over its triangles
   std::vector<uint32_t> area_light_ids_;         // Embree user prim -> light index
   std::vector<size_t> mesh_tri_begin_;           // first kept triangle of each mesh (+ end)
