@@ -76,15 +76,17 @@ def main():
                  "--width", str(args.width), "--height", str(args.height), "--samples", str(args.spp),
                  "--seed", str(seed)])
             C.append(read_exr(out))
-        out = os.path.join(args.work, "%s.photon.exr" % scene)
-        run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
-             "--spp", "16", "--seed", "1", "--integrator", "photon", "-q"])
-        P = read_exr(out)
         Lm, Cm = (L[0] + L[1]) / 2, (C[0] + C[1]) / 2
-        for c, name in enumerate("RGB"):
-            mp, mc = P[:, :, c].mean(), Cm[:, :, c].mean()
-            rel = abs(mp - mc) / mc
-            check(rel <= 0.03, "%s photon mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 3%%)" % (scene, name, mp, mc, 100 * rel))
+        # photon with final gathering, and with indirect light read from the global map (gather_rays = 0)
+        for label, extra in (("photon", []), ("photon gather_rays=0", ["--set", "photon.gather_rays=0"])):
+            out = os.path.join(args.work, "%s.%s.exr" % (scene, label.replace(" ", "_").replace("=", "")))
+            run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
+                 "--spp", "16", "--seed", "1", "--integrator", "photon", "-q"] + extra)
+            P = read_exr(out)
+            for c, name in enumerate("RGB"):
+                mp, mc = P[:, :, c].mean(), Cm[:, :, c].mean()
+                rel = abs(mp - mc) / mc
+                check(rel <= 0.03, "%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 3%%)" % (scene, label, name, mp, mc, 100 * rel))
         for c, name in enumerate("RGB"):
             ml, mc = Lm[:, :, c].mean(), Cm[:, :, c].mean()
             rel = abs(ml - mc) / mc
