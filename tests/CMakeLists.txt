@@ -37,3 +37,9 @@ add_test(NAME cycles_crosscheck
                  --lantern $<TARGET_FILE:lantern_cli> --scenes ${PROJECT_SOURCE_DIR}/scenes
                  --work ${CMAKE_BINARY_DIR}/cycles_crosscheck)
 set_tests_properties(cycles_crosscheck PROPERTIES TIMEOUT 900)
+
+# Real glTF files written by others (Khronos samples): none may crash, hang or render NaN.
+add_test(NAME gltf_corpus_smoke
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/corpus_smoke_test.py $<TARGET_FILE:lantern_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples ${CMAKE_BINARY_DIR}/corpus_smoke)
+set_tests_properties(gltf_corpus_smoke PROPERTIES TIMEOUT 900)
