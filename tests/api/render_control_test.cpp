@@ -83,3 +83,31 @@ TEST(RenderControl, StatisticsCountWhatHappened) {
   EXPECT_EQ(info.lights_mesh, 1u);
   EXPECT_GT(info.triangles, 4000u);
 }
+
+// Two renders of different scenes at once in one process give the same images
+// as one after the other (nothing global is shared but read-only tables).
+TEST(RenderControl, ConcurrentRendersMatchSequentialOnes) {
+  Device d;
+  Scene box(d), glass(d);
+  box.load_gltf(scenes_dir() + "/cornell-box.gltf");
+  box.commit();
+  glass.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  glass.commit();
+  auto make = [&](const char* integrator) {
+    Renderer r(d);
+    r.set("integrator", integrator).set("width", 40).set("height", 30).set("spp", 4).set("seed", 7);
+    r.set("photon.count", 20000).commit();
+    return r;
+  };
+  Renderer a = make("path"), b = make("photon");
+  a.render(box);
+  b.render(glass);
+  std::vector<float> a_alone = a.framebuffer(), b_alone = b.framebuffer();
+  Renderer a2 = make("path"), b2 = make("photon");
+  a2.render_async(box);
+  b2.render_async(glass);
+  EXPECT_EQ(a2.wait(), LTN_ERROR_NONE);
+  EXPECT_EQ(b2.wait(), LTN_ERROR_NONE);
+  EXPECT_EQ(a2.framebuffer(), a_alone);
+  EXPECT_EQ(b2.framebuffer(), b_alone);
+}
