@@ -37,12 +37,11 @@ float direct_light_pdf(const Scene& scene, Vec3 from, const SurfaceHit& hit) {
 
 Vec3 escaped_radiance(const Scene& scene, Vec3 d, bool after_delta, float bsdf_pdf) {
   Vec3 L = scene.world_color();
-  const std::vector<Light>& lights = scene.lights();
-  // Suns are few; scanning them on escape costs nothing next to the ray.
-  for (uint32_t i = 0; i < lights.size(); ++i) {
-    if (lights[i].kind != LightKind::Sun) continue;
+  // Only the suns can be hit by a ray that left the scene; the scene lists
+  // them, so a scene of thousands of lamps pays nothing here.
+  for (uint32_t i : scene.suns()) {
     float pdf;
-    Vec3 Le = sun_radiance(lights[i], d, pdf);
+    Vec3 Le = sun_radiance(scene.lights()[i], d, pdf);
     if (is_black(Le)) continue;
     float w = after_delta ? 1.0f : power_heuristic(bsdf_pdf, scene.light_power().pmf(i) * pdf);
     L += Le * w;

@@ -274,6 +274,7 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       throw Error(ErrorCode::InvalidScene, what + " has a zero direction");
     Light l = make_light(d, bound_radius_);
     if (d.kind == LightKind::Rect || d.kind == LightKind::Disk) area_light_ids_.push_back(uint32_t(lights_.size()));
+    if (d.kind == LightKind::Sun) suns_.push_back(uint32_t(lights_.size()));
     lights_.push_back(l);
     ++stats_.lights_by_kind[int(d.kind)];
   }

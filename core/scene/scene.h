@@ -66,6 +66,8 @@ class Scene {
   const Texture& texture(uint32_t i) const { return textures_[i]; }
   const std::vector<Light>& lights() const { return lights_; }
   const Distribution1D& light_power() const { return light_power_; }
+  // Indices of the sun lights: escaped rays check these, not every light.
+  const std::vector<uint32_t>& suns() const { return suns_; }
   const Camera& camera() const { return camera_; }
   const CameraDesc& camera_desc() const { return camera_desc_; }
   Vec3 world_color() const { return world_color_; }
@@ -106,6 +108,7 @@ class Scene {
   std::vector<Material> materials_;
   std::vector<Texture> textures_;
   std::vector<Light> lights_;
+  std::vector<uint32_t> suns_;
   Distribution1D light_power_;
   Camera camera_;
   CameraDesc camera_desc_;
