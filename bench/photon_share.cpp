@@ -73,13 +73,13 @@ int main(int argc, char** argv) {
     SurfaceHit hit;
     Vec3 w(1.0f);
     if (!first_diffuse_hit(scene, ray.o, ray.d, s, hit, w, 16)) continue;
-    Vec3 n0 = dot(hit.ng, ray.d) < 0 ? hit.ng : -hit.ng;
+    Vec3 n0 = facing(hit.ng, -ray.d);
     pts.push_back({hit.p, n0});
     Vec3 wi = Frame(n0).to_world(cosine_hemisphere(s.next_2d()));
     SurfaceHit g;
     if (scene.intersect(Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f}, g) && !g.is_area_light &&
         !scene.material(g.material).is_delta())
-      pts.push_back({g.p, dot(g.ng, wi) < 0 ? g.ng : -g.ng});
+      pts.push_back({g.p, facing(g.ng, -wi)});
   }
   KdTree<OraclePoint> oracle(std::move(pts));
 

@@ -70,7 +70,7 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
 }
 
 Vec3 PhotonIntegrator::map_radiance(const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, bool include_global) const {
-  Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng;
+  Vec3 n = facing(hit.ng, wo);
   Vec3 L = diffuse_radiance_estimate(maps_.caustic, hit.p, n, sp.base_color, caustic_est_);
   if (include_global) L += diffuse_radiance_estimate(maps_.global, hit.p, n, sp.base_color, global_est_);
   return L;
@@ -105,8 +105,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     // Final gathering: cosine-distributed rays; their diffuse hits read both
     // maps (global + caustic there). Specular hits are left out: light that
     // reaches x through a specular bounce is the caustic map's at x.
-    Vec3 n = dot(hit.ns, wo) >= 0 ? hit.ns : -hit.ns;
-    Frame frame(n);
+    Frame frame(facing(hit.ns, wo));
     Vec3 gathered(0.0f);
     for (int g = 0; g < gather_rays_; ++g) {
       Vec3 wi = frame.to_world(cosine_hemisphere(sampler.next_2d()));
@@ -122,7 +121,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       ShadingPoint gsp = shading_point(scene, gh);
       if (gsp.material->is_delta()) continue;
       // Christensen's precomputed estimate where a site agrees, the maps otherwise.
-      Vec3 gn = dot(gh.ng, wi) <= 0 ? gh.ng : -gh.ng, E;
+      Vec3 gn = facing(gh.ng, -wi), E;
       if (precompute_ && cache_.lookup(gh.p, gn, E, &scene))
         gathered += gsp.base_color * E * kInvPi;
       else
@@ -133,8 +132,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     } else {
       // No gathering: indirect light read from the global map at x itself,
       // primary photons (direct light, already sampled above) left out.
-      Vec3 nx = dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng;
-      L += beta * diffuse_radiance_estimate(maps_.global, hit.p, nx, sp.base_color, indirect_est_);
+      L += beta * diffuse_radiance_estimate(maps_.global, hit.p, facing(hit.ng, wo), sp.base_color, indirect_est_);
     }
     break;
   }

@@ -27,8 +27,6 @@ namespace {
 // never share numbers with camera samples or photons.
 constexpr uint32_t kImportonStream = 0xfffffff0u, kTestStream = 0xfffffff1u;
 
-Vec3 facing(Vec3 ng, Vec3 towards) { return dot(ng, towards) >= 0 ? ng : -ng; }
-
 }  // namespace
 
 ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width, int height, const ImportanceSettings& s,

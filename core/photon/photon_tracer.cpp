@@ -69,7 +69,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           if ((caustic || fills_global) && max_component(sp.base_color) > 0) {
             float p = 1;
             if (importance) {
-              p = importance->probability(hit.p, dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng);
+              p = importance->probability(hit.p, facing(hit.ng, wo));
               if (p < s.eps) {
                 if (s.eps_discard) {
                   ++out.discarded;
@@ -84,7 +84,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
               Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
               uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
               (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
-              if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, dot(hit.ng, wo) >= 0 ? hit.ng : -hit.ng});
+              if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
             } else if (p > 0) {
               ++out.rejected;
             }
@@ -95,8 +95,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           float u_rr = sampler.next_1d();
           if (u_rr >= survive) break;
           phi *= sp.base_color / survive;
-          Vec3 n = dot(hit.ns, wo) >= 0 ? hit.ns : -hit.ns;
-          Vec3 wi = Frame(n).to_world(cosine_hemisphere(u_dir2));
+          Vec3 wi = Frame(facing(hit.ns, wo)).to_world(cosine_hemisphere(u_dir2));
           if (dot(wi, hit.ng) * dot(wo, hit.ng) <= 0) break;
           ray = Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f};
           after_specular = false;
