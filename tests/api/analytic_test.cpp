@@ -158,22 +158,12 @@ TEST(Analytic, PointLightUnitsFromGLTF) {
   std::string path = ::testing::TempDir() + "/point_units.gltf";
   {
     std::ofstream f(path);
-    // one quad y = 0 (positions as base64 of 4 float3 + 6 uint32 indices) is
-    // easier written through a data URI built here
+    // one quad y = 0: 4 float3 positions + 6 uint32 indices in a data URI
     float pos[12] = {-50, 0, -50, -50, 0, 50, 50, 0, 50, 50, 0, -50};
     uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
     std::string bytes(reinterpret_cast<const char*>(pos), sizeof pos);
     bytes.append(reinterpret_cast<const char*>(idx), sizeof idx);
-    static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string enc;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-      uint32_t v = uint8_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? uint8_t(bytes[i + 1]) << 8 : 0) |
-                   (i + 2 < bytes.size() ? uint8_t(bytes[i + 2]) : 0);
-      enc += b64[v >> 18 & 63];
-      enc += b64[v >> 12 & 63];
-      enc += i + 1 < bytes.size() ? b64[v >> 6 & 63] : '=';
-      enc += i + 2 < bytes.size() ? b64[v & 63] : '=';
-    }
+    std::string enc = base64(bytes);
     char buf[4096];
     std::snprintf(buf, sizeof buf, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2]}],
 "nodes":[{"mesh":0},{"translation":[0,%g,0],"extensions":{"KHR_lights_punctual":{"light":0}}},

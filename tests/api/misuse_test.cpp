@@ -58,15 +58,7 @@ std::string triangle_gltf(const float pos[9], const uint32_t idx[3], size_t trun
   std::string bytes(reinterpret_cast<const char*>(pos), 36);
   bytes.append(reinterpret_cast<const char*>(idx), 12);
   bytes.resize(truncate_to);
-  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string enc;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = uint8_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? uint8_t(bytes[i + 1]) << 8 : 0) | (i + 2 < bytes.size() ? uint8_t(bytes[i + 2]) : 0);
-    enc += b64[v >> 18 & 63];
-    enc += b64[v >> 12 & 63];
-    enc += i + 1 < bytes.size() ? b64[v >> 6 & 63] : '=';
-    enc += i + 2 < bytes.size() ? b64[v & 63] : '=';
-  }
+  std::string enc = base64(bytes);
   std::string s = kTriangle;
   s.replace(s.find("BYTES"), 5, std::to_string(bytes.size()));
   s.replace(s.find("URI"), 3, enc);
