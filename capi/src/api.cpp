@@ -120,12 +120,17 @@ LTNError record(DeviceImpl* device, LTNError code, const std::string& message) {
 LTNError to_code(ErrorCode c) { return LTNError(int(c)); }
 
 // Looks a handle up among the live objects (throws when NULL, released or of another kind).
+// Throws for NULL and for handles that are not (or no longer) live objects;
+// `noun` names the handle in the message. Call with g_registry_mutex held.
+void require_live(LTNObject o, const std::string& noun) {
+  if (!o) throw Error(ErrorCode::InvalidArgument, "NULL " + noun);
+  if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "the " + noun + " is not a live object (released already?)");
+}
+
 template <typename T>
 T* check(LTNObject o, Kind kind) {
-  if (!o) throw Error(ErrorCode::InvalidArgument, std::string("NULL ") + kind_name(kind) + " handle");
   std::lock_guard<std::mutex> lock(g_registry_mutex);
-  if (!registry().count(o))
-    throw Error(ErrorCode::InvalidOperation, std::string("the ") + kind_name(kind) + " handle is not a live object (released already?)");
+  require_live(o, std::string(kind_name(kind)) + " handle");
   if (o->kind != kind)
     throw Error(ErrorCode::InvalidArgument, std::string("expected a ") + kind_name(kind) + " handle, got a " + kind_name(o->kind));
   return static_cast<T*>(o);
@@ -404,9 +409,8 @@ LTNObject make_object(DeviceImpl* d, Args&&... args) {
 }
 
 ConfigurableImpl* configurable(LTNObject o) {
-  if (!o) throw Error(ErrorCode::InvalidArgument, "NULL handle");
   std::lock_guard<std::mutex> lock(g_registry_mutex);
-  if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "the handle is not a live object (released already?)");
+  require_live(o, "handle");
   if (o->kind == Kind::Device || o->kind == Kind::Renderer) return nullptr;
   return static_cast<ConfigurableImpl*>(o);
 }
