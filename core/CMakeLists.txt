@@ -7,6 +7,8 @@ add_library(lantern_core STATIC
   material/bsdf.cpp
   light/light.cpp
   light/direct_light.cpp
+  light/light_bvh.cpp
+  light/light_sampler.cpp
   io/gltf_loader.cpp
   io/image_io.cpp
   render/params.cpp
@@ -21,6 +23,7 @@ add_library(lantern_core STATIC
   photon/radiance_estimate.cpp
   photon/radiance_cache.cpp
   photon/top_view.cpp
+  photon/light_id_map.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb TinyGLTF::TinyGLTF PkgConfig::OIIO)

@@ -18,6 +18,7 @@
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
 #include "integrator/photon.h"
+#include "light/light_sampler.h"
 #include "photon/photon.h"
 #include "photon/top_view.h"
 #include "lantern/lantern.h"
@@ -681,6 +682,28 @@ LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* 
   });
 }
 
+LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo* info) {
+  return guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
+    const std::vector<Light>& lights = s->committed_scene->lights();
+    if (light_id >= lights.size())
+      throw Error(ErrorCode::InvalidArgument, "light id " + std::to_string(light_id) + " is out of range: the scene has " +
+                                                  std::to_string(lights.size()) + " lights (ids 0 to " +
+                                                  std::to_string(lights.size()) + " - 1)");
+    const Light& l = lights[light_id];
+    *info = LTNLightInfo{};
+    info->kind = LTNLightKind(int(l.kind));
+    info->power = l.power;
+    if (l.kind != LightKind::Sun) {
+      Vec3 c = (l.bounds_min + l.bounds_max) * 0.5f;
+      for (int i = 0; i < 3; ++i) info->position[i] = c[i];
+    }
+    info->area = l.area;
+  });
+}
+
 LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info) {
   return guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
@@ -845,7 +868,32 @@ LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
                            s.integrator.importons, s.integrator.photons_traced, s.integrator.global_photons,
                            s.integrator.caustic_photons, s.integrator.photon_bytes, s.integrator.importon_bytes,
                            uint32_t(sizeof(Photon)), s.integrator.importance_scale,
-                           s.integrator.photon_trace_seconds, s.integrator.photon_build_seconds};
+                           s.integrator.photon_trace_seconds, s.integrator.photon_build_seconds,
+                           s.integrator.light_sampler, s.shading_points,
+                           s.shading_points ? double(s.lights_on) / double(s.shading_points) : 0.0,
+                           s.integrator.light_id_photons, s.integrator.light_id_bytes, s.integrator.light_query_radius};
+  });
+}
+
+LTN_API LTNError ltnQueryLights(LTNRenderer renderer, const float p[3], const float n[3], uint32_t* ids, size_t capacity,
+                                size_t* count) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (!p || !n) throw Error(ErrorCode::InvalidArgument, "p and n must not be NULL");
+    if (!ids && capacity) throw Error(ErrorCode::InvalidArgument, "ids is NULL");
+    Vec3 pp(p[0], p[1], p[2]), nn(n[0], n[1], n[2]);
+    if (!is_finite(pp) || !is_finite(nn) || !(length(nn) > 0))
+      throw Error(ErrorCode::InvalidArgument, "p must be finite and n finite and non-zero");
+    if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is still rendering");
+    std::shared_ptr<RenderJob> j = rendered_job(r);
+    const LightSampler& lights = j->integrator().lights();
+    if (!lights.light_ids())
+      throw Error(ErrorCode::InvalidOperation, std::string("the last render used light.sampler ") +
+                                                   strategy_name(lights.strategy()) + ", which traces no light-id photons");
+    LightSet set;
+    lights.plan(pp, normalize(nn), set);
+    if (count) *count = size_t(set.count);
+    for (size_t i = 0; i < std::min(capacity, size_t(set.count)); ++i) ids[i] = set.id[i];
   });
 }
 

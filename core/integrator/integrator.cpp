@@ -1,9 +1,13 @@
 #include "integrator/integrator.h"
 
 #include "integrator/path.h"
+#include "light/light_sampler.h"
+#include "photon/light_id_map.h"
+#include "photon/photon_tracer.h"
 #include "integrator/photon.h"
 #include "material/bsdf.h"
 #include "render/settings.h"
+#include "scene/camera.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
@@ -13,6 +17,46 @@ std::unique_ptr<Integrator> make_integrator(const RenderSettings& s) {
   if (s.integrator == "path") return std::make_unique<PathIntegrator>(s);
   if (s.integrator == "photon") return std::make_unique<PhotonIntegrator>(s);
   throw Error(ErrorCode::InvalidArgument, "unknown integrator '" + s.integrator + "' (available: path, photon)");
+}
+
+Integrator::~Integrator() = default;
+
+void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx) {
+  std::unique_ptr<LightIdMap> ids;
+  if (s.light.uses_photons() && !scene.lights().empty()) {
+    // Keller-Wald 3: primary photons only, each with its light's id.
+    ctx.set_phase(Phase::LightIds, uint64_t(s.light.photons));
+    PhotonSettings ps;
+    ps.count = uint64_t(s.light.photons);
+    ps.seed = s.seed ^ 0x5bd1e995u;  // independent of the photon maps' photons
+    ps.primary_only = true;
+    PhotonMaps m = trace_photons(scene, nullptr, ps, ctx.cancel, ctx.done);
+    // Where the camera looks decides the automatic query radius.
+    std::vector<Vec3> probes;
+    Camera camera(scene.camera_desc(), s.width, s.height);
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 32; ++x) {
+        Ray ray;
+        camera.generate((x + 0.5f) * s.width / 32.0f, (y + 0.5f) * s.height / 24.0f, ray.o, ray.d);
+        SurfaceHit hit;
+        if (scene.intersect(ray, hit) && !hit.is_area_light) probes.push_back(hit.p);
+      }
+    ids = std::make_unique<LightIdMap>(std::move(m.primary), s.light.query_radius, probes, m.cache_sites, LightSet::kCapacity);
+    light_stats_.light_id_photons = ids->size();
+    light_stats_.light_id_bytes = ids->bytes();
+    light_stats_.light_query_radius = ids->radius();
+    if (ids->size() == 0) ctx.warn("no light-id photon reached a diffuse surface: every shadow ray samples all lights by power");
+  }
+  lights_ = std::make_unique<LightSampler>(scene, s.light, std::move(ids));
+  light_stats_.light_sampler = strategy_name(lights_->strategy());
+}
+
+void Integrator::statistics(IntegratorStats& out) const {
+  own_statistics(out);
+  out.light_sampler = light_stats_.light_sampler;
+  out.light_id_photons = light_stats_.light_id_photons;
+  out.light_id_bytes = light_stats_.light_id_bytes;
+  out.light_query_radius = light_stats_.light_query_radius;
 }
 
 ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {

@@ -13,6 +13,7 @@
 namespace lantern {
 
 class Scene;
+class LightSampler;
 struct Ray;
 struct RenderSettings;
 struct SurfaceHit;
@@ -21,7 +22,7 @@ struct ShadingPoint;
 // Phases of a render, as hosts see them (values are the C API's LTNPhase).
 enum class Phase : int {
   Idle = 0, Preprocess = 1, Render = 2, Done = 3, Cancelled = 4, Failed = 5,
-  Importons = 6, Photons = 7, Build = 8
+  Importons = 6, Photons = 7, Build = 8, LightIds = 9
 };
 const char* phase_name(Phase p);
 
@@ -50,15 +51,32 @@ struct IntegratorStats {
   uint64_t photon_bytes = 0, importon_bytes = 0;
   float importance_scale = 0;
   double photon_trace_seconds = 0, photon_build_seconds = 0;
+  // direct light (every integrator)
+  const char* light_sampler = "";
+  uint64_t light_id_photons = 0, light_id_bytes = 0;
+  float light_query_radius = 0;
 };
 
 class Integrator {
  public:
-  virtual ~Integrator() = default;
+  virtual ~Integrator();
+  // Builds the light sampler every integrator shades with (for the photon
+  // samplers: traces the light-id photons first). The renderer calls it
+  // before preprocess(); polls ctx.cancel.
+  void prepare_lights(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx);
   // Work before the first pixel (photon tracing); polls ctx.cancel.
   virtual void preprocess(const Scene&, const RenderSettings&, PreprocessContext&) {}
   virtual Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const = 0;
-  virtual void statistics(IntegratorStats&) const {}
+  // Fills the integrator's own numbers; the base fills the direct-light ones.
+  void statistics(IntegratorStats& out) const;
+  const LightSampler& lights() const { return *lights_; }
+
+ protected:
+  virtual void own_statistics(IntegratorStats&) const {}
+
+ private:
+  std::unique_ptr<LightSampler> lights_;
+  IntegratorStats light_stats_;
 };
 
 std::unique_ptr<Integrator> make_integrator(const RenderSettings& settings);

@@ -6,6 +6,7 @@
 // by both with weights summing to one.
 #include "integrator/path.h"
 
+#include "light/light_sampler.h"
 #include "material/bsdf.h"
 #include "render/settings.h"
 #include "sample/warp.h"
@@ -21,6 +22,10 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
   bool after_delta = true;  // the camera "bounce" counts as specular: emission seen directly is not MIS-weighted
   float prev_pdf = 0;
   Vec3 prev_p = ray.o;
+  // The light plan of the last non-delta vertex: the MIS weight of emission
+  // its BSDF ray hits uses the light choice that vertex made (it is read
+  // before the next vertex plans anew).
+  LightSet set;
   // Radiance compresses by 1/eta^2 entering glass and expands leaving it;
   // roulette must not see that (pbrt-v4's etaScale), or paths inside glass die
   // young and the survivors come out as fireflies.
@@ -29,7 +34,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     SurfaceHit hit;
     ++counter.rays;
     if (!scene.intersect(ray, hit)) {
-      L += beta * escaped_radiance(scene, ray.d, after_delta, prev_pdf);
+      L += beta * escaped_radiance(scene, ray.d, &lights(), after_delta ? nullptr : &set, prev_pdf);
       break;
     }
     // Emission at the hit, MIS-weighted against the light sample taken at the previous vertex.
@@ -37,7 +42,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
       const Light& light = scene.lights()[hit.light];
       Vec3 Le = surface_light_radiance(light, hit.ng, ray.d);
       if (!is_black(Le)) {
-        float w = after_delta ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, prev_p, hit));
+        float w = after_delta ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
         L += beta * Le * w;
       }
     }
@@ -45,7 +50,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
 
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
-    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, hit, sp, wo, sampler, counter, true);
+    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, true);
 
     Vec2 u_dir = sampler.next_2d();
     Vec2 u_lobe_rr = sampler.next_2d();

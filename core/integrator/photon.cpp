@@ -9,6 +9,7 @@
 #include "integrator/photon.h"
 
 #include "light/direct_light.h"
+#include "light/light_sampler.h"
 #include "material/bsdf.h"
 #include "render/settings.h"
 #include "sample/warp.h"
@@ -83,7 +84,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     SurfaceHit hit;
     ++counter.rays;
     if (!scene.intersect(ray, hit)) {
-      L += beta * escaped_radiance(scene, ray.d, true, 0);
+      L += beta * escaped_radiance(scene, ray.d, nullptr, nullptr, 0);
       break;
     }
     // Emission and specular chains are traced exactly: no MIS partner here.
@@ -100,7 +101,8 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       L += beta * map_radiance(hit, sp, wo, true);
       break;
     }
-    L += beta * sample_direct_light(scene, hit, sp, wo, sampler, counter, false);
+    LightSet set;
+    L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, false);
     L += beta * map_radiance(hit, sp, wo, false);  // caustics
     // Final gathering: cosine-distributed rays; their diffuse hits read both
     // maps (global + caustic there). Specular hits are left out: light that

@@ -14,7 +14,7 @@ class PhotonIntegrator final : public Integrator {
   explicit PhotonIntegrator(const RenderSettings& settings);
   void preprocess(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx) override;
   Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const override;
-  void statistics(IntegratorStats& out) const override { out = stats_; }
+  void own_statistics(IntegratorStats& out) const override { out = stats_; }
   const PhotonMaps& maps() const { return maps_; }
   const ImportanceMap* importance() const { return importance_.get(); }
 

@@ -1,41 +1,48 @@
 #include "light/direct_light.h"
 
+#include "light/light_sampler.h"
 #include "sample/warp.h"
 #include "scene/scene.h"
 
 namespace lantern {
 
-Vec3 sample_direct_light(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, Sampler& sampler,
-                         RayCounter& counter, bool mis) {
-  Vec2 u_pick = sampler.next_2d();
-  Vec2 u_point = sampler.next_2d();
-  const Distribution1D& power = scene.light_power();
-  if (power.empty()) return Vec3(0.0f);
-  float u = u_pick.x;
-  uint32_t li = power.sample(u);
-  const Light& light = scene.lights()[li];
-  float p_pick = power.pmf(li);
-  LightSample ls;
-  if (!sample_light(scene, light, hit.p, u_point, ls)) return Vec3(0.0f);
-  Vec3 f = bsdf_eval(sp, wo, ls.wi);
-  if (is_black(f)) return Vec3(0.0f);
-  Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi);
-  float tmax = ls.dist >= 1e29f ? 1e30f : ls.dist * (1 - 1e-4f);
-  ++counter.rays;
-  if (scene.occluded(origin, ls.wi, tmax)) return Vec3(0.0f);
-  float pdf = p_pick * ls.pdf;
-  if (ls.delta || !mis) return f * ls.Li / pdf;
-  float w = power_heuristic(pdf, bsdf_pdf(sp, wo, ls.wi));
-  return f * ls.Li * (w / pdf);
+Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
+                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, bool mis) {
+  lights.plan(hit.p, facing(hit.ng, wo), set);
+  ++counter.shading_points;
+  counter.lights_on += uint64_t(set.count);
+  Vec3 sum(0.0f);
+  for (int k = 0; k < set.total_rays(); ++k) {
+    float u_pick = sampler.next_1d();
+    Vec2 u_point = sampler.next_2d();
+    uint32_t li;
+    float expected;
+    if (!lights.choose(set, k, u_pick, li, expected)) continue;
+    LightSample ls;
+    if (!sample_light(scene, scene.lights()[li], hit.p, u_point, ls)) continue;
+    Vec3 f = bsdf_eval(sp, wo, ls.wi);
+    if (is_black(f)) continue;
+    Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi);
+    float tmax = ls.dist >= 1e29f ? 1e30f : ls.dist * (1 - 1e-4f);
+    ++counter.rays;
+    if (scene.occluded(origin, ls.wi, tmax)) continue;
+    // The plan puts `expected` rays on this light on average, each with
+    // density ls.pdf: together one sample of density expected x pdf.
+    float pdf = expected * ls.pdf;
+    float w = (ls.delta || !mis) ? 1.0f : power_heuristic(pdf, bsdf_pdf(sp, wo, ls.wi));
+    sum += f * ls.Li * (w / pdf);
+  }
+  return sum;
 }
 
-float direct_light_pdf(const Scene& scene, Vec3 from, const SurfaceHit& hit) {
+float direct_light_pdf(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
+                       const SurfaceHit& hit) {
   if (hit.light < 0) return 0;
   const Light& l = scene.lights()[hit.light];
-  return scene.light_power().pmf(uint32_t(hit.light)) * surface_light_pdf(l, from, hit.p, hit.ng);
+  return lights.expected_rays(set, uint32_t(hit.light)) * surface_light_pdf(l, from, hit.p, hit.ng);
 }
 
-Vec3 escaped_radiance(const Scene& scene, Vec3 d, bool after_delta, float bsdf_pdf) {
+Vec3 escaped_radiance(const Scene& scene, Vec3 d, const LightSampler* lights, const LightSet* set, float bsdf_pdf) {
   Vec3 L = scene.world_color();
   // Only the suns can be hit by a ray that left the scene; the scene lists
   // them, so a scene of thousands of lamps pays nothing here.
@@ -43,7 +50,7 @@ Vec3 escaped_radiance(const Scene& scene, Vec3 d, bool after_delta, float bsdf_p
     float pdf;
     Vec3 Le = sun_radiance(scene.lights()[i], d, pdf);
     if (is_black(Le)) continue;
-    float w = after_delta ? 1.0f : power_heuristic(bsdf_pdf, scene.light_power().pmf(i) * pdf);
+    float w = set ? power_heuristic(bsdf_pdf, lights->expected_rays(*set, i) * pdf) : 1.0f;
     L += Le * w;
   }
   return L;

@@ -13,23 +13,33 @@ namespace lantern {
 class Scene;
 struct SurfaceHit;
 
+class LightSampler;
+struct LightSet;
+
+// Per-thread tallies the renderer sums into its statistics.
 struct RayCounter {
   uint64_t rays = 0;
+  uint64_t shading_points = 0;  // where direct light was estimated
+  uint64_t lights_on = 0;       // summed |L_on| over those points
 };
 
-// One light-sampling estimate of reflected direct light towards wo (includes
-// the BSDF and cosine). Picks one light by power (as Cycles 3.4 / pbrt's
-// PowerLightSampler). With `mis`, weighted against BSDF sampling (the caller
-// then counts emission its BSDF rays hit); without, the full estimate.
-Vec3 sample_direct_light(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, Sampler& sampler,
-                         RayCounter& counter, bool mis = true);
+// Reflected direct light towards wo (BSDF and cosine included), from the
+// shadow rays `lights` plans at this point (LightSampler: S rays, split over
+// L_on / L_off or picked by power or by the light BVH). With `mis`, weighted
+// against BSDF sampling (the caller then counts emission its BSDF ray hits,
+// using direct_light_pdf with the same `set`); without, the full estimate.
+// `set` is filled with the plan.
+Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
+                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, bool mis = true);
 
-// Solid-angle density with which sample_direct_light would pick the light point
-// a BSDF-sampled ray from `from` just hit: P(light) * pdf(point).
-float direct_light_pdf(const Scene& scene, Vec3 from, const SurfaceHit& hit);
+// Effective solid-angle density (expected rays x pdf of the point) with which
+// the plan `set` made at `from` samples the light point a BSDF ray just hit.
+float direct_light_pdf(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
+                       const SurfaceHit& hit);
 
-// Radiance a ray leaving the scene along d picks up (world colour and suns),
-// each sun MIS-weighted against light sampling when the bounce was not delta.
-Vec3 escaped_radiance(const Scene& scene, Vec3 d, bool after_delta, float bsdf_pdf);
+// Radiance a ray leaving the scene along d picks up (world colour and suns).
+// With a plan (`set` non-null: the bounce was not delta), each sun is
+// MIS-weighted against the plan's light sampling.
+Vec3 escaped_radiance(const Scene& scene, Vec3 d, const LightSampler* lights, const LightSet* set, float bsdf_pdf);
 
 }  // namespace lantern

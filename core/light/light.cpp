@@ -65,6 +65,19 @@ Light make_light(const LightDesc& d, float scene_radius) {
     case LightKind::Mesh:
       break;
   }
+  // Bounds and emission cone (mesh lights get theirs from their triangles).
+  Vec3 extent(l.radius);
+  if (d.kind == LightKind::Rect || d.kind == LightKind::Disk) {
+    extent = Vec3(std::abs(l.axis_x.x) + std::abs(l.axis_y.x), std::abs(l.axis_x.y) + std::abs(l.axis_y.y),
+                  std::abs(l.axis_x.z) + std::abs(l.axis_y.z));
+    l.cone_axis = l.normal;
+    l.cos_theta_o = 1;  // one-sided, flat: every direction within 90 degrees of the normal (theta_e)
+  } else if (d.kind == LightKind::Spot) {
+    l.cone_axis = l.normal;
+    l.cos_theta_o = l.cos_spot;
+  }
+  l.bounds_min = l.position - extent;
+  l.bounds_max = l.position + extent;
   return l;
 }
 

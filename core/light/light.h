@@ -25,6 +25,14 @@ struct Light {
   uint32_t tri_begin = 0, tri_count = 0;  // mesh lights: range in the scene's light triangles
   uint32_t mesh_index = 0;                // mesh lights: which area distribution
   float power = 0;        // scalar emitted power, for power-proportional selection
+  // Where and which way it emits, for the light BVH (not set for suns):
+  // bounds of the emitter; emission directions lie within acos(cos_theta_o)
+  // of cone_axis (cos_theta_o = -1: all directions), or of -cone_axis too
+  // when two_sided.
+  Vec3 bounds_min, bounds_max;
+  Vec3 cone_axis{0, 0, 1};
+  float cos_theta_o = -1;
+  bool two_sided = false;
   bool is_delta() const {
     return (kind == LightKind::Point || kind == LightKind::Spot) ? radius == 0 : (kind == LightKind::Sun && cos_sun >= 1);
   }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "math/vec.h"
@@ -71,7 +72,8 @@ class KdTree {
     return found;
   }
 
-  // Calls f(index, dist2) for every item within sqrt(r2) of p.
+  // Calls f(index, dist2) for every item within sqrt(r2) of p, in a fixed
+  // order; an f that returns bool ends the search by returning false.
   template <typename F>
   void within(Vec3 p, float r2, F&& f) const {
     struct Entry {
@@ -86,7 +88,13 @@ class KdTree {
       Vec3 q = items_[mid].position();
       Vec3 d = q - p;
       float d2 = dot(d, d);
-      if (d2 <= r2) f(mid, d2);
+      if (d2 <= r2) {
+        if constexpr (std::is_same_v<decltype(f(mid, d2)), bool>) {
+          if (!f(mid, d2)) return;
+        } else {
+          f(mid, d2);
+        }
+      }
       int a = axis_[mid];
       float delta = p[a] - q[a];
       if (delta < 0 || delta * delta <= r2) stack[sp++] = {e.lo, mid};

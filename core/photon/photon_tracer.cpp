@@ -42,7 +42,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
   tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {
     if (cancel.load(std::memory_order_relaxed)) return;
     ChunkOutput& out = parts[c];
-    out.global.reserve(both_maps > c * chunk ? chunk * 2 : 0);
+    out.global.reserve(s.primary_only ? chunk : both_maps > c * chunk ? chunk * 2 : 0);
     const uint64_t end = std::min(s.count, (c + 1) * chunk);
     for (uint64_t t = c * chunk; t < end; ++t) {
       Sampler sampler(s.seed, kPhotonStream, uint32_t(t >> 32), uint32_t(t));
@@ -61,6 +61,13 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         if (!scene.intersect(ray, hit) || hit.is_area_light) break;
         ShadingPoint sp = shading_point(scene, hit);
         Vec3 wo = -ray.d;
+        if (s.primary_only) {
+          if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
+            out.global.push_back(Photon::make(hit.p, phi, wo, kPhotonPrimary, li));
+            if (out.global.size() % 8 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
+          }
+          break;
+        }
         if (!sp.material->is_delta()) {
           // Keller-Wald 2.3: classify by the last scattering event. L S+ D and
           // L D S+ D (indirect caustics) are caustic photons; the rest global.
@@ -127,6 +134,10 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
   maps.traced = s.count;
   auto t1 = std::chrono::steady_clock::now();
   maps.trace_seconds = std::chrono::duration<double>(t1 - t0).count();
+  if (s.primary_only) {
+    maps.primary = std::move(global);
+    return maps;
+  }
   tbb::parallel_invoke([&] { maps.global = KdTree<Photon>(std::move(global)); },
                        [&] { maps.caustic = KdTree<Photon>(std::move(caustic)); });
   maps.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -19,12 +19,16 @@ struct PhotonSettings {
   bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
   uint32_t seed = 0;
   int max_depth = 32;
+  // Keller-Wald 3's light-id photons: keep only first diffuse hits, all in
+  // `global`, no importance, no caustic map.
+  bool primary_only = false;
 };
 
 struct PhotonMaps {
   KdTree<Photon> global, caustic;
+  std::vector<Photon> primary;  // primary_only: the photons, no tree (the light-id map builds its own)
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
-  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 2nd global photon: position, normal (radiance cache)
+  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 2nd global photon (8th when primary_only): position, normal
   double trace_seconds = 0, build_seconds = 0;
 };
 

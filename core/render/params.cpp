@@ -30,6 +30,19 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"photon.caustic_neighbours", ParamType::Int, "48", 1, 512, "", "photons in each caustic map radiance estimate"},
       {"photon.max_radius", ParamType::Float, "0", 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},
       {"photon.precompute", ParamType::Bool, "1", 0, 1, "", "gather rays read precomputed radiance at photon sites (Christensen 1999) instead of two k-nearest queries"},
+      {"light.sampler", ParamType::String, "power", 0, 0, "uniform|power|bvh|photon|photon-guided",
+       "how each shading point picks lights for shadow rays: uniform; power (as Cycles 3.4); bvh (a light tree, as "
+       "Cycles 3.5 and pbrt-v4); photon (Keller & Wald: only lights whose photons reach the point, plus one ray for "
+       "the rest); photon-guided (as photon, weighted by the light each lamp's photons bring)"},
+      {"light.shadow_rays", ParamType::Int, "2", 1, 4096, "", "shadow rays per shading point (S), whatever the number of lights"},
+      {"light.offset_rays", ParamType::Int, "1", 1, 4096, "",
+       "of those, rays for the lights no photon found near the point (keeps photon samplers unbiased)"},
+      {"light.biased", ParamType::Bool, "0", 0, 1, "",
+       "photon samplers: skip the lights no photon found (faster, slightly darker where photons were too sparse)"},
+      {"light.query_radius", ParamType::Float, "0", 0, 1e9, "",
+       "radius around a shading point in which photons tell which lights reach it; 0 = automatic from the photon density"},
+      {"light.photons", ParamType::Int, "200000", 0, 1e10, "",
+       "photon trajectories traced to find which lights reach where (photon samplers only)"},
       {"photon.visualize", ParamType::Bool, "0", 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
   };
   return specs;

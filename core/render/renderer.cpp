@@ -22,6 +22,7 @@ const char* phase_name(Phase p) {
     case Phase::Importons: return "importons";
     case Phase::Photons: return "photons";
     case Phase::Build: return "build";
+    case Phase::LightIds: return "light ids";
   }
   return "?";
 }
@@ -64,7 +65,8 @@ bool RenderJob::out_of_time() const {
 void RenderJob::run() {
   start_ = render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Preprocess);
-  integrator_->preprocess(*scene_, settings_, *pre_);
+  integrator_->prepare_lights(*scene_, settings_, *pre_);
+  if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
@@ -108,6 +110,8 @@ void RenderJob::run() {
               samples += n;
             }
           rays_.fetch_add(counter.rays, std::memory_order_relaxed);
+          shading_points_.fetch_add(counter.shading_points, std::memory_order_relaxed);
+          lights_on_.fetch_add(counter.lights_on, std::memory_order_relaxed);
           invalid_.fetch_add(invalid, std::memory_order_relaxed);
           samples_done_.fetch_add(samples, std::memory_order_relaxed);
         }
@@ -132,7 +136,7 @@ ProgressInfo RenderJob::progress() const {
   p.elapsed = seconds_since(start_);
   double pixels = double(settings_.width) * settings_.height;
   double f_spp = settings_.spp > 0 ? p.samples / (pixels * settings_.spp) : 0;
-  if (p.phase == Phase::Importons || p.phase == Phase::Photons || p.phase == Phase::Build) {
+  if (p.phase == Phase::Importons || p.phase == Phase::Photons || p.phase == Phase::Build || p.phase == Phase::LightIds) {
     uint64_t total = pre_->total.load();
     p.fraction = total ? double(pre_->done.load()) / double(total) : 0;  // of the current phase
     return p;
@@ -152,6 +156,8 @@ RenderStats RenderJob::stats() const {
   RenderStats s;
   s.samples = samples_done_.load();
   s.rays = rays_.load();
+  s.shading_points = shading_points_.load();
+  s.lights_on = lights_on_.load();
   s.invalid_samples = invalid_.load();
   s.preprocess_seconds = preprocess_seconds_.load();
   s.render_seconds = Phase(phase_.load()) == Phase::Render ? seconds_since(render_start_) : render_seconds_.load();

@@ -26,6 +26,7 @@ struct ProgressInfo {
 
 struct RenderStats {
   uint64_t samples = 0, rays = 0, invalid_samples = 0;
+  uint64_t shading_points = 0, lights_on = 0;  // direct-light estimates and their summed |L_on|
   double preprocess_seconds = 0, render_seconds = 0;
   size_t film_bytes = 0, scene_bytes = 0;
   size_t peak_rss_bytes = 0;
@@ -59,7 +60,7 @@ class RenderJob {
   Film film_;
   std::atomic<bool> cancel_{false};
   std::atomic<int> phase_{int(Phase::Idle)};
-  std::atomic<uint64_t> samples_done_{0}, rays_{0}, invalid_{0};
+  std::atomic<uint64_t> samples_done_{0}, rays_{0}, invalid_{0}, shading_points_{0}, lights_on_{0};
   std::atomic<int> spp_done_{0};
   std::chrono::steady_clock::time_point start_, render_start_;
   std::atomic<double> preprocess_seconds_{0}, render_seconds_{0};

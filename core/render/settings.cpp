@@ -2,6 +2,12 @@
 
 namespace lantern {
 
+namespace {
+const char* const kStrategyNames[] = {"uniform", "power", "bvh", "photon", "photon-guided"};
+}
+
+const char* strategy_name(LightStrategy s) { return kStrategyNames[int(s)]; }
+
 RenderSettings RenderSettings::from(const ParamSet& p) {
   RenderSettings s;
   s.integrator = p.text("integrator");
@@ -27,6 +33,22 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.max_radius = float(p.number("photon.max_radius"));
   ph.visualize = p.number("photon.visualize") != 0;
   ph.precompute = p.number("photon.precompute") != 0;
+  LightParams& l = s.light;
+  for (int i = 0; i < 5; ++i)
+    if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);
+  l.shadow_rays = int(p.number("light.shadow_rays"));
+  l.offset_rays = int(p.number("light.offset_rays"));
+  l.biased = p.number("light.biased") != 0;
+  l.query_radius = float(p.number("light.query_radius"));
+  l.photons = int64_t(p.number("light.photons"));
+  if (l.uses_photons() && !l.biased && l.shadow_rays <= l.offset_rays)
+    throw Error(ErrorCode::InvalidArgument,
+                "light.shadow_rays = " + std::to_string(l.shadow_rays) + " leaves no ray for the lights the photons found "
+                "after light.offset_rays = " + std::to_string(l.offset_rays) +
+                "; raise light.shadow_rays, lower light.offset_rays or set light.biased");
+  if (l.uses_photons() && l.photons == 0)
+    throw Error(ErrorCode::InvalidArgument, "light.photons = 0: light.sampler " + std::string(strategy_name(l.sampler)) +
+                                                " needs photons to find the lights (or use light.sampler power)");
   if (s.integrator == "photon" && ph.count == 0)
     throw Error(ErrorCode::InvalidArgument, "photon.count = 0: the photon integrator needs photons (or use integrator path)");
   if (s.spp == 0 && s.time_limit <= 0)

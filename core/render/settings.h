@@ -22,6 +22,20 @@ struct PhotonParams {
   bool precompute = true;
 };
 
+// Direct light (Keller-Wald 3): how shading points choose lights.
+enum class LightStrategy { Uniform, Power, Bvh, Photon, PhotonGuided };
+const char* strategy_name(LightStrategy s);
+
+struct LightParams {
+  LightStrategy sampler = LightStrategy::Power;
+  int shadow_rays = 2;   // S, per shading point
+  int offset_rays = 1;   // S_off: rays for the lights outside L_on (photon samplers)
+  bool biased = false;   // S_off = 0
+  float query_radius = 0;  // 0: automatic
+  int64_t photons = 200000;  // light-id photon trajectories (photon samplers)
+  bool uses_photons() const { return sampler == LightStrategy::Photon || sampler == LightStrategy::PhotonGuided; }
+};
+
 struct RenderSettings {
   std::string integrator = "path";
   int width = 640, height = 480;
@@ -32,6 +46,7 @@ struct RenderSettings {
   int max_depth = 32;
   int rr_depth = 3;
   PhotonParams photon;
+  LightParams light;
 
   static RenderSettings from(const ParamSet& p);  // throws on inconsistent values
 };

@@ -43,4 +43,20 @@ uint32_t Distribution1D::sample(float& u) const {
   return i;
 }
 
+bool Distribution1D::sample_excluding(float u, const uint32_t* excluded, int count, double excluded_mass,
+                                      uint32_t& index) const {
+  // Map u onto the CDF with the excluded intervals cut out: walk them in
+  // order, stepping over each one that starts at or before the point reached.
+  double x = double(u) * (1 - excluded_mass);
+  for (int j = 0; j < count; ++j) {
+    uint32_t e = excluded[j];
+    double start = e == 0 ? 0.0 : cdf_[e - 1];
+    if (x >= start) x += pmf_[e];
+    else break;
+  }
+  float v = float(std::min(x, double(0x1.fffffep-1f)));
+  index = sample(v);
+  return !std::binary_search(excluded, excluded + count, index);
+}
+
 }  // namespace lantern

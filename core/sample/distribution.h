@@ -21,6 +21,12 @@ class Distribution1D {
   // the same number can drive a second, independent decision.
   uint32_t sample(float& u) const;
 
+  // Picks an index as sample() would with the entries `excluded` (ascending,
+  // together holding probability `excluded_mass`) taken out: an index i not
+  // excluded comes with probability pmf(i) / (1 - excluded_mass). False when
+  // rounding lands on an excluded entry (probability ~1e-7).
+  bool sample_excluding(float u, const uint32_t* excluded, int count, double excluded_mass, uint32_t& index) const;
+
   size_t bytes() const { return cdf_.capacity() * sizeof(float) + pmf_.capacity() * sizeof(float); }
 
  private:

@@ -249,6 +249,22 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       }
       l.area = float(total);
       l.power = float(2 * kPi * total * luminance(l.emission));  // emits from both sides
+      // Bounds and emission cone for the light BVH: a flat lamp emits around
+      // its normal on both sides; anything curved, in every direction.
+      l.bounds_min = Vec3(1e30f);
+      l.bounds_max = Vec3(-1e30f);
+      l.cone_axis = light_tri_geometry_[l.tri_begin].n;
+      bool flat = true;
+      for (uint32_t k = l.tri_begin; k < l.tri_begin + l.tri_count; ++k) {
+        const LightTriangle& g = light_tri_geometry_[k];
+        for (Vec3 v : {g.a, g.a + g.e1, g.a + g.e2}) {
+          l.bounds_min = vmin(l.bounds_min, v);
+          l.bounds_max = vmax(l.bounds_max, v);
+        }
+        flat = flat && std::abs(dot(g.n, l.cone_axis)) > 0.9999f;
+      }
+      l.cos_theta_o = flat ? 1.0f : -1.0f;
+      l.two_sided = true;
       mesh_light_area_.emplace_back(areas);
       lights_.push_back(l);
       ++stats_.lights_by_kind[int(LightKind::Mesh)];

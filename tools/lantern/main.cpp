@@ -55,6 +55,7 @@ const char* phase_label(LTNPhase p) {
     case LTN_PHASE_IMPORTONS: return "importons";
     case LTN_PHASE_PHOTONS: return "photons";
     case LTN_PHASE_BUILD: return "build";
+    case LTN_PHASE_LIGHT_IDS: return "light ids";
     default: return "starting";
   }
 }
@@ -197,6 +198,13 @@ int run_render(const RenderOptions& o) {
                  (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons,
                  (unsigned long long)st.caustic_photons, st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(),
                  (unsigned long long)st.importons, st.preprocess_seconds, st.photon_trace_seconds, st.photon_build_seconds);
+  if (st.light_id_photons)
+    std::fprintf(stderr, "lantern: direct light: light.sampler %s, %.2f lights in L_on per shading point on average, "
+                 "%llu light-id photons (%s), query radius %.3g\n",
+                 st.light_sampler, st.average_lights_on, (unsigned long long)st.light_id_photons,
+                 human_bytes(double(st.light_id_bytes)).c_str(), st.light_query_radius);
+  else
+    std::fprintf(stderr, "lantern: direct light: light.sampler %s\n", st.light_sampler);
   if (st.invalid_samples)
     std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
                  (unsigned long long)st.invalid_samples);

@@ -142,6 +142,19 @@ LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera);
  * node or camera name (NULL or "": the first one; none: a framing default). */
 LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera);
 
+typedef enum LTNLightKind {
+  LTN_LIGHT_MESH = 0, LTN_LIGHT_POINT = 1, LTN_LIGHT_SPOT = 2, LTN_LIGHT_RECT = 3, LTN_LIGHT_DISK = 4, LTN_LIGHT_SUN = 5
+} LTNLightKind;
+typedef struct LTNLightInfo {
+  LTNLightKind kind;
+  float power;       /* emitted power (luminance-weighted W), what power sampling uses */
+  float position[3]; /* centre of its bounds (suns: 0) */
+  float area;        /* emitting area (0 for points, spots, suns) */
+} LTNLightInfo;
+/* Light ids run from 0 to the scene's light count - 1: emissive mesh
+ * primitives first (in glTF / attach order), then light objects in order. */
+LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo* info);
+
 typedef struct LTNSceneInfo {
   uint64_t triangles, skipped_triangles, meshes, materials;
   uint64_t lights_mesh, lights_point, lights_spot, lights_rect, lights_disk, lights_sun;
@@ -185,7 +198,8 @@ typedef enum LTNPhase {
   LTN_PHASE_DONE = 3, LTN_PHASE_CANCELLED = 4, LTN_PHASE_FAILED = 5,
   LTN_PHASE_IMPORTONS = 6, /* photon integrator: tracing importons from the camera */
   LTN_PHASE_PHOTONS = 7,   /* photon integrator: tracing photons and building the maps */
-  LTN_PHASE_BUILD = 8
+  LTN_PHASE_BUILD = 8,
+  LTN_PHASE_LIGHT_IDS = 9  /* light.sampler photon / photon-guided: tracing photons that tell which lights reach where */
 } LTNPhase;
 typedef struct LTNProgress {
   LTNPhase phase;
@@ -219,6 +233,12 @@ typedef struct LTNStatistics {
   uint32_t photon_record_bytes; /* bytes per stored photon */
   float importance_scale;      /* f of Keller-Wald 2.2 */
   double photon_trace_seconds, photon_build_seconds; /* tracing photons; building their kd-trees */
+  /* direct light (every integrator) */
+  const char* light_sampler;   /* the light.sampler used (static string) */
+  uint64_t shading_points;     /* points where direct light was estimated */
+  double average_lights_on;    /* mean |L_on| per such point (photon samplers; 0 otherwise) */
+  uint64_t light_id_photons, light_id_bytes; /* the light-id photon map */
+  float light_query_radius;    /* its query radius (automatic or light.query_radius) */
 } LTNStatistics;
 LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
 
@@ -231,6 +251,14 @@ LTN_API LTNError ltnReadPhotons(LTNRenderer renderer, LTNPhotonMap map, float* x
 /* Writes the stored photons seen from above (XZ plane; global blue, caustic
  * orange) as an image `width` pixels wide: Keller & Wald's Figures 1, 2, 4. */
 LTN_API LTNError ltnWritePhotonTopView(LTNRenderer renderer, const char* path, int width);
+
+/* ---- direct light (light.sampler photon / photon-guided) ------------------ */
+
+/* The lights the last render's light-id photons found around point p whose
+ * surface faces n (Keller & Wald's L_on): up to `capacity` ids, ascending, in
+ * `ids`; *count receives how many there are (at most 64). */
+LTN_API LTNError ltnQueryLights(LTNRenderer renderer, const float p[3], const float n[3], uint32_t* ids, size_t capacity,
+                                size_t* count);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,70 @@
+// Keller-Wald 3: which lights reach a point, told by photons. Each primary
+// photon (the first diffuse hit after leaving a light) keeps the id of its
+// light; the ids among the primary photons around x form L_on, the lights that
+// probably reach x. A wall between x and a lamp stops that lamp's photons, so
+// occluded lamps are left out without a single shadow ray.
+//
+// Gathering ~150 photons per shading point would cost more than the shadow
+// rays it saves, so the sets are precomputed at sites (every 8th photon's
+// position and normal, as Christensen precomputes radiance) and a shading
+// point takes the set of the nearest site that faces its way.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "photon/kdtree.h"
+#include "photon/photon.h"
+
+namespace lantern {
+
+class LightIdMap {
+ public:
+  // Most primary photons one gather looks at: bounds the cost in bright
+  // spots (which photons these are is fixed by the tree: deterministic).
+  static constexpr int kMaxPhotonsPerQuery = 256;
+
+  // `query_radius` 0: automatic, from the photon density at `probes` (points
+  // the camera sees; photon sites when there are none): 3x the median
+  // distance to the 16th nearest photon, so a query finds ~150 photons and a
+  // light bringing 2% of the light at x leaves none there only e^-3 of the time.
+  // `sites`: (position, normal) where sets are precomputed.
+  LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
+             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity);
+
+  // L_on at p (normal n): up to `capacity` distinct light ids with the summed
+  // power (luminance) of their photons near p: the set of the nearest site
+  // within the radius that faces the same way (none there: an empty set).
+  int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
+  // The gather itself: primary photons within the radius that arrived from n's side.
+  int gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
+
+  float radius() const { return radius_; }
+  size_t size() const { return photons_.size(); }
+  size_t sites() const { return sites_.size(); }
+  size_t bytes() const;
+
+ private:
+  // What a gather reads, decoded once: 24 bytes like the photon record.
+  struct IdPhoton {
+    float pos[3];
+    uint32_t light;
+    float power;          // luminance
+    int8_t incoming[3];   // towards where it came from, x127
+    uint8_t pad;
+    Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
+  };
+  struct Site {
+    float pos[3];
+    uint16_t normal;  // octahedral, as photon directions
+    uint16_t count;   // ids in the set
+    uint32_t first;   // into ids_ / power_
+    Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
+  };
+  KdTree<IdPhoton> photons_;
+  KdTree<Site> sites_;
+  std::vector<uint32_t> ids_;
+  std::vector<float> power_;
+  float radius_ = 0;
+};
+
+}  // namespace lantern
