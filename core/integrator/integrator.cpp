@@ -3,7 +3,6 @@
 #include "integrator/path.h"
 #include "light/light_sampler.h"
 #include "photon/light_id_map.h"
-#include "photon/photon_tracer.h"
 #include "integrator/photon.h"
 #include "material/bsdf.h"
 #include "render/settings.h"
@@ -26,11 +25,6 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
   if (s.light.uses_photons() && !scene.lights().empty()) {
     // Keller-Wald 3: primary photons only, each with its light's id.
     ctx.set_phase(Phase::LightIds, uint64_t(s.light.photons));
-    PhotonSettings ps;
-    ps.count = uint64_t(s.light.photons);
-    ps.seed = s.seed ^ 0x5bd1e995u;  // independent of the photon maps' photons
-    ps.primary_only = true;
-    PhotonMaps m = trace_photons(scene, nullptr, ps, ctx.cancel, ctx.done);
     // Where the camera looks decides the automatic query radius.
     std::vector<Vec3> probes;
     Camera camera(scene.camera_desc(), s.width, s.height);
@@ -41,7 +35,7 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
         SurfaceHit hit;
         if (scene.intersect(ray, hit) && !hit.is_area_light) probes.push_back(hit.p);
       }
-    ids = std::make_unique<LightIdMap>(std::move(m.primary), s.light.query_radius, probes, m.cache_sites, LightSet::kCapacity);
+    ids = trace_light_ids(scene, s.light, s.seed, probes, ctx.cancel, ctx.done);
     light_stats_.light_id_photons = ids->size();
     light_stats_.light_id_bytes = ids->bytes();
     light_stats_.light_query_radius = ids->radius();

@@ -5,17 +5,21 @@
 // occluded lamps are left out without a single shadow ray.
 //
 // Gathering ~150 photons per shading point would cost more than the shadow
-// rays it saves, so the sets are precomputed at sites (every 8th photon's
-// position and normal, as Christensen precomputes radiance) and a shading
+// rays it saves, so the sets are precomputed at sites (photon positions and
+// normals a third of the radius apart, as Christensen precomputes radiance) and a shading
 // point takes the set of the nearest site that faces its way.
 #pragma once
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "photon/kdtree.h"
 #include "photon/photon.h"
 
 namespace lantern {
+
+class Scene;
 
 class LightIdMap {
  public:
@@ -27,16 +31,18 @@ class LightIdMap {
   // the camera sees; photon sites when there are none): 3x the median
   // distance to the 16th nearest photon, so a query finds ~150 photons and a
   // light bringing 2% of the light at x leaves none there only e^-3 of the time.
-  // `sites`: (position, normal) where sets are precomputed.
+  // `sites`: (position, normal) where sets are precomputed; with `scene`,
+  // there only lights with a photon in sight of the site count.
   LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
-             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity);
+             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene);
 
   // L_on at p (normal n): up to `capacity` distinct light ids with the summed
   // power (luminance) of their photons near p: the set of the nearest site
   // within the radius that faces the same way (none there: an empty set).
   int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
-  // The gather itself: primary photons within the radius that arrived from n's side.
-  int gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
+  // The gather itself: primary photons within the radius that arrived from
+  // n's side (and, with a scene, lights with a photon in sight of p).
+  int gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const;
 
   float radius() const { return radius_; }
   size_t size() const { return photons_.size(); }
@@ -66,5 +72,13 @@ class LightIdMap {
   std::vector<float> power_;
   float radius_ = 0;
 };
+
+struct LightParams;
+
+// Traces `params.photons` light-id photons (primary only) and builds the map.
+// `probes`: points the camera sees, for the automatic radius (may be empty).
+std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParams& params, uint32_t seed,
+                                            const std::vector<Vec3>& probes, const std::atomic<bool>& cancel,
+                                            std::atomic<uint64_t>& done);
 
 }  // namespace lantern

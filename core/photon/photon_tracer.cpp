@@ -64,7 +64,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         if (s.primary_only) {
           if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
             out.global.push_back(Photon::make(hit.p, phi, wo, kPhotonPrimary, li));
-            if (out.global.size() % 8 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
+            out.sites.push_back({hit.p, facing(hit.ng, wo)});  // a candidate site for the light-id sets
           }
           break;
         }
