@@ -35,6 +35,7 @@ add_compile_options(-fno-math-errno)
 add_subdirectory(core)
 add_subdirectory(capi)
 add_subdirectory(tools/lantern)
+add_subdirectory(blender_addon)
 
 option(LANTERN_BUILD_TESTS "Build the tests" ON)
 if(LANTERN_BUILD_TESTS)

@@ -12,9 +12,9 @@ if [[ "${1:-}" == "--sanitize" ]]; then
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" >/dev/null
   cmake --build "$root/build-asan" -j "$(nproc)"
   cd "$root/build-asan"
-  # Blender (the Cycles check) is not ours to instrument; everything else runs.
+  # Blender (the Cycles check, the add-on) is not ours to instrument; everything else runs.
   ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --output-on-failure -j 2 --timeout 900 -E "cycles_crosscheck"
+    ctest --output-on-failure -j 2 --timeout 900 -E "cycles_crosscheck|blender_addon"
   exit 0
 fi
 "$root/tools/build.sh"

@@ -18,35 +18,15 @@ table last.
 """
 import argparse
 import os
-import re
-import subprocess
 import sys
-import time
 
 import numpy as np
-import OpenImageIO as oiio
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULTS = os.path.join(ROOT, "bench", "results")
-LANTERN = os.path.join(ROOT, "build", "bin", "lantern")
-CYCLES_SCRIPT = os.path.join(ROOT, "scenes", "reference", "render_cycles.py")
-
-
-def read_rgb(path):
-    buf = oiio.ImageBuf(path)
-    if buf.has_error:
-        raise SystemExit("cannot read %s: %s" % (path, buf.geterror()))
-    return np.asarray(buf.get_pixels(oiio.FLOAT), dtype=np.float64)[:, :, :3]
-
-
-def reference(scene):
-    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
-    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
-    return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
+from benchlib import RESULTS, TMP, cycles_reference, read_rgb, render_cycles, render_lantern  # noqa: E402
 
 
 # Where each scene's caustic lives (pixel boxes x0, x1, y0, y1 at 256x192),
@@ -69,31 +49,6 @@ def errors(img, ref):
     return rmse, rel
 
 
-def render_lantern(scene, seconds, integrator, out):
-    t0 = time.time()
-    p = subprocess.run([LANTERN, "render", os.path.join(ROOT, "scenes", scene + ".gltf"), "-o", out,
-                        "--width", "256", "--height", "192", "--time", str(seconds), "--seed", "3",
-                        "--integrator", integrator, "-q"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - t0
-    if p.returncode != 0:
-        raise SystemExit(p.stdout)
-    m = re.search(r"(\d+) spp, render ([\d.]+) s", p.stdout)
-    return float(m.group(2)), int(m.group(1)), wall
-
-
-def render_cycles(scene, seconds, out):
-    t0 = time.time()
-    p = subprocess.run(["blender", "-b", "--factory-startup", "--python", CYCLES_SCRIPT, "--",
-                        os.path.join(ROOT, "scenes", scene + ".gltf"), out, "--width", "256", "--height", "192",
-                        "--samples", "1000000", "--seed", "3", "--time-limit", str(seconds)],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - t0
-    if p.returncode != 0:
-        raise SystemExit(p.stdout[-3000:])
-    render = float(re.search(r"LANTERN_CYCLES_RENDER_SECONDS ([\d.]+)", p.stdout).group(1))
-    return render, -1, wall  # Cycles records only the requested count, not what a time limit reached
-
-
 def false_colour(err, path, title, vmax):
     plt.figure(figsize=(4, 3.3))
     plt.imshow(err, cmap="inferno", vmin=0, vmax=vmax)
@@ -111,22 +66,25 @@ def main():
     ap.add_argument("--budgets", nargs="+", type=float, default=[1, 2, 4, 8])
     ap.add_argument("--integrators", nargs="+", default=["path"])
     ap.add_argument("--name", default="equal_time", help="results file name (without .md)")
+    ap.add_argument("--set", dest="sets", action="append", default=[], help="renderer parameter for Lantern, name=value")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
-    tmp = os.path.join(ROOT, "build", "bench_tmp")
+    tmp = TMP
     os.makedirs(tmp, exist_ok=True)
     rows = []
     for scene in args.scenes:
-        ref, ref_noise = reference(scene)
+        ref, ref_noise = cycles_reference(scene)
         curves = {}
         last = {}
         for budget in args.budgets:
             for name in args.integrators + ["cycles"]:
                 out = os.path.join(tmp, "%s_%s_%g.exr" % (scene, name, budget))
                 if name == "cycles":
-                    render, spp, wall = render_cycles(scene, budget, out)
+                    render, wall = render_cycles(scene, out, budget)
+                    spp = -1  # Cycles records only the requested count, not what a time limit reached
                 else:
-                    render, spp, wall = render_lantern(scene, budget, name, out)
+                    st = render_lantern(scene, out, seconds=budget, integrator=name, sets=args.sets)
+                    render, spp, wall = st["preprocess_seconds"] + st["render_seconds"], st["spp_done"], st["wall"]
                 img = read_rgb(out)
                 rmse, rel = errors(img, ref)
                 curves.setdefault(name, []).append((render, rmse))
@@ -155,8 +113,8 @@ def main():
              "256x192, seed 3, both renderers on all cores of this machine in one run. "
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
              "'overhead' is start-up and scene load outside the render budget.", "",
-             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | caustic-region MSE | Cycles / this caustic MSE |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     cyc = {(r[0], r[1]): r[6] for r in rows if r[2] == "cycles"}
     cyc_region = {(r[0], r[1]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
@@ -164,8 +122,8 @@ def main():
         region = "-" if np.isnan(r[9]) else "%.6f" % r[9]
         region_ratio = "-" if np.isnan(r[9]) else "%.1fx" % (cyc_region[(r[0], r[1])] / r[9])
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %s | %s |" % (
-            r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, region, region_ratio))
+        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s |" % (
+            r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
         f.write(text)

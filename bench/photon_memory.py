@@ -28,27 +28,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULTS = os.path.join(ROOT, "bench", "results")
-LANTERN = os.path.join(ROOT, "build", "bin", "lantern")
-TMP = os.path.join(ROOT, "build", "bench_tmp")
-
-
-def read_rgb(path):
-    return np.asarray(oiio.ImageBuf(path).get_pixels(oiio.FLOAT), dtype=np.float64)[:, :, :3]
+from benchlib import LANTERN, RESULTS, ROOT, TMP, cycles_reference, read_rgb, run  # noqa: E402
 
 
 def reference(scene):
-    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
-    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
-    return (a + b) / 2
-
-
-def run(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if p.returncode != 0:
-        raise SystemExit(p.stdout)
-    return p.stdout
+    return cycles_reference(scene)[0]
 
 
 def visualize(scene, n, importance):

@@ -257,10 +257,12 @@ def cornell_glass():
     return s
 
 
-def rooms_10x10():
-    """100 rooms of 4 x 4 x 2.5 m in a grid, one ceiling light each, doors
-    between some neighbours; the camera stands in room (4, 4)."""
-    s = Scene("rooms-10x10")
+def rooms_grid(name, lamps_in_room):
+    """100 rooms of 4 x 4 x 2.5 m in a grid, doors between some neighbours;
+    the camera stands in room (4, 4). lamps_in_room(i, j) gives how many
+    ceiling lamps room (i, j) has: a room's lamps share 0.36 m^2 of the same
+    radiance, so every lit room gets the same light however it is split."""
+    s = Scene(name)
     n, size, height = 10, 4.0, 2.5
     white = s.material("wall", (0.7, 0.7, 0.7))
     s.quads("floor", [rect_y(0, 0, n * size, 0, n * size, 1)], s.material("floor", (0.6, 0.55, 0.5)))
@@ -288,14 +290,46 @@ def rooms_10x10():
     lamps = []
     for i in range(n):
         for j in range(n):
-            cx, cz = (i + 0.5) * size, (j + 0.5) * size
-            lamps.append(rect_y(height - 0.01, cx - 0.3, cx + 0.3, cz - 0.3, cz + 0.3, -1))
+            k = lamps_in_room(i, j)
+            if k == 0:
+                continue
+            cols = int(math.ceil(math.sqrt(k)))
+            rows = int(math.ceil(k / cols))
+            half = 0.3 / math.sqrt(k)
+            for m in range(k):
+                # lamps on a cols x rows grid over the middle 2.4 m of the ceiling
+                fx = 0.5 if cols == 1 else (m % cols) / (cols - 1)
+                fz = 0.5 if rows == 1 else (m // cols) / (rows - 1)
+                cx = i * size + 0.8 + 2.4 * fx if k > 1 else (i + 0.5) * size
+                cz = j * size + 0.8 + 2.4 * fz if k > 1 else (j + 0.5) * size
+                lamps.append(rect_y(height - 0.01, cx - half, cx + half, cz - half, cz + half, -1))
     # one primitive per lamp: each lamp is its own light (own light id)
+    digits = max(2, len(str(len(lamps) - 1)))
     for k, q in enumerate(lamps):
-        s.quads("lamp_%02d" % k, [q], light)
+        s.quads("lamp_%0*d" % (digits, k), [q], light)
     c = (4 * size, 4 * size)
     s.look_at((c[0] + 0.4, 1.6, c[1] + 3.6), (c[0] + 2.2, 1.3, c[1] + 0.3), 60, 4 / 3)
     return s
+
+
+def rooms_10x10():
+    """One ceiling lamp per room: 100 lights, a few of which reach the camera's room."""
+    return rooms_grid("rooms-10x10", lambda i, j: 1)
+
+
+def rooms_1000():
+    """rooms-10x10 with each room's lamp split into ten: 1,000 lights."""
+    return rooms_grid("rooms-1000", lambda i, j: 10)
+
+
+def rooms_scaling(total):
+    """For the cost-per-light benchmark: the camera's room keeps 4 lamps, the
+    other total - 4 are spread over the rooms that share no door with it."""
+    near = {(4, 4), (3, 4), (5, 4), (4, 3), (4, 5)}
+    others = [(i, j) for i in range(10) for j in range(10) if (i, j) not in near]
+    rest = total - 4
+    per = {r: rest // len(others) + (1 if k < rest % len(others) else 0) for k, r in enumerate(others)}
+    return rooms_grid("rooms-lights-%d" % total, lambda i, j: 4 if (i, j) == (4, 4) else per.get((i, j), 0))
 
 
 def door_slit():
@@ -376,10 +410,18 @@ def indirect_caustic():
     return s
 
 
-SCENES = [cornell_box, cornell_glass, rooms_10x10, door_slit, occluded_lights, indirect_caustic]
+SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic]
 
 
 def main():
+    if len(sys.argv) > 2 and sys.argv[1] == "--scaling":
+        # scenes/generate.py --scaling OUTDIR: the light-count benchmark's scenes (not kept in git)
+        for total in (10, 100, 1000, 10000):
+            s = rooms_scaling(total)
+            path = os.path.join(sys.argv[2], s.name + ".gltf")
+            s.write(path)
+            print("wrote", path)
+        return
     out = sys.argv[1] if len(sys.argv) > 1 else HERE
     for make in SCENES:
         s = make()

@@ -44,3 +44,11 @@ add_test(NAME gltf_corpus_smoke
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/corpus_smoke_test.py $<TARGET_FILE:lantern_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples ${CMAKE_BINARY_DIR}/corpus_smoke)
 set_tests_properties(gltf_corpus_smoke PROPERTIES TIMEOUT 900)
+
+# The Blender add-on, installed from the built zip into a fresh user scripts
+# folder, in headless Blender: against Cycles, cancel, warnings, bad setups.
+add_test(NAME blender_addon
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" blender -b --factory-startup --python \"$2\" -- --zip \"$3\" --source \"$4\" --work \"$1\""
+                 sh ${CMAKE_BINARY_DIR}/blender_addon_test ${CMAKE_CURRENT_SOURCE_DIR}/blender/addon_test.py
+                 ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip ${PROJECT_SOURCE_DIR}/blender_addon/lantern)
+set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)

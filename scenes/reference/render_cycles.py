@@ -32,6 +32,7 @@ def parse_args():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--time-limit", type=float, default=0.0)
     p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--max-bounces", type=int, default=32, help="0: direct light only")
     return p.parse_args(argv)
 
 
@@ -144,7 +145,7 @@ def setup_cycles(args):
     c.caustics_refractive = True
     for attr in ("max_bounces", "diffuse_bounces", "glossy_bounces", "transmission_bounces",
                  "transparent_max_bounces", "volume_bounces"):
-        setattr(c, attr, 32)
+        setattr(c, attr, args.max_bounces)
     c.time_limit = args.time_limit
     for vl in scene.view_layers:
         vl.cycles.use_denoising = False

@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -58,6 +60,41 @@ const char* phase_label(LTNPhase p) {
     case LTN_PHASE_LIGHT_IDS: return "light ids";
     default: return "starting";
   }
+}
+
+// The statistics as JSON, every field under its C API name.
+bool write_stats_json(const LTNStatistics& st, bool cancelled, const std::string& path) {
+  nlohmann::json j = {{"cancelled", cancelled},
+                      {"samples", st.samples},
+                      {"rays", st.rays},
+                      {"invalid_samples", st.invalid_samples},
+                      {"preprocess_seconds", st.preprocess_seconds},
+                      {"render_seconds", st.render_seconds},
+                      {"film_bytes", st.film_bytes},
+                      {"scene_bytes", st.scene_bytes},
+                      {"peak_memory_bytes", st.peak_memory_bytes},
+                      {"spp_done", st.spp_done},
+                      {"width", st.width},
+                      {"height", st.height},
+                      {"importons", st.importons},
+                      {"photons_traced", st.photons_traced},
+                      {"global_photons", st.global_photons},
+                      {"caustic_photons", st.caustic_photons},
+                      {"photon_map_bytes", st.photon_map_bytes},
+                      {"importon_map_bytes", st.importon_map_bytes},
+                      {"photon_record_bytes", st.photon_record_bytes},
+                      {"importance_scale", st.importance_scale},
+                      {"photon_trace_seconds", st.photon_trace_seconds},
+                      {"photon_build_seconds", st.photon_build_seconds},
+                      {"light_sampler", st.light_sampler},
+                      {"shading_points", st.shading_points},
+                      {"average_lights_on", st.average_lights_on},
+                      {"light_id_photons", st.light_id_photons},
+                      {"light_id_bytes", st.light_id_bytes},
+                      {"light_query_radius", st.light_query_radius}};
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+  return bool(f);
 }
 
 // Applies one --set name=value, converting by the parameter's declared type.
@@ -134,6 +171,7 @@ struct RenderOptions {
   double time = -1;
   std::vector<std::string> sets;
   bool quiet = false;
+  std::string stats_json;
 };
 
 int run_render(const RenderOptions& o) {
@@ -205,6 +243,8 @@ int run_render(const RenderOptions& o) {
                  human_bytes(double(st.light_id_bytes)).c_str(), st.light_query_radius);
   else
     std::fprintf(stderr, "lantern: direct light: light.sampler %s\n", st.light_sampler);
+  if (!o.stats_json.empty() && !write_stats_json(st, result == LTN_ERROR_CANCELLED, o.stats_json))
+    return report(("cannot write " + o.stats_json).c_str());
   if (st.invalid_samples)
     std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
                  (unsigned long long)st.invalid_samples);
@@ -289,6 +329,7 @@ int main(int argc, char** argv) {
   render->add_option("--set", ro.sets, "set a renderer parameter: name=value (see --help-params)");
   render->add_flag("--help-params", help_params, "list every renderer parameter with its default and meaning");
   render->add_flag("-q,--quiet", ro.quiet, "no progress bar");
+  render->add_option("--stats-json", ro.stats_json, "also write the render statistics to this JSON file (for scripts and farms)");
 
   std::string info_scene, info_camera;
   CLI::App* info = app.add_subcommand("info", "print a scene's counts (triangles, lights, materials) and bounds");

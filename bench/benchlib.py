@@ -1,0 +1,70 @@
+"""What the benchmark scripts share: paths, image reading, the references,
+and running Lantern's CLI and Blender Cycles with a time budget."""
+import json
+import os
+import re
+import subprocess
+import time
+
+import numpy as np
+import OpenImageIO as oiio
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULTS = os.path.join(ROOT, "bench", "results")
+TMP = os.path.join(ROOT, "build", "bench_tmp")
+LANTERN = os.path.join(ROOT, "build", "bin", "lantern")
+CYCLES_SCRIPT = os.path.join(ROOT, "scenes", "reference", "render_cycles.py")
+
+
+def scene_path(scene):
+    return scene if scene.endswith((".gltf", ".glb")) else os.path.join(ROOT, "scenes", scene + ".gltf")
+
+
+def read_rgb(path):
+    buf = oiio.ImageBuf(path)
+    if buf.has_error:
+        raise SystemExit("cannot read %s: %s" % (path, buf.geterror()))
+    return np.asarray(buf.get_pixels(oiio.FLOAT), dtype=np.float64)[:, :, :3]
+
+
+def cycles_reference(scene):
+    """Mean of the two committed Cycles references, and their own RMS noise."""
+    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
+    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
+    return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
+
+
+def run(cmd):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if p.returncode != 0:
+        raise SystemExit(" ".join(cmd) + "\n" + p.stdout[-3000:])
+    return p.stdout
+
+
+def render_lantern(scene, out, seconds=None, spp=None, integrator="path", sets=(), seed=3, width=256, height=192):
+    """Renders with the CLI; returns its statistics (dict, as --stats-json writes them) plus 'wall'."""
+    stats = out + ".json"
+    cmd = [LANTERN, "render", scene_path(scene), "-o", out, "--width", str(width), "--height", str(height),
+           "--seed", str(seed), "--integrator", integrator, "-q", "--stats-json", stats]
+    if seconds is not None:
+        cmd += ["--time", str(seconds)]
+    if spp is not None:
+        cmd += ["--spp", str(spp)]
+    for s in sets:
+        cmd += ["--set", s]
+    t0 = time.time()
+    run(cmd)
+    with open(stats) as f:
+        st = json.load(f)
+    st["wall"] = time.time() - t0
+    return st
+
+
+def render_cycles(scene, out, seconds, max_bounces=32, seed=3, width=256, height=192):
+    """Cycles with a time limit; returns (render seconds, wall seconds)."""
+    t0 = time.time()
+    text = run(["blender", "-b", "--factory-startup", "--python", CYCLES_SCRIPT, "--", scene_path(scene), out,
+                "--width", str(width), "--height", str(height), "--samples", "1000000", "--seed", str(seed),
+                "--time-limit", str(seconds), "--max-bounces", str(max_bounces)])
+    render = float(re.search(r"LANTERN_CYCLES_RENDER_SECONDS ([\d.]+)", text).group(1))
+    return render, time.time() - t0

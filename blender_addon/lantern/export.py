@@ -1,0 +1,368 @@
+"""Blender depsgraph -> Lantern scene, through the C API only.
+
+What Cycles 3.4 would render is what Lantern gets: every visible object
+instance (collection instances, particles, geometry-node instances) with its
+evaluated mesh (modifiers applied), per-triangle materials and split
+normals; lights, world and camera converted with Cycles' conventions
+(BLENDER.md in the project's docs). Meshes are read with foreach_get into
+numpy and handed to the library without Python loops, so a 1M-triangle
+scene exports in well under a second.
+"""
+import ctypes
+import math
+
+import numpy as np
+
+from . import _lib
+
+
+def _bytes(s):
+    return s.encode("utf-8")
+
+
+def _column_major(m):
+    """A mathutils 4x4 Matrix as 16 floats, column by column (the C API's layout)."""
+    return [m[r][c] for c in range(4) for r in range(4)]
+
+
+def _as_ptr(a, ctype):
+    return a.ctypes.data_as(ctypes.POINTER(ctype))
+
+
+class Exporter:
+    """Builds one committed LTNScene from a depsgraph. `warn(text)` collects
+    what a user should know (unsupported nodes, missing textures, ...),
+    each message once."""
+
+    def __init__(self, device, depsgraph, warn):
+        self.lib = _lib.load()
+        self.device = device
+        self.depsgraph = depsgraph
+        self._warned = set()
+        self._warn = warn
+        self.scene = self.lib.ltnNewScene(device)
+        if not self.scene:
+            _lib.check(1, "cannot create a scene")
+        self.materials = {}   # Blender material (or None) -> scene material index
+        self.mesh_cache = {}  # evaluated object name -> numpy arrays
+        self.triangles = 0
+        self.handles = []     # objects to release once the scene is committed
+
+    def warn(self, text):
+        if text not in self._warned:
+            self._warned.add(text)
+            self._warn(text)
+
+    # ---- parameters -------------------------------------------------------
+    def _set(self, obj, name, value):
+        lib = self.lib
+        if isinstance(value, bool):
+            code = lib.ltnSetBool(obj, _bytes(name), int(value))
+        elif isinstance(value, int):
+            code = lib.ltnSetInt(obj, _bytes(name), value)
+        elif isinstance(value, float):
+            code = lib.ltnSetFloat(obj, _bytes(name), value)
+        elif isinstance(value, str):
+            code = lib.ltnSetString(obj, _bytes(name), _bytes(value))
+        elif len(value) == 3:
+            code = lib.ltnSetFloat3(obj, _bytes(name), float(value[0]), float(value[1]), float(value[2]))
+        else:
+            arr = (ctypes.c_float * len(value))(*value)
+            code = lib.ltnSetFloatArray(obj, _bytes(name), arr, len(value))
+        _lib.check(code, "parameter %s" % name)
+
+    def _commit(self, obj, what):
+        _lib.check(self.lib.ltnCommit(obj), what)
+
+    def _keep(self, handle, what):
+        if not handle:
+            _, message = _lib.last_error()
+            raise _lib.LanternError(what, 1, message)
+        self.handles.append(handle)
+        return handle
+
+    # ---- materials --------------------------------------------------------
+    def material_index(self, mat):
+        if mat in self.materials:
+            return self.materials[mat]
+        kind, params = self.translate_material(mat)
+        m = self._keep(self.lib.ltnNewMaterial(self.device, _bytes(kind)), "material")
+        for k, v in params.items():
+            self._set(m, k, v)
+        self._commit(m, "material '%s'" % (mat.name if mat else "default"))
+        index = self.lib.ltnSceneAttachMaterial(self.scene, m)
+        if index < 0:
+            _lib.check(1, "attach material")
+        self.materials[mat] = index
+        return index
+
+    def _input(self, node, name, mat):
+        """An input's value; a linked input warns and falls back to its default,
+        except Base Color from an Image Texture, which becomes the texture."""
+        sock = node.inputs.get(name)
+        if sock is None:
+            return None
+        if sock.is_linked:
+            src = sock.links[0].from_node
+            if name in ("Base Color", "Color") and src.type == "TEX_IMAGE" and src.image is not None:
+                return ("texture", src.image)
+            self.warn("material '%s': input '%s' is driven by a %s node, which Lantern does not evaluate; "
+                      "its own value is used" % (mat.name, name, src.bl_idname))
+        v = sock.default_value
+        try:
+            return tuple(v)[:3]
+        except TypeError:
+            return float(v)
+
+    def _texture_path(self, image, mat):
+        import bpy
+        if image.packed_file is not None or not image.filepath:
+            self.warn("material '%s': image '%s' is packed or generated; Lantern reads textures from files, "
+                      "so the colour is used instead" % (mat.name, image.name))
+            return None
+        return bpy.path.abspath(image.filepath, library=image.library)
+
+    def _color(self, value, params, mat):
+        if isinstance(value, tuple) and value and value[0] == "texture":
+            path = self._texture_path(value[1], mat)
+            if path:
+                params["base_color_texture"] = path
+            return (1.0, 1.0, 1.0)
+        return value
+
+    def translate_material(self, mat):
+        """(kind, parameters) for a Blender material: Principled, Diffuse,
+        Glossy (sharp -> mirror), Glass and Emission; anything else is
+        diffuse with the material's colour, with one warning."""
+        if mat is None:
+            return "diffuse", {"base_color": (0.8, 0.8, 0.8)}
+        fallback = ("diffuse", {"base_color": tuple(mat.diffuse_color)[:3]})
+        if not mat.use_nodes or mat.node_tree is None:
+            return fallback
+        out = mat.node_tree.get_output_node("CYCLES")
+        if out is None or not out.inputs["Surface"].is_linked:
+            self.warn("material '%s' has no surface shader connected: rendered diffuse" % mat.name)
+            return fallback
+        node = out.inputs["Surface"].links[0].from_node
+        params = {}
+        t = node.type
+        if t == "BSDF_PRINCIPLED":
+            color = self._color(self._input(node, "Base Color", mat), params, mat)
+            metallic = self._input(node, "Metallic", mat)
+            transmission = self._input(node, "Transmission", mat)
+            emission = self._input(node, "Emission", mat)
+            strength = self._input(node, "Emission Strength", mat)
+            params["base_color"] = color
+            if max(emission) > 0 and strength > 0:
+                params["emission"] = emission
+                params["emission_strength"] = strength
+            if transmission >= 0.5:
+                params["ior"] = self._input(node, "IOR", mat)
+                return "glass", params
+            if metallic >= 0.5:
+                return "mirror", params
+            return "diffuse", params
+        if t == "BSDF_DIFFUSE":
+            params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
+            return "diffuse", params
+        if t == "BSDF_GLOSSY":
+            params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
+            if node.distribution != "SHARP" and self._input(node, "Roughness", mat) > 0:
+                self.warn("material '%s': rough Glossy is rendered as a sharp mirror (rough metals come "
+                          "with Lantern's microfacet materials)" % mat.name)
+            return "mirror", params
+        if t == "BSDF_GLASS":
+            params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
+            params["ior"] = self._input(node, "IOR", mat)
+            if node.distribution != "SHARP" and self._input(node, "Roughness", mat) > 0:
+                self.warn("material '%s': rough Glass is rendered as smooth glass" % mat.name)
+            return "glass", params
+        if t == "EMISSION":
+            color = self._input(node, "Color", mat)
+            strength = self._input(node, "Strength", mat)
+            return "diffuse", {"base_color": (0.0, 0.0, 0.0), "emission": color, "emission_strength": strength}
+        self.warn("material '%s': the %s node is not supported; rendered diffuse with the material's colour"
+                  % (mat.name, node.bl_idname))
+        return fallback
+
+    # ---- meshes -----------------------------------------------------------
+    def mesh_arrays(self, obj):
+        key = obj.name
+        if key in self.mesh_cache:
+            return self.mesh_cache[key]
+        try:
+            me = obj.to_mesh()
+        except RuntimeError:
+            me = None
+        if me is None:
+            self.mesh_cache[key] = None
+            return None
+        try:
+            me.calc_loop_triangles()
+            me.calc_normals_split()
+            n = len(me.loop_triangles)
+            if n == 0:
+                self.mesh_cache[key] = None
+                return None
+            co = np.empty(len(me.vertices) * 3, np.float32)
+            me.vertices.foreach_get("co", co)
+            tri = np.empty(n * 3, np.int32)
+            me.loop_triangles.foreach_get("vertices", tri)
+            normals = np.empty(n * 9, np.float32)
+            me.loop_triangles.foreach_get("split_normals", normals)
+            mat = np.empty(n, np.int32)
+            me.loop_triangles.foreach_get("material_index", mat)
+            uv = None
+            if me.uv_layers.active is not None:
+                loops = np.empty(n * 3, np.int32)
+                me.loop_triangles.foreach_get("loops", loops)
+                uvs = np.empty(len(me.loops) * 2, np.float32)
+                me.uv_layers.active.data.foreach_get("uv", uvs)
+                uv = np.ascontiguousarray(uvs.reshape(-1, 2)[loops])
+                uv[:, 1] = 1 - uv[:, 1]  # Blender's v runs up the image, Lantern's (glTF's) down
+            # Split normals differ per corner: every triangle gets its own three vertices.
+            positions = np.ascontiguousarray(co.reshape(-1, 3)[tri])
+            slots = [s.material for s in obj.material_slots]
+            arrays = dict(positions=positions, normals=normals.reshape(-1, 3), uv=uv, material_index=mat,
+                          slots=slots, count=n)
+        finally:
+            obj.to_mesh_clear()
+        self.mesh_cache[key] = arrays
+        return arrays
+
+    def add_mesh(self, obj, matrix):
+        a = self.mesh_arrays(obj)
+        if a is None:
+            return
+        lib = self.lib
+        # Scene material per slot, then per triangle.
+        slot_index = [self.material_index(m) for m in a["slots"]] or [self.material_index(None)]
+        lut = np.asarray(slot_index, np.uint32)
+        tri_mat = lut[np.clip(a["material_index"], 0, len(lut) - 1)]
+        n = a["count"]
+        indices = np.arange(n * 3, dtype=np.uint32)
+        m = self._keep(lib.ltnNewMesh(self.device), "mesh")
+        what = "mesh '%s'" % obj.name
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_POSITION, a["positions"].ctypes.data, n * 3), what)
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_NORMAL, a["normals"].ctypes.data, n * 3), what)
+        if a["uv"] is not None:
+            _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_UV, a["uv"].ctypes.data, n * 3), what)
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_INDEX, indices.ctypes.data, n), what)
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_MATERIAL, tri_mat.ctypes.data, n), what)
+        self._set(m, "transform", _column_major(matrix))
+        self._commit(m, what)
+        if lib.ltnSceneAttachMesh(self.scene, m) < 0:
+            _lib.check(1, what)
+        self.triangles += n
+
+    # ---- lights -----------------------------------------------------------
+    def add_light(self, obj, matrix):
+        data = obj.data
+        loc, rot, scale = matrix.decompose()
+        rot3 = rot.to_matrix()
+        down = rot3 @ _vec(0, 0, -1)
+        up = rot3 @ _vec(0, 1, 0)
+        color = tuple(data.color)
+        kind, params = None, {}
+        if data.type in ("POINT", "SPOT"):
+            kind = data.type.lower()
+            params = {"position": tuple(loc), "strength": data.energy / (4 * math.pi),
+                      "radius": float(data.shadow_soft_size)}
+            if data.type == "SPOT":
+                params.update(direction=tuple(down), spot_size=float(data.spot_size), spot_blend=float(data.spot_blend))
+        elif data.type == "AREA":
+            sx = data.size * scale.x
+            sy = (data.size if data.shape in ("SQUARE", "DISK") else data.size_y) * scale.y
+            disk = data.shape in ("DISK", "ELLIPSE")
+            area = (math.pi / 4 if disk else 1.0) * sx * sy
+            if area <= 0:
+                self.warn("light '%s' has zero area and is left out" % obj.name)
+                return
+            kind = "disk" if disk else "rect"
+            params = {"position": tuple(loc), "direction": tuple(down), "up": tuple(up), "size_x": sx, "size_y": sy,
+                      "strength": data.energy / (4 * area)}
+        elif data.type == "SUN":
+            kind = "sun"
+            params = {"direction": tuple(down), "strength": float(data.energy), "angle": float(data.angle)}
+        else:
+            self.warn("light '%s' of type %s is not supported" % (obj.name, data.type))
+            return
+        params["color"] = color
+        light = self._keep(self.lib.ltnNewLight(self.device, _bytes(kind)), "light")
+        for k, v in params.items():
+            self._set(light, k, v)
+        self._commit(light, "light '%s'" % obj.name)
+        if self.lib.ltnSceneAttachLight(self.scene, light) < 0:
+            _lib.check(1, "light '%s'" % obj.name)
+
+    # ---- world and camera ---------------------------------------------------
+    def world_color(self, world):
+        if world is None:
+            return (0.0, 0.0, 0.0)
+        if not world.use_nodes or world.node_tree is None:
+            return tuple(world.color)
+        out = world.node_tree.get_output_node("CYCLES")
+        if out is None or not out.inputs["Surface"].is_linked:
+            return (0.0, 0.0, 0.0)
+        node = out.inputs["Surface"].links[0].from_node
+        if node.type != "BACKGROUND":
+            self.warn("world: the %s node is not supported; the world renders black" % node.bl_idname)
+            return (0.0, 0.0, 0.0)
+        if node.inputs["Color"].is_linked:
+            self.warn("world: a textured background is not supported; its colour value is used")
+        c = node.inputs["Color"].default_value
+        s = node.inputs["Strength"].default_value
+        return (c[0] * s, c[1] * s, c[2] * s)
+
+    def set_camera(self, scene, width, height):
+        cam_obj = scene.camera
+        if cam_obj is None:
+            raise _lib.LanternError("scene", 7, "the scene has no active camera (Scene properties > Camera)")
+        cam_obj = cam_obj.evaluated_get(self.depsgraph)
+        data = cam_obj.data
+        loc, rot, _ = cam_obj.matrix_world.decompose()
+        from mathutils import Matrix
+        m = Matrix.Translation(loc) @ rot.to_matrix().to_4x4()  # no scale: it would scale the rays
+        ortho = data.type == "ORTHO"
+        if data.type == "PANO":
+            self.warn("panoramic cameras are not supported: rendered as perspective")
+        cam = self._keep(self.lib.ltnNewCamera(self.device, b"orthographic" if ortho else b"perspective"), "camera")
+        fit = data.sensor_fit
+        if ortho:
+            self._set(cam, "ortho_size", float(data.ortho_scale))
+        else:
+            sensor = data.sensor_height if fit == "VERTICAL" else data.sensor_width
+            self._set(cam, "fov", 2 * math.atan(0.5 * sensor / data.lens))
+        self._set(cam, "sensor_fit", fit.lower())
+        self._set(cam, "shift_x", float(data.shift_x))
+        self._set(cam, "shift_y", float(data.shift_y))
+        self._set(cam, "near_clip", float(data.clip_start))
+        self._set(cam, "aspect", float(width) / float(height))
+        self._set(cam, "transform", _column_major(m))
+        self._commit(cam, "camera '%s'" % cam_obj.name)
+        _lib.check(self.lib.ltnSceneSetCamera(self.scene, cam), "camera")
+
+    # ---- everything -------------------------------------------------------
+    def export(self, width, height):
+        scene = self.depsgraph.scene
+        lights = 0
+        for inst in self.depsgraph.object_instances:
+            obj = inst.object
+            if obj.type == "LIGHT":
+                self.add_light(obj, inst.matrix_world.copy())
+                lights += 1
+            elif obj.type in ("MESH", "CURVE", "SURFACE", "META", "FONT", "CURVES"):
+                self.add_mesh(obj, inst.matrix_world.copy())
+        self._set(self.scene, "world_color", self.world_color(scene.world))
+        self.set_camera(scene, width, height)
+        _lib.check(self.lib.ltnCommit(self.scene), "scene")
+        for h in self.handles:
+            self.lib.ltnRelease(h)
+        self.handles = []
+        self.mesh_cache = {}
+        return self.scene
+
+
+def _vec(x, y, z):
+    from mathutils import Vector
+    return Vector((x, y, z))

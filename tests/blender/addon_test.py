@@ -1,0 +1,447 @@
+"""The Blender add-on, tested inside headless Blender 3.4 (run by ctest):
+
+  BLENDER_USER_SCRIPTS=DIR blender -b --factory-startup --python addon_test.py -- \
+      --zip build/lantern-blender-addon.zip --source blender_addon/lantern --work DIR
+
+- installs the add-on from the built zip into a fresh user scripts folder and enables it;
+- for scenes built here through bpy (each light type, each material kind,
+  instancing, sensor fits and shift), Lantern and Cycles agree: mean within
+  3% per channel, and the per-pixel RMSE between the two renderers' two-seed
+  means within 1.3x the noise both predict (the test of tests/cycles/crosscheck.py);
+- resolution percentage and render border; a cancelled render (the engine's
+  test_break polled) returns within 0.5 s with a valid image;
+- an unsupported node warns, a scene without lights renders black with a
+  warning, and a missing library gives a readable error when enabling.
+Prints PASS/FAIL lines and exits non-zero on any failure.
+"""
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import addon_utils
+import bpy
+import numpy as np
+
+args = None
+passed = failed = 0
+
+
+def check(ok, text):
+    global passed, failed
+    print(("PASS " if ok else "FAIL ") + text, flush=True)
+    if ok:
+        passed += 1
+    else:
+        failed += 1
+
+
+# ---- scene building ----------------------------------------------------------
+
+def clear_scene():
+    for coll in (bpy.data.objects, bpy.data.meshes, bpy.data.lights, bpy.data.materials, bpy.data.cameras,
+                 bpy.data.images, bpy.data.collections, bpy.data.worlds):
+        for item in list(coll):
+            coll.remove(item)
+    sc = bpy.context.scene
+    world = bpy.data.worlds.new("black")
+    world.use_nodes = False
+    world.color = (0, 0, 0)
+    sc.world = world
+    return sc
+
+
+def material(name, kind="diffuse", color=(0.8, 0.8, 0.8), **inputs):
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    nt = m.node_tree
+    nt.nodes.clear()
+    out = nt.nodes.new("ShaderNodeOutputMaterial")
+    node = nt.nodes.new({"principled": "ShaderNodeBsdfPrincipled", "diffuse": "ShaderNodeBsdfDiffuse",
+                         "glossy": "ShaderNodeBsdfGlossy", "glass": "ShaderNodeBsdfGlass",
+                         "emission": "ShaderNodeEmission", "toon": "ShaderNodeBsdfToon"}[kind])
+    color_input = "Base Color" if kind == "principled" else "Color"
+    node.inputs[color_input].default_value = tuple(color) + (1.0,)
+    if kind in ("glossy", "glass"):
+        node.distribution = "SHARP"
+    if kind == "principled":
+        node.inputs["Specular"].default_value = 0.0  # Lantern's Principled has no specular layer yet
+        node.inputs["Roughness"].default_value = 0.0
+    for k, v in inputs.items():
+        node.inputs[k].default_value = v
+    nt.links.new(node.outputs[0], out.inputs["Surface"])
+    return m
+
+
+def add_mesh(name, verts, faces, mat):
+    me = bpy.data.meshes.new(name)
+    me.from_pydata(verts, [], faces)
+    me.update()
+    obj = bpy.data.objects.new(name, me)
+    bpy.context.scene.collection.objects.link(obj)
+    if mat:
+        me.materials.append(mat)
+    return obj
+
+
+def add_box(name, lo, hi, mat, inward=False):
+    (x0, y0, z0), (x1, y1, z1) = lo, hi
+    v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0), (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
+    f = [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (2, 3, 7, 6), (1, 2, 6, 5), (0, 4, 7, 3)]
+    if inward:
+        f = [tuple(reversed(q)) for q in f]
+    return add_mesh(name, v, f, mat)
+
+
+def add_sphere(name, loc, radius, mat):
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=32, ring_count=16, radius=radius, location=loc)
+    obj = bpy.context.active_object
+    obj.name = name
+    obj.data.materials.append(mat)
+    bpy.ops.object.shade_smooth()
+    return obj
+
+
+def add_light(kind, loc, energy, rotation=(0, 0, 0), **props):
+    data = bpy.data.lights.new(kind.lower(), kind)
+    data.energy = energy
+    for k, v in props.items():
+        setattr(data, k, v)
+    obj = bpy.data.objects.new(kind.lower(), data)
+    obj.location = loc
+    obj.rotation_euler = rotation
+    bpy.context.scene.collection.objects.link(obj)
+    return obj
+
+
+def add_camera(loc, rotation, lens=35.0, sensor_fit="AUTO", shift=(0.0, 0.0)):
+    data = bpy.data.cameras.new("cam")
+    data.lens = lens
+    data.sensor_fit = sensor_fit
+    data.shift_x, data.shift_y = shift
+    obj = bpy.data.objects.new("cam", data)
+    obj.location = loc
+    obj.rotation_euler = rotation
+    bpy.context.scene.collection.objects.link(obj)
+    bpy.context.scene.camera = obj
+    return obj
+
+
+def room(floor_mat=None):
+    """A 4 x 4 x 3 m grey room, open nowhere, camera in a corner looking in."""
+    grey = floor_mat or material("grey", "diffuse", (0.6, 0.6, 0.6))
+    add_box("room", (-2, -2, 0), (2, 2, 3), grey, inward=True)
+    add_camera((1.6, -1.6, 1.6), (math.radians(75), 0, math.radians(45)), lens=24)
+
+
+# ---- rendering ----------------------------------------------------------------
+
+def render(engine, path, seed, width=64, height=48, samples=256, percentage=100):
+    sc = bpy.context.scene
+    sc.render.engine = engine
+    sc.render.resolution_x, sc.render.resolution_y = width, height
+    sc.render.resolution_percentage = percentage
+    sc.render.image_settings.file_format = "OPEN_EXR"
+    sc.render.image_settings.color_depth = "32"
+    sc.render.filepath = path
+    sc.view_settings.view_transform = "Standard"
+    if engine == "CYCLES":
+        c = sc.cycles
+        c.device = "CPU"
+        c.samples = samples
+        c.seed = seed
+        c.use_adaptive_sampling = False
+        c.pixel_filter_type = "BOX"
+        c.filter_width = 1.0
+        c.sample_clamp_direct = c.sample_clamp_indirect = 0.0
+        c.light_sampling_threshold = 0.0
+        c.use_denoising = False
+        for vl in sc.view_layers:
+            vl.cycles.use_denoising = False
+        c.caustics_reflective = c.caustics_refractive = True
+        c.max_bounces = c.diffuse_bounces = c.glossy_bounces = c.transmission_bounces = 8
+        c.blur_glossy = 0.0
+    else:
+        sc.lantern.integrator = "path"
+        sc.lantern.samples = samples
+        sc.lantern.time_limit = 0
+        sc.lantern.seed = seed
+    bpy.ops.render.render(write_still=True)
+    img = bpy.data.images.load(path, check_existing=False)
+    w, h = img.size
+    px = np.array(img.pixels[:], dtype=np.float64).reshape(h, w, 4)[:, :, :3]
+    bpy.data.images.remove(img)
+    return px
+
+
+def compare(name, samples=256, tolerance=0.03):
+    d = args.work
+    lantern = [render("LANTERN", os.path.join(d, "%s_lantern_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
+    cycles = [render("CYCLES", os.path.join(d, "%s_cycles_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
+    lm, cm = (lantern[0] + lantern[1]) / 2, (cycles[0] + cycles[1]) / 2
+    mean_l, mean_c = lm.reshape(-1, 3).mean(axis=0), cm.reshape(-1, 3).mean(axis=0)
+    lit = mean_c.max() > 1e-4
+    check(lit, "%s: Cycles' image is not black (mean %s)" % (name, np.round(mean_c, 4)))
+    rel = np.abs(mean_l - mean_c) / np.maximum(mean_c, 1e-6)
+    check(bool(np.all(rel <= tolerance)), "%s: mean per channel within %d%% of Cycles (Lantern %s, Cycles %s)" % (
+        name, round(100 * tolerance), np.round(mean_l, 4), np.round(mean_c, 4)))
+    var_l = np.mean((lantern[0] - lantern[1]) ** 2) / 4
+    var_c = np.mean((cycles[0] - cycles[1]) ** 2) / 4
+    rmse = math.sqrt(np.mean((lm - cm) ** 2))
+    bound = 1.3 * math.sqrt(var_l + var_c)
+    check(rmse <= bound, "%s: per-pixel RMSE %.5f within the noise of both (%.5f)" % (name, rmse, bound))
+
+
+def lantern_module(name):
+    return sys.modules["lantern." + name]
+
+
+# ---- the cases ------------------------------------------------------------------
+
+def test_install_and_enable():
+    bpy.ops.preferences.addon_install(filepath=args.zip, overwrite=True)
+    addon_utils.enable("lantern", default_set=True)
+    check("lantern" in bpy.context.preferences.addons, "the add-on installs from %s and enables" % os.path.basename(args.zip))
+    check(os.path.isfile(os.path.join(os.environ["BLENDER_USER_SCRIPTS"], "addons", "lantern", "lib", "liblantern.so.0")),
+          "the library came with the zip")
+    check(hasattr(bpy.types, "LANTERN_PT_render") and "LANTERN" in {e.bl_idname for e in bpy.types.RenderEngine.__subclasses__()},
+          "Lantern is in the engine list with its panel")
+
+
+def test_light_types():
+    cases = {
+        "point": lambda: add_light("POINT", (0, 0, 2.5), 300.0, shadow_soft_size=0.1),
+        "spot": lambda: add_light("SPOT", (0, 0, 2.8), 800.0, spot_size=math.radians(60), spot_blend=0.3,
+                                  shadow_soft_size=0.05),
+        "area_square": lambda: add_light("AREA", (0, 0, 2.9), 200.0, shape="SQUARE", size=0.8),
+        "area_disk": lambda: add_light("AREA", (0.3, 0.2, 2.9), 200.0, shape="DISK", size=0.8),
+        "area_rect": lambda: add_light("AREA", (0, 0, 2.9), 200.0, shape="RECTANGLE", size=1.0, size_y=0.4),
+        "area_ellipse": lambda: add_light("AREA", (0, 0, 2.9), 200.0, shape="ELLIPSE", size=1.0, size_y=0.5),
+    }
+    for name, make in cases.items():
+        clear_scene()
+        room()
+        add_box("block", (-0.5, -0.3, 0), (0.3, 0.5, 0.8), material("white", "diffuse", (0.8, 0.8, 0.8)))
+        make()
+        compare("light_" + name)
+    # The sun needs an opening: a floor and two walls under an open sky.
+    clear_scene()
+    grey = material("grey", "diffuse", (0.6, 0.6, 0.6))
+    add_mesh("floor", [(-3, -3, 0), (3, -3, 0), (3, 3, 0), (-3, 3, 0)], [(0, 1, 2, 3)], grey)
+    add_mesh("wall", [(-3, 3, 0), (3, 3, 0), (3, 3, 2), (-3, 3, 2)], [(0, 1, 2, 3)], grey)
+    add_box("block", (-0.5, -0.5, 0), (0.5, 0.5, 1.0), material("white", "diffuse", (0.8, 0.8, 0.8)))
+    add_light("SUN", (0, 0, 5), 3.0, rotation=(math.radians(35), math.radians(20), 0), angle=math.radians(5))
+    add_camera((4, -4, 3), (math.radians(65), 0, math.radians(45)), lens=30)
+    compare("light_sun")
+
+
+def test_material_kinds():
+    tex_path = os.path.join(args.work, "checker.png")
+    # 8 x 8 squares of 32 texels: filtering differences stay within a texel
+    # of the squares' edges (Cycles filters 8-bit sRGB texels before
+    # decoding them, Lantern after).
+    img = bpy.data.images.new("checker", 256, 256)
+    px = np.zeros((256, 256, 4), np.float32)
+    px[..., 3] = 1
+    cell = (np.arange(256) // 32) % 2
+    px[(cell[:, None] == 0) & (cell[None, :] == 0), :3] = (0.9, 0.2, 0.1)
+    px[(cell[:, None] == 1) & (cell[None, :] == 1), :3] = (0.1, 0.3, 0.9)
+    img.pixels[:] = px.reshape(-1)
+    img.filepath_raw = tex_path
+    img.file_format = "PNG"
+    img.save()
+
+    def textured():
+        m = material("textured", "principled", (1, 1, 1), Roughness=0.5)
+        nt = m.node_tree
+        tex = nt.nodes.new("ShaderNodeTexImage")
+        tex.image = bpy.data.images.load(tex_path)
+        tex.interpolation = "Linear"  # bilinear, as Lantern filters
+        nt.links.new(tex.outputs["Color"], nt.nodes["Principled BSDF"].inputs["Base Color"])
+        return m
+
+    # Principled's diffuse is Burley's, not Lambert's: at Roughness 0.5 (Blender's
+    # default) the two agree within the noise here, at 0 they do not (issue 7).
+    cases = {
+        "principled_diffuse": lambda: material("p", "principled", (0.2, 0.7, 0.3), Roughness=0.5),
+        "principled_texture": textured,
+        "principled_metallic": lambda: material("m", "principled", (0.9, 0.9, 0.9), Metallic=1.0),
+        "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45),
+        "diffuse": lambda: material("d", "diffuse", (0.7, 0.3, 0.2)),
+        "glossy_sharp": lambda: material("gl", "glossy", (0.9, 0.9, 0.9)),
+        "glass": lambda: material("gs", "glass", (1, 1, 1), IOR=1.5),
+    }
+    for name, make in cases.items():
+        clear_scene()
+        room()
+        m = make()
+        add_sphere("ball", (0, 0, 0.7), 0.7, m)
+        add_light("AREA", (0, 0, 2.9), 300.0, shape="SQUARE", size=1.0)
+        compare("material_" + name, samples=512 if "glass" in name or "metallic" in name or "glossy" in name else 256)
+    # An emissive mesh as the only light (Emission node; Cycles emits from both sides).
+    clear_scene()
+    room()
+    add_box("lamp", (-0.4, -0.4, 2.0), (0.4, 0.4, 2.1), material("em", "emission", (1.0, 0.9, 0.7), Strength=20.0))
+    add_box("block", (-0.5, -0.3, 0), (0.3, 0.5, 0.8), material("white", "diffuse", (0.8, 0.8, 0.8)))
+    compare("material_emission", samples=512)
+
+
+def test_instancing():
+    clear_scene()
+    room()
+    add_light("AREA", (0, 0, 2.9), 300.0, shape="SQUARE", size=1.0)
+    white = material("white", "diffuse", (0.8, 0.8, 0.8))
+    coll = bpy.data.collections.new("props")
+    cube = add_box("prop", (-0.2, -0.2, 0), (0.2, 0.2, 0.5), white)
+    bpy.context.scene.collection.objects.unlink(cube)
+    coll.objects.link(cube)
+    for k, loc in enumerate([(-1, -1, 0), (1, 1, 0), (-1, 1, 0)]):
+        inst = bpy.data.objects.new("instance_%d" % k, None)
+        inst.instance_type = "COLLECTION"
+        inst.instance_collection = coll
+        inst.location = loc
+        bpy.context.scene.collection.objects.link(inst)
+    arr = add_box("array", (0.5, -1.2, 0), (0.7, -1.0, 0.3), white)
+    mod = arr.modifiers.new("array", "ARRAY")
+    mod.count = 3
+    mod.relative_offset_displace = (0, 2.0, 0)
+    compare("instancing")
+    # 3 collection instances x 12 triangles + the array's 3 x 12 + the room's 12
+    check(lantern_module("engine").last_render.get("triangles") == 3 * 12 + 3 * 12 + 12,
+          "instances and the array modifier are exported (%s triangles)" % lantern_module("engine").last_render.get("triangles"))
+
+
+def test_sensor_fits_and_shift():
+    for fit, size, shift in (("HORIZONTAL", (64, 48), (0.1, -0.05)), ("VERTICAL", (64, 48), (0.0, 0.1)),
+                             ("AUTO", (48, 64), (-0.1, 0.0))):
+        clear_scene()
+        room()
+        cam = bpy.context.scene.camera.data
+        cam.sensor_fit = fit
+        cam.shift_x, cam.shift_y = shift
+        add_box("block", (-0.5, -0.3, 0), (0.3, 0.5, 0.8), material("white", "diffuse", (0.8, 0.8, 0.8)))
+        add_light("POINT", (0, 0, 2.5), 300.0, shadow_soft_size=0.1)
+        w, h = size
+        name = "camera_%s_%dx%d" % (fit.lower(), w, h)
+        d = args.work
+        imgs = {}
+        for engine in ("LANTERN", "CYCLES"):
+            imgs[engine] = [render(engine, os.path.join(d, "%s_%s_%d.exr" % (name, engine, s)), s, width=w, height=h)
+                            for s in (1, 2)]
+        lm = (imgs["LANTERN"][0] + imgs["LANTERN"][1]) / 2
+        cm = (imgs["CYCLES"][0] + imgs["CYCLES"][1]) / 2
+        check(lm.shape == cm.shape == (h, w, 3), "%s: image size %s" % (name, lm.shape))
+        var = (np.mean((imgs["LANTERN"][0] - imgs["LANTERN"][1]) ** 2) + np.mean((imgs["CYCLES"][0] - imgs["CYCLES"][1]) ** 2)) / 4
+        rmse = math.sqrt(np.mean((lm - cm) ** 2))
+        check(rmse <= 1.3 * math.sqrt(var), "%s: per-pixel RMSE %.5f within the noise (%.5f): same framing" % (
+            name, rmse, 1.3 * math.sqrt(var)))
+
+
+def test_resolution_and_border():
+    clear_scene()
+    room()
+    add_light("POINT", (0, 0, 2.5), 300.0)
+    full = render("LANTERN", os.path.join(args.work, "full.exr"), 3, width=128, height=96, samples=4, percentage=50)
+    check(full.shape == (48, 64, 3), "resolution percentage 50%% of 128x96 gives %s" % (full.shape[:2],))
+    r = bpy.context.scene.render
+    r.use_border, r.use_crop_to_border = True, True
+    r.border_min_x, r.border_max_x, r.border_min_y, r.border_max_y = 0.25, 0.75, 0.5, 1.0
+    try:
+        part = render("LANTERN", os.path.join(args.work, "border.exr"), 3, width=128, height=96, samples=4, percentage=50)
+    finally:
+        r.use_border = False
+    # Blender's pixels go bottom-up: border_min_y 0.5 is rows 24-47, the image's top half.
+    expect = full[24:48, 16:48]
+    check(part.shape == expect.shape and np.allclose(part, expect, atol=1e-6),
+          "render border delivers exactly the border's pixels (%s)" % (part.shape[:2],))
+
+
+def test_cancel():
+    clear_scene()
+    room()
+    add_light("POINT", (0, 0, 2.5), 300.0)
+    sc = bpy.context.scene
+    engine = lantern_module("engine")
+    engine.debug_break_after = 0.5
+    sc.lantern.samples = 0
+    sc.lantern.time_limit = 60
+    sc.render.engine = "LANTERN"
+    sc.render.resolution_x, sc.render.resolution_y, sc.render.resolution_percentage = 320, 240, 100
+    sc.render.filepath = os.path.join(args.work, "cancel.exr")
+    sc.render.image_settings.file_format = "OPEN_EXR"
+    t0 = time.time()
+    bpy.ops.render.render(write_still=True)
+    wall = time.time() - t0
+    engine.debug_break_after = None
+    latency = engine.last_render.get("cancel_latency_seconds", 99)
+    check(latency < 0.5, "a cancelled render stops %.3f s after test_break (< 0.5 s); whole render %.2f s" % (latency, wall))
+    check(engine.last_render.get("cancelled") is True, "the render reports itself cancelled")
+    img = bpy.data.images.load(sc.render.filepath)
+    px = np.array(img.pixels[:])
+    check(img.size[0] == 320 and np.all(np.isfinite(px)) and px.max() > 0, "the partial image is valid and not empty")
+    sc.lantern.time_limit = 0
+
+
+def test_warnings():
+    clear_scene()
+    room()
+    add_sphere("toon", (0, 0, 0.7), 0.7, material("cartoon", "toon", (0.3, 0.5, 0.9)))
+    add_light("POINT", (0, 0, 2.5), 300.0)
+    px = render("LANTERN", os.path.join(args.work, "toon.exr"), 1, samples=16)
+    warnings = lantern_module("engine").last_render.get("warnings", [])
+    check(any("cartoon" in w and "not supported" in w for w in warnings), "an unsupported node renders with a warning: %s" % warnings)
+    check(px.max() > 0, "and it renders")
+    clear_scene()
+    room()
+    px = render("LANTERN", os.path.join(args.work, "dark.exr"), 1, samples=4)
+    warnings = lantern_module("engine").last_render.get("warnings", [])
+    check(px.max() == 0 and any("no lights" in w for w in warnings),
+          "a scene without lights renders black with a warning: %s" % warnings)
+
+
+def test_missing_library():
+    scripts = os.path.join(args.work, "scripts_nolib")
+    shutil.rmtree(scripts, ignore_errors=True)
+    os.makedirs(os.path.join(scripts, "addons"))
+    shutil.copytree(args.source, os.path.join(scripts, "addons", "lantern"), ignore=shutil.ignore_patterns("lib", "__pycache__"))
+    env = dict(os.environ, BLENDER_USER_SCRIPTS=scripts)
+    env.pop("LANTERN_LIBRARY", None)
+    p = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "--python-expr",
+                        "import addon_utils, bpy; addon_utils.enable('lantern', default_set=True); "
+                        "print('ENABLED', 'lantern' in bpy.context.preferences.addons)"],
+                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    out = p.stdout
+    check(p.returncode == 0 and "ENABLED False" in out and "cannot load its render library" in out and "LANTERN_LIBRARY" in out,
+          "a missing library gives a readable error when enabling (exit %d): %s" % (
+              p.returncode, [l for l in out.splitlines() if "Lantern" in l][:1]))
+
+
+def main():
+    global args
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--zip", required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--only", default="")
+    args = ap.parse_args(argv)
+    os.makedirs(args.work, exist_ok=True)
+    tests = [test_install_and_enable, test_light_types, test_material_kinds, test_instancing,
+             test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library]
+    for t in tests:
+        if t is test_install_and_enable or not args.only or args.only in t.__name__:
+            try:
+                t()
+            except Exception as e:  # a crash in one case is a failure, not the end
+                import traceback
+                traceback.print_exc()
+                check(False, "%s raised %s" % (t.__name__, e))
+    print("%d passed, %d failed" % (passed, failed), flush=True)
+    sys.stdout.flush()
+    os._exit(1 if failed else 0)
+
+
+main()
