@@ -2,9 +2,10 @@
 """Keller & Wald's Figure 5 reproduced: equal-time images without light-id
 sampling (power), with unbiased and with biased light-id sampling.
 
-  bench/figure5.py [--scene occluded-lights] [--seconds 4]
+  bench/figure5.py [--scene occluded-lights] [--seconds 4] [--integrator path]
 
-Full `photon` integrator, 256x192, seed 3, the same time for all three;
+Global illumination (`path` by default, the faster of Lantern's two on
+these scenes), 256x192, seed 3, the same time for all three;
 RMSE against the committed Cycles reference in each caption. Writes
 bench/results/figure5_<scene>.png (tone-mapped: linear x exposure, clipped,
 sRGB) and prints the errors.
@@ -36,13 +37,14 @@ def main():
     ap.add_argument("--scene", default="occluded-lights")
     ap.add_argument("--seconds", type=float, default=4)
     ap.add_argument("--exposure", type=float, default=4)
+    ap.add_argument("--integrator", default="path")
     args = ap.parse_args()
     os.makedirs(TMP, exist_ok=True)
     ref, _ = cycles_reference(args.scene)
     fig, axes = plt.subplots(1, 4, figsize=(13, 2.9))
     for ax, (title, sets) in zip(axes, VARIANTS):
         out = os.path.join(TMP, "fig5_%s_%s.exr" % (args.scene, sets[-1].replace("=", "_")))
-        st = render_lantern(args.scene, out, seconds=args.seconds, integrator="photon", sets=sets)
+        st = render_lantern(args.scene, out, seconds=args.seconds, integrator=args.integrator, sets=sets)
         img = read_rgb(out)
         rmse = float(np.sqrt(np.mean((img - ref) ** 2)))
         print("%s: RMSE %.5f, %d spp, mean %.4f (reference %.4f)" % (title, rmse, st["spp_done"], img.mean(), ref.mean()))
@@ -52,7 +54,7 @@ def main():
     axes[3].imshow(srgb(ref * args.exposure))
     axes[3].set_title("Cycles reference\n(1024 spp x 2)", fontsize=8)
     axes[3].axis("off")
-    fig.suptitle("%s, %g s each (photon integrator)" % (args.scene, args.seconds), fontsize=9)
+    fig.suptitle("%s, %g s each (%s integrator)" % (args.scene, args.seconds, args.integrator), fontsize=9)
     fig.tight_layout()
     path = os.path.join(RESULTS, "figure5_%s.png" % args.scene)
     fig.savefig(path, dpi=110)

@@ -33,7 +33,7 @@ class LanternRenderSettings(bpy.types.PropertyGroup):
                ("bvh", "Light Tree", "Prefer near, bright lamps, blind to walls (as Cycles 3.5)"),
                ("power", "Power", "Pick lamps by their power (as Cycles 3.4)"),
                ("uniform", "Uniform", "Pick every lamp equally often")],
-        default="power")
+        default="photon-guided")
     biased: BoolProperty(name="Skip Hidden Lamps", description="Spend no ray on lamps no photon found near the "
                          "point: faster, slightly dark where photons were sparse", default=False)
     seed: IntProperty(name="Seed", description="Random seed: the same seed gives the same image on any number "

@@ -891,7 +891,7 @@ LTN_API LTNError ltnQueryLights(LTNRenderer renderer, const float p[3], const fl
       throw Error(ErrorCode::InvalidOperation, std::string("the last render used light.sampler ") +
                                                    strategy_name(lights.strategy()) + ", which traces no light-id photons");
     LightSet set;
-    lights.plan(pp, normalize(nn), set);
+    lights.plan(pp, normalize(nn), 0.5f, set);
     if (count) *count = size_t(set.count);
     for (size_t i = 0; i < std::min(capacity, size_t(set.count)); ++i) ids[i] = set.id[i];
   });

@@ -1,6 +1,7 @@
 #include "light/light_sampler.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "photon/light_id_map.h"
 #include "scene/scene.h"
@@ -46,7 +47,7 @@ LightSampler::LightSampler(const Scene& scene, const LightParams& params, std::u
 
 LightSampler::~LightSampler() = default;
 
-void LightSampler::plan(Vec3 p, Vec3 n, LightSet& set) const {
+void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set) const {
   set.p = p;
   set.n = n;
   set.count = 0;
@@ -54,6 +55,7 @@ void LightSampler::plan(Vec3 p, Vec3 n, LightSet& set) const {
   set.stratified = false;
   set.rays_on = 0;
   set.rays_off = params_.shadow_rays;
+  set.off_expected = float(params_.shadow_rays);
   if (!params_.uses_photons()) return;
 
   float found_power[LightSet::kCapacity];
@@ -70,8 +72,18 @@ void LightSampler::plan(Vec3 p, Vec3 n, LightSet& set) const {
   for (int j = 0; j < c; ++j) set.on_mass += power.pmf(set.id[j]);
   const bool off_exists = set.on_mass < 1 - 1e-6;
   const int S = params_.shadow_rays;
-  set.rays_off = off_exists && !params_.biased ? params_.offset_rays : 0;
-  set.rays_on = S - set.rays_off;
+  if (off_exists && !params_.biased) {
+    // S_on is fixed by the whole part of S_off, so the plan over L_on does
+    // not depend on whether a fractional L_off ray is traced here.
+    const float whole = std::floor(params_.offset_rays);
+    set.off_expected = params_.offset_rays;
+    set.rays_off = int(whole) + (u < params_.offset_rays - whole ? 1 : 0);
+    set.rays_on = S - int(whole);
+  } else {
+    set.off_expected = 0;
+    set.rays_off = 0;
+    set.rays_on = S;
+  }
 
   float strat_weight[LightSet::kCapacity];
   if (params_.sampler == LightStrategy::Photon) {
@@ -132,7 +144,7 @@ bool LightSampler::choose(const LightSet& set, int k, float u, uint32_t& light, 
       pmf = float(power.pmf(light) / (1 - set.on_mass));
       break;
   }
-  expected = set.rays_off * pmf;
+  expected = set.off_expected * pmf;
   return expected > 0;
 }
 
@@ -143,13 +155,14 @@ float LightSampler::expected_rays(const LightSet& set, uint32_t light) const {
     int j = int(it - set.id);
     return set.stratified ? float(set.rays[j]) : set.rays_on * set.pick[j];
   }
-  if (set.rays_off == 0) return 0;
+  const float off = set.off_expected;
+  if (off == 0) return 0;
   switch (params_.sampler) {
-    case LightStrategy::Uniform: return set.rays_off / float(scene_.lights().size());
-    case LightStrategy::Power: return set.rays_off * scene_.light_power().pmf(light);
-    case LightStrategy::Bvh: return set.rays_off * bvh_.pmf(set.p, set.n, light);
+    case LightStrategy::Uniform: return off / float(scene_.lights().size());
+    case LightStrategy::Power: return off * scene_.light_power().pmf(light);
+    case LightStrategy::Bvh: return off * bvh_.pmf(set.p, set.n, light);
     case LightStrategy::Photon:
-    case LightStrategy::PhotonGuided: return float(set.rays_off * scene_.light_power().pmf(light) / (1 - set.on_mass));
+    case LightStrategy::PhotonGuided: return float(off * scene_.light_power().pmf(light) / (1 - set.on_mass));
   }
   return 0;
 }

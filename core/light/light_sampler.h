@@ -8,7 +8,9 @@
 //                          around x form L_on; S_on = S - S_off rays go to L_on
 //                          (stratified by emission area when S_on >= |L_on|,
 //                          else picked by power), S_off to the rest (L_off), by
-//                          power, so the estimate stays unbiased
+//                          power, so the estimate stays unbiased; a fractional
+//                          S_off (0.25) traces that ray at a quarter of the
+//                          points, with four times the weight
 //   photon-guided          as photon, but within L_on by the power the found
 //                          photons bring from each light, mixed with a uniform
 //                          share (ALGORITHM.md 3, "beyond the paper")
@@ -38,7 +40,8 @@ struct LightSet {
   float pick[kCapacity];       // selection probability within L_on
   uint16_t rays[kCapacity];    // rays per light when stratified
   double on_mass = 0;          // power share of L_on among all lights
-  int rays_on = 0, rays_off = 0;
+  int rays_on = 0, rays_off = 0;  // rays traced at this point
+  float off_expected = 0;      // rays L_off gets on average (S_off may be a fraction)
   bool stratified = false;
   int total_rays() const { return rays_on + rays_off; }
 };
@@ -49,8 +52,9 @@ class LightSampler {
   LightSampler(const Scene& scene, const LightParams& params, std::unique_ptr<LightIdMap> ids);
   ~LightSampler();
 
-  // Fills `set` for the shading point p with normal n (facing the viewer).
-  void plan(Vec3 p, Vec3 n, LightSet& set) const;
+  // Fills `set` for the shading point p with normal n (facing the viewer);
+  // u decides whether a fractional S_off traces its ray here.
+  void plan(Vec3 p, Vec3 n, float u, LightSet& set) const;
   // The light of the plan's k-th ray (u uniform in [0,1)) and its m_i; false
   // when this ray has no light to go to.
   bool choose(const LightSet& set, int k, float u, uint32_t& light, float& expected) const;

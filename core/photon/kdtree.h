@@ -36,6 +36,9 @@ class KdTree {
   // max-heap on dist2, not sorted). Returns how many were found.
   int nearest(Vec3 p, int k, float max_dist2, Neighbour* heap) const {
     int found = 0;
+    // A query far from every item (a photon in a room the camera never
+    // sees) ends here: the split planes alone would not prune it.
+    if (box_distance2(p) >= max_dist2) return 0;
     float bound = max_dist2;
     struct Entry {
       uint32_t lo, hi;
@@ -76,6 +79,7 @@ class KdTree {
   // order; an f that returns bool ends the search by returning false.
   template <typename F>
   void within(Vec3 p, float r2, F&& f) const {
+    if (box_distance2(p) > r2) return;
     struct Entry {
       uint32_t lo, hi;
     } stack[64];
@@ -111,6 +115,10 @@ class KdTree {
       bmin = vmin(bmin, q);
       bmax = vmax(bmax, q);
     }
+    if (depth == 0) {
+      bounds_min_ = bmin;
+      bounds_max_ = bmax;
+    }
     Vec3 ext = bmax - bmin;
     int a = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
     size_t mid = (lo + hi) / 2;
@@ -127,8 +135,16 @@ class KdTree {
     }
   }
 
+  // Squared distance from p to the items' bounding box (0 inside).
+  float box_distance2(Vec3 p) const {
+    if (items_.empty()) return 1e38f;
+    Vec3 d = vmax(vmax(bounds_min_ - p, p - bounds_max_), Vec3(0.0f));
+    return dot(d, d);
+  }
+
   std::vector<T> items_;
   std::vector<uint8_t> axis_;
+  Vec3 bounds_min_{-1e30f}, bounds_max_{1e30f};  // until built: everything is inside
 };
 
 }  // namespace lantern

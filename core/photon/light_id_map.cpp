@@ -19,19 +19,21 @@ namespace {
 std::vector<std::pair<Vec3, Vec3>> thin_sites(const std::vector<std::pair<Vec3, Vec3>>& sites, float cell) {
   std::unordered_set<uint64_t> taken;
   std::vector<std::pair<Vec3, Vec3>> kept;
-  for (const auto& s : sites) {
-    Vec3 q = s.first / cell, n = s.second;
-    Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
-    int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-    uint64_t side = uint64_t(axis * 2 + (n[axis] < 0));
-    auto key = [](float v) { return uint64_t(int64_t(std::floor(v)) & 0x1fffff); };
-    uint64_t k = (key(q.x) | key(q.y) << 21 | key(q.z) << 42) * 6 + side;  // wraps: a rare collision drops a site
-    if (taken.insert(k).second) kept.push_back(s);
-  }
+  for (const auto& s : sites)
+    if (taken.insert(LightIdMap::cell_key(s.first, s.second, cell)).second) kept.push_back(s);
   return kept;
 }
 
 }  // namespace
+
+uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
+  Vec3 q = p / cell;
+  Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
+  int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  uint64_t side = uint64_t(axis * 2 + (n[axis] < 0));
+  auto key = [](float v) { return uint64_t(int64_t(std::floor(v)) & 0x1fffff); };
+  return (key(q.x) | key(q.y) << 21 | key(q.z) << 42) * 6 + side;  // wraps: a rare collision only shares a set
+}
 
 LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
                        const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene)
@@ -73,25 +75,26 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
       radius_ = 3 * r[r.size() / 2];
     }
   }
-  // Sites a third of the radius apart: as dense as a shading point needs.
-  const std::vector<std::pair<Vec3, Vec3>> sites_kept = thin_sites(sites, radius_ < 1e29f ? radius_ / 3 : 1e29f);
-  // Precompute the sets at the sites, in parallel, then pack them.
+  // One site per cell a third of the radius wide: as dense as a shading point needs.
+  cell_ = radius_ < 1e29f ? radius_ / 3 : 1e29f;
+  const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_);
+  // Precompute the sets at the sites, in parallel, then pack them in key order.
   capacity = std::min(capacity, LightSet::kCapacity);  // gather's per-light arrays
-  std::vector<uint32_t> all_ids(sites_kept.size() * size_t(capacity));
+  std::vector<uint32_t> all_ids(kept.size() * size_t(capacity));
   std::vector<float> all_power(all_ids.size());
-  std::vector<int> counts(sites_kept.size());
-  tbb::parallel_for(size_t(0), sites_kept.size(), [&](size_t i) {
-    counts[i] = gather(sites_kept[i].first, sites_kept[i].second, &all_ids[i * capacity], &all_power[i * capacity], capacity,
-                       scene);
+  std::vector<int> counts(kept.size());
+  tbb::parallel_for(size_t(0), kept.size(), [&](size_t i) {
+    counts[i] = gather(kept[i].first, kept[i].second, &all_ids[i * capacity], &all_power[i * capacity], capacity, scene);
   });
-  std::vector<Site> packed(sites_kept.size());
-  for (size_t i = 0; i < sites_kept.size(); ++i) {
-    Vec3 p = sites_kept[i].first;
-    packed[i] = Site{{p.x, p.y, p.z}, Photon::encode_direction(sites_kept[i].second), uint16_t(counts[i]), uint32_t(ids_.size())};
+  std::vector<std::pair<uint64_t, uint32_t>> order(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) order[i] = {cell_key(kept[i].first, kept[i].second, cell_), uint32_t(i)};
+  std::sort(order.begin(), order.end());
+  for (const auto& [key, i] : order) {
+    site_keys_.push_back(key);
+    sites_.push_back(Site{Photon::encode_direction(kept[i].second), uint16_t(counts[i]), uint32_t(ids_.size())});
     ids_.insert(ids_.end(), all_ids.begin() + i * capacity, all_ids.begin() + i * capacity + counts[i]);
     power_.insert(power_.end(), all_power.begin() + i * capacity, all_power.begin() + i * capacity + counts[i]);
   }
-  sites_ = KdTree<Site>(std::move(packed));
 }
 
 int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const {
@@ -142,26 +145,33 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
 }
 
 int LightIdMap::query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const {
-  constexpr int k = 4;
-  Neighbour heap[k];
-  int found = sites_.nearest(p, k, radius_ * radius_, heap);
-  const Site* best = nullptr;
-  float best_d2 = 1e30f;
-  for (int i = 0; i < found; ++i) {
-    const Site& s = sites_.items()[heap[i].index];
-    if (heap[i].dist2 < best_d2 && dot(Photon{{0, 0, 0}, 0, s.normal, 0, 0}.incoming(), n) > 0.9f) {
-      best = &s;
-      best_d2 = heap[i].dist2;
-    }
+  // The site of p's cell, else of a face neighbour's (a cell few photons
+  // reached, in a fixture's shadow): binary searches, no tree walk.
+  const Site* site = find_site(p, n);
+  for (int k = 0; !site && k < 6; ++k) {
+    Vec3 d(0.0f);
+    d[k / 2] = k % 2 ? -cell_ : cell_;
+    site = find_site(p + d, n);
   }
-  // No site near: fewer than ~8 photons within the radius, i.e. hardly any
-  // direct light here (a ceiling above downlights). An empty L_on sends
-  // every ray to all lights by power, which is right and cheap.
-  if (!best) return 0;
-  int c = std::min<int>(best->count, capacity);
-  std::copy(ids_.begin() + best->first, ids_.begin() + best->first + c, ids);
-  std::copy(power_.begin() + best->first, power_.begin() + best->first + c, power);
+  if (!site) return 0;  // no photon landed near: hardly any direct light here
+  int c = std::min<int>(site->count, capacity);
+  std::copy(ids_.begin() + site->first, ids_.begin() + site->first + c, ids);
+  std::copy(power_.begin() + site->first, power_.begin() + site->first + c, power);
   return c;
+}
+
+const LightIdMap::Site* LightIdMap::find_site(Vec3 p, Vec3 n) const {
+  uint64_t key = cell_key(p, n, cell_);
+  auto it = std::lower_bound(site_keys_.begin(), site_keys_.end(), key);
+  if (it == site_keys_.end() || *it != key) return nullptr;
+  const Site& site = sites_[size_t(it - site_keys_.begin())];
+  if (dot(Photon{{0, 0, 0}, 0, site.normal, 0, 0}.incoming(), n) < 0.5f) return nullptr;  // another surface's set
+  return &site;
+}
+
+size_t LightIdMap::bytes() const {
+  return photons_.bytes() + site_keys_.capacity() * sizeof(uint64_t) + sites_.capacity() * sizeof(Site) +
+         ids_.capacity() * sizeof(uint32_t) + power_.capacity() * sizeof(float);
 }
 
 std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParams& params, uint32_t seed,
@@ -176,8 +186,5 @@ std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParam
                                       LightSet::kCapacity, &scene);
 }
 
-size_t LightIdMap::bytes() const {
-  return photons_.bytes() + sites_.bytes() + ids_.capacity() * sizeof(uint32_t) + power_.capacity() * sizeof(float);
-}
 
 }  // namespace lantern

@@ -5,9 +5,9 @@
 // occluded lamps are left out without a single shadow ray.
 //
 // Gathering ~150 photons per shading point would cost more than the shadow
-// rays it saves, so the sets are precomputed at sites (photon positions and
-// normals a third of the radius apart, as Christensen precomputes radiance) and a shading
-// point takes the set of the nearest site that faces its way.
+// rays it saves, so the sets are precomputed at sites (one photon position
+// and normal per grid cell a third of the radius wide, as Christensen
+// precomputes radiance) and a shading point takes its cell's set.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -37,8 +37,8 @@ class LightIdMap {
              const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene);
 
   // L_on at p (normal n): up to `capacity` distinct light ids with the summed
-  // power (luminance) of their photons near p: the set of the nearest site
-  // within the radius that faces the same way (none there: an empty set).
+  // power (luminance) of their photons near p: the set of the site of p's
+  // grid cell (and normal direction), or of a face neighbour's; none: empty.
   int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
   // The gather itself: primary photons within the radius that arrived from
   // n's side (and, with a scene, lights with a photon in sight of p).
@@ -48,6 +48,8 @@ class LightIdMap {
   size_t size() const { return photons_.size(); }
   size_t sites() const { return sites_.size(); }
   size_t bytes() const;
+  // The grid cell (of width `cell`) and dominant normal direction of a point, as one key.
+  static uint64_t cell_key(Vec3 p, Vec3 n, float cell);
 
  private:
   // What a gather reads, decoded once: 24 bytes like the photon record.
@@ -60,14 +62,16 @@ class LightIdMap {
     Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
   };
   struct Site {
-    float pos[3];
     uint16_t normal;  // octahedral, as photon directions
     uint16_t count;   // ids in the set
     uint32_t first;   // into ids_ / power_
-    Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
   };
   KdTree<IdPhoton> photons_;
-  KdTree<Site> sites_;
+  const Site* find_site(Vec3 p, Vec3 n) const;
+
+  std::vector<uint64_t> site_keys_;  // ascending: cell keys of the sites
+  std::vector<Site> sites_;          // in key order
+  float cell_ = 1e29f;
   std::vector<uint32_t> ids_;
   std::vector<float> power_;
   float radius_ = 0;

@@ -30,13 +30,14 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"photon.caustic_neighbours", ParamType::Int, "48", 1, 512, "", "photons in each caustic map radiance estimate"},
       {"photon.max_radius", ParamType::Float, "0", 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},
       {"photon.precompute", ParamType::Bool, "1", 0, 1, "", "gather rays read precomputed radiance at photon sites (Christensen 1999) instead of two k-nearest queries"},
-      {"light.sampler", ParamType::String, "power", 0, 0, "uniform|power|bvh|photon|photon-guided",
+      {"light.sampler", ParamType::String, "photon-guided", 0, 0, "uniform|power|bvh|photon|photon-guided",
        "how each shading point picks lights for shadow rays: uniform; power (as Cycles 3.4); bvh (a light tree, as "
        "Cycles 3.5 and pbrt-v4); photon (Keller & Wald: only lights whose photons reach the point, plus one ray for "
        "the rest); photon-guided (as photon, weighted by the light each lamp's photons bring)"},
       {"light.shadow_rays", ParamType::Int, "2", 1, 4096, "", "shadow rays per shading point (S), whatever the number of lights"},
-      {"light.offset_rays", ParamType::Int, "1", 1, 4096, "",
-       "of those, rays for the lights no photon found near the point (keeps photon samplers unbiased)"},
+      {"light.offset_rays", ParamType::Float, "1", 0.001, 4096, "",
+       "of those, rays for the lights no photon found near the point (keeps photon samplers unbiased); "
+       "a fraction such as 0.25 traces that ray at a quarter of the points, with 4x the weight"},
       {"light.biased", ParamType::Bool, "0", 0, 1, "",
        "photon samplers: skip the lights no photon found (faster, slightly darker where photons were too sparse)"},
       {"light.query_radius", ParamType::Float, "0", 0, 1e9, "",

@@ -1,5 +1,8 @@
 #include "render/settings.h"
 
+#include <cmath>
+#include <string>
+
 namespace lantern {
 
 namespace {
@@ -37,14 +40,14 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   for (int i = 0; i < 5; ++i)
     if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);
   l.shadow_rays = int(p.number("light.shadow_rays"));
-  l.offset_rays = int(p.number("light.offset_rays"));
+  l.offset_rays = float(p.number("light.offset_rays"));
   l.biased = p.number("light.biased") != 0;
   l.query_radius = float(p.number("light.query_radius"));
   l.photons = int64_t(p.number("light.photons"));
-  if (l.uses_photons() && !l.biased && l.shadow_rays <= l.offset_rays)
+  if (l.uses_photons() && !l.biased && float(l.shadow_rays) <= std::floor(l.offset_rays))
     throw Error(ErrorCode::InvalidArgument,
                 "light.shadow_rays = " + std::to_string(l.shadow_rays) + " leaves no ray for the lights the photons found "
-                "after light.offset_rays = " + std::to_string(l.offset_rays) +
+                "after light.offset_rays = " + std::to_string(int(l.offset_rays)) +
                 "; raise light.shadow_rays, lower light.offset_rays or set light.biased");
   if (l.uses_photons() && l.photons == 0)
     throw Error(ErrorCode::InvalidArgument, "light.photons = 0: light.sampler " + std::string(strategy_name(l.sampler)) +

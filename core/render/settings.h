@@ -27,9 +27,9 @@ enum class LightStrategy { Uniform, Power, Bvh, Photon, PhotonGuided };
 const char* strategy_name(LightStrategy s);
 
 struct LightParams {
-  LightStrategy sampler = LightStrategy::Power;
+  LightStrategy sampler = LightStrategy::PhotonGuided;
   int shadow_rays = 2;   // S, per shading point
-  int offset_rays = 1;   // S_off: rays for the lights outside L_on (photon samplers)
+  float offset_rays = 1;  // S_off: rays for the lights outside L_on (photon samplers); a fraction: on average
   bool biased = false;   // S_off = 0
   float query_radius = 0;  // 0: automatic
   int64_t photons = 200000;  // light-id photon trajectories (photon samplers)

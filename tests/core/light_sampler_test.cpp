@@ -113,10 +113,11 @@ TEST(LightSampler, EveryStrategyMatchesTheBruteForceSumOverAllLights) {
   struct Config {
     LightStrategy strategy;
     int rays;
+    float offset = 1;
   };
-  const Config configs[] = {{LightStrategy::Uniform, 2}, {LightStrategy::Power, 2},  {LightStrategy::Bvh, 2},
-                            {LightStrategy::Photon, 2},  {LightStrategy::Photon, 8}, {LightStrategy::PhotonGuided, 2},
-                            {LightStrategy::PhotonGuided, 8}};
+  const Config configs[] = {{LightStrategy::Uniform, 2},      {LightStrategy::Power, 2},  {LightStrategy::Bvh, 2},
+                            {LightStrategy::Photon, 2},       {LightStrategy::Photon, 8}, {LightStrategy::PhotonGuided, 2},
+                            {LightStrategy::PhotonGuided, 8}, {LightStrategy::PhotonGuided, 2, 0.25f}};
   const Vec3 wo = normalize(Vec3(0.3f, 1.0f, 0.2f));
   for (const auto& pt : kPoints) {
     SurfaceHit hit = fx.floor_at(pt[0], pt[1]);
@@ -126,16 +127,20 @@ TEST(LightSampler, EveryStrategyMatchesTheBruteForceSumOverAllLights) {
       LightParams p;
       p.sampler = c.strategy;
       p.shadow_rays = c.rays;
+      p.offset_rays = c.offset;
       auto lights = fx.sampler(p);
       Moments est = estimate(scene, *lights, hit, wo, 6000, 5);
       double bound = 4.5 * std::sqrt(est.var + truth.var);
       EXPECT_NEAR(est.mean, truth.mean, bound)
-          << strategy_name(c.strategy) << " S=" << c.rays << " at (" << pt[0] << ", " << pt[1] << ")";
+          << strategy_name(c.strategy) << " S=" << c.rays << " S_off=" << c.offset << " at (" << pt[0] << ", " << pt[1] << ")";
       // The bound is tight enough to catch a hall lamp left out (each brings
       // 10-40% here) for photon-guided; the others are noisier (photon picks
       // by power, not by what reaches the point; the blind ones waste rays).
-      const double tight = c.strategy == LightStrategy::PhotonGuided ? 0.08 : p.uses_photons() ? 0.15 : 0.5;
-      EXPECT_LT(bound, tight * truth.mean) << strategy_name(c.strategy) << " S=" << c.rays;
+      // (A fractional S_off is noisier where the photons missed a lamp.)
+      const double tight = c.strategy == LightStrategy::PhotonGuided && c.offset >= 1 ? 0.08
+                           : p.uses_photons()                                      ? 0.15
+                                                                                   : 0.5;
+      EXPECT_LT(bound, tight * truth.mean) << strategy_name(c.strategy) << " S=" << c.rays << " S_off=" << c.offset;
     }
   }
 }
@@ -175,7 +180,7 @@ TEST(LightSampler, StratificationGivesEveryLightOfLonARay) {
   for (const auto& pt : kPoints) {
     SurfaceHit hit = fx.floor_at(pt[0], pt[1]);
     LightSet set;
-    lights->plan(hit.p, Vec3(0, 1, 0), set);
+    lights->plan(hit.p, Vec3(0, 1, 0), 0.5f, set);
     if (set.count == 0) continue;
     ++checked;
     ASSERT_EQ(set.rays_off, 1);
@@ -201,7 +206,7 @@ TEST(LightSampler, StratificationGivesEveryLightOfLonARay) {
   auto few = fx.sampler(p);
   LightSet set;
   SurfaceHit hit = fx.floor_at(8.0f, 5.0f);
-  few->plan(hit.p, Vec3(0, 1, 0), set);
+  few->plan(hit.p, Vec3(0, 1, 0), 0.5f, set);
   ASSERT_GT(set.count, 1);
   EXPECT_FALSE(set.stratified);
 }
@@ -218,7 +223,7 @@ TEST(LightSampler, HallPointsFindHallLampsNotSealedOnes) {
   for (const auto& pt : {std::array<float, 2>{8.0f, 3.0f}, std::array<float, 2>{12.0f, 7.0f}, std::array<float, 2>{8.0f, 5.0f}}) {
     SurfaceHit hit = fx.floor_at(pt[0], pt[1]);
     LightSet set;
-    lights->plan(hit.p, Vec3(0, 1, 0), set);
+    lights->plan(hit.p, Vec3(0, 1, 0), 0.5f, set);
     EXPECT_GE(set.count, 2);
     for (int j = 0; j < set.count; ++j) EXPECT_LT(set.id[j], 10u) << "lamp " << set.id[j] << " is sealed away";
   }
