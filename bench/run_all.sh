@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every benchmark and writes its tables and figures under bench/results/.
-# Benchmarks are programs, not tests: run them on a quiet machine (~25 min on 2 cores).
+# Benchmarks are programs, not tests: run them on a quiet machine (~45 min on 2 cores).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install_deps.sh" --with-blender
@@ -36,5 +36,15 @@ bin="$root/build/bin"
 } > "$results/photon_share.md"
 /usr/bin/python3 "$root/bench/photon_memory.py"
 /usr/bin/python3 "$root/bench/photon_scaling.py"
+# issue 4: direct light from many lights; the full integrators on the many-light scenes; Figure 5
+/usr/bin/python3 "$root/bench/direct_light.py" --budgets 2 4 8
+/usr/bin/python3 "$root/bench/light_scaling.py"
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes rooms-10x10 occluded-lights --budgets 4 8 16 \
+  --integrators photon path --name equal_time_many_lights
+/usr/bin/python3 "$root/bench/figure5.py" --scene occluded-lights --seconds 4
+/usr/bin/python3 "$root/bench/figure5.py" --scene rooms-10x10 --seconds 4
+# issue 5: the Blender add-on's export time, time to first pixels, overhead against the CLI
+blender -b --factory-startup --python "$root/bench/blender_addon.py" -- --zip "$root/build/lantern-blender-addon.zip" \
+  --lantern "$bin/lantern"
 if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then "$bin/kdtree_vs_nanoflann" > "$results/kdtree.md"; fi
 cat "$results"/*.md

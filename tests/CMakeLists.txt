@@ -48,7 +48,8 @@ set_tests_properties(gltf_corpus_smoke PROPERTIES TIMEOUT 900)
 # The Blender add-on, installed from the built zip into a fresh user scripts
 # folder, in headless Blender: against Cycles, cancel, warnings, bad setups.
 add_test(NAME blender_addon
-         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" blender -b --factory-startup --python \"$2\" -- --zip \"$3\" --source \"$4\" --work \"$1\""
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" blender -b --factory-startup --python \"$2\" -- --zip \"$3\" --source \"$4\" --scenes \"$5\" --work \"$1\""
                  sh ${CMAKE_BINARY_DIR}/blender_addon_test ${CMAKE_CURRENT_SOURCE_DIR}/blender/addon_test.py
-                 ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip ${PROJECT_SOURCE_DIR}/blender_addon/lantern)
+                 ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip ${PROJECT_SOURCE_DIR}/blender_addon/lantern
+                 ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)

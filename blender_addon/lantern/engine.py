@@ -98,7 +98,8 @@ class LanternRenderEngine(bpy.types.RenderEngine):
             _lib.check(lib.ltnCommit(renderer), "render settings")
             _lib.check(lib.ltnRenderAsync(renderer, scene_handle), "render")
             t_start = time.perf_counter()
-            info = {"export_seconds": t_export, "triangles": exporter.triangles, "first_pixels_seconds": None}
+            info = {"export_seconds": t_export, "convert_seconds": exporter.convert_seconds,
+                    "triangles": exporter.triangles, "first_pixels_seconds": None, "t0": t0}
             last_render.update(info)
             self._poll(lib, renderer, width, height, border, result, t_start, info)
             code = lib.ltnWait(renderer)
@@ -154,8 +155,8 @@ class LanternRenderEngine(bpy.types.RenderEngine):
                 self._deliver(lib, renderer, width, height, border, result)
                 self.update_result(result)
                 last_update = now
-                if info["first_pixels_seconds"] is None:
-                    info["first_pixels_seconds"] = now - t_start
+                if info["first_pixels_seconds"] is None:  # from F12: export included
+                    info["first_pixels_seconds"] = now - info["t0"]
                     last_render["first_pixels_seconds"] = info["first_pixels_seconds"]
             time.sleep(POLL_SECONDS)
         if cancelled_at is not None:

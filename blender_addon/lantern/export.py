@@ -46,6 +46,7 @@ class Exporter:
         self.materials = {}   # Blender material (or None) -> scene material index
         self.mesh_cache = {}  # evaluated object name -> numpy arrays
         self.triangles = 0
+        self.convert_seconds = 0.0
         self.handles = []     # objects to release once the scene is committed
 
     def warn(self, text):
@@ -344,6 +345,8 @@ class Exporter:
 
     # ---- everything -------------------------------------------------------
     def export(self, width, height):
+        import time
+        t0 = time.perf_counter()
         scene = self.depsgraph.scene
         lights = 0
         for inst in self.depsgraph.object_instances:
@@ -355,6 +358,7 @@ class Exporter:
                 self.add_mesh(obj, inst.matrix_world.copy())
         self._set(self.scene, "world_color", self.world_color(scene.world))
         self.set_camera(scene, width, height)
+        self.convert_seconds = time.perf_counter() - t0  # Blender -> C API, before Lantern builds its BVH
         _lib.check(self.lib.ltnCommit(self.scene), "scene")
         for h in self.handles:
             self.lib.ltnRelease(h)

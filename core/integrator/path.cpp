@@ -1,5 +1,6 @@
 // Integrator `path`: unidirectional path tracing with next-event estimation and
-// multiple importance sampling (Veach 1997), power-proportional light choice,
+// multiple importance sampling (Veach 1997), lights chosen by the shared
+// LightSampler (light.sampler, Keller-Wald 3 by default),
 // Russian roulette after `path.rr_depth` bounces, at most `path.max_depth`
 // bounces. It is the ground truth every other integrator is checked against,
 // so it stays unbiased: each light path is counted by exactly one strategy or

@@ -25,7 +25,7 @@ class LightIdMap {
  public:
   // Most primary photons one gather looks at: bounds the cost in bright
   // spots (which photons these are is fixed by the tree: deterministic).
-  static constexpr int kMaxPhotonsPerQuery = 256;
+  static constexpr int kMaxPhotonsPerQuery = 2048;
 
   // `query_radius` 0: automatic, from the photon density at `probes` (points
   // the camera sees; photon sites when there are none): 3x the median

@@ -185,3 +185,57 @@ TEST(LightIds, QueryNeedsAPhotonSamplerRenderAndValidPoints) {
   EXPECT_EQ(ltnQueryLights(photon.get(), p, up, nullptr, 0, &count), LTN_ERROR_NONE) << "capacity 0: count only";
   EXPECT_GE(count, 1u);
 }
+
+TEST(LightIds, EveryLightTypeRendersTheSameWithPhotonGuidedAsWithPower) {
+  // Point, spot, rect, disk and sun lamps all send light-id photons; direct
+  // light with photon-guided selection must have the mean that power
+  // selection (which needs no photons) has.
+  Device d;
+  Scene s(d);
+  int grey = diffuse(d, s, 0.6f);
+  Geometry g;
+  const float floor_q[12] = {-4, 0, -4, -4, 0, 4, 4, 0, 4, 4, 0, -4};
+  g.quad(floor_q);
+  Geometry b = box(-0.5f, 0, -0.5f, 0.5f, 1, 0.5f);
+  s.attach_mesh(mesh(d, g, grey));
+  s.attach_mesh(mesh(d, b, grey));
+  auto add = [&](const char* kind, auto&& configure) {
+    Object l = new_light(d, kind);
+    configure(l);
+    l.commit();
+    s.attach_light(l);
+  };
+  add("point", [](Object& l) { l.set("position", -2, 2, 1).set("strength", 3.0f); });
+  add("spot", [](Object& l) {
+    l.set("position", 2, 3, 0).set("direction", 0, -1, 0).set("strength", 8.0f).set("spot_size", 1.0f).set("spot_blend", 0.2f);
+  });
+  add("rect", [](Object& l) { l.set("position", 0, 2.5f, 2).set("direction", 0, -1, 0).set("size_x", 1.0f).set("size_y", 0.5f).set("strength", 4.0f); });
+  add("disk", [](Object& l) { l.set("position", 0, 2.5f, -2).set("direction", 0, -1, 0).set("size_x", 0.8f).set("size_y", 0.8f).set("strength", 4.0f); });
+  add("sun", [](Object& l) { l.set("direction", 0.3f, -1, 0.2f).set("strength", 1.0f).set("angle", 0.05f); });
+  const float eye[3] = {0, 5, 6}, at[3] = {0, 0, 0};
+  s.set_camera(look_at(d, eye, at, 1.0f));
+  s.commit();
+  double mean[2][3];
+  const char* samplers[2] = {"power", "photon-guided"};
+  for (int k = 0; k < 2; ++k) {
+    Renderer r(d);
+    r.set("width", 48).set("height", 36).set("spp", 256).set("path.max_depth", 1).set("light.sampler", samplers[k]);
+    // A generous radius: the weakest lamp here (the disk) brings under 2% of the light at the query point below.
+    r.set("light.photons", 200000).set("light.query_radius", 1.0f).commit();
+    r.render(s);
+    ImageStats st = stats(r.framebuffer());
+    for (int c = 0; c < 3; ++c) mean[k][c] = st.mean[c];
+    if (k == 1) {
+      EXPECT_GT(r.statistics().average_lights_on, 1.0) << "the photons found the lamps";
+      // A floor point every lamp reaches: each type's photons carry its id
+      // (ids in attach order: point 0, spot 1, rect 2, disk 3, sun 4).
+      const float p[3] = {2.0f, 0, 0.6f}, up[3] = {0, 1, 0};
+      uint32_t ids[8];
+      size_t count = 0;
+      ASSERT_EQ(ltnQueryLights(r.get(), p, up, ids, 8, &count), LTN_ERROR_NONE);
+      std::set<uint32_t> found(ids, ids + std::min<size_t>(count, 8));
+      for (uint32_t id = 0; id < 5; ++id) EXPECT_TRUE(found.count(id)) << "light " << id << " missing";
+    }
+  }
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[1][c], mean[0][c], 0.02 * mean[0][c]) << "channel " << c;
+}

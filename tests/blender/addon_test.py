@@ -1,7 +1,7 @@
 """The Blender add-on, tested inside headless Blender 3.4 (run by ctest):
 
   BLENDER_USER_SCRIPTS=DIR blender -b --factory-startup --python addon_test.py -- \
-      --zip build/lantern-blender-addon.zip --source blender_addon/lantern --work DIR
+      --zip build/lantern-blender-addon.zip --source blender_addon/lantern --scenes scenes --work DIR
 
 - installs the add-on from the built zip into a fresh user scripts folder and enables it;
 - for scenes built here through bpy (each light type, each material kind,
@@ -11,7 +11,8 @@
 - resolution percentage and render border; a cancelled render (the engine's
   test_break polled) returns within 0.5 s with a valid image;
 - an unsupported node warns, a scene without lights renders black with a
-  warning, and a missing library gives a readable error when enabling.
+  warning, and a missing library gives a readable error when enabling;
+- scenes/interior.blend renders from the command line with -E LANTERN -f N and -a.
 Prints PASS/FAIL lines and exits non-zero on any failure.
 """
 import argparse
@@ -419,6 +420,29 @@ def test_missing_library():
               p.returncode, [l for l in out.splitlines() if "Lantern" in l][:1]))
 
 
+def test_command_line():
+    """blender -b FILE.blend -E LANTERN -f N and -a, as a render farm runs it."""
+    blend = os.path.join(args.scenes, "interior.blend")
+    setup = ("import addon_utils, bpy; addon_utils.enable('lantern', default_set=True); s = bpy.context.scene; "
+             "s.render.resolution_percentage = 10; s.lantern.samples = 4")
+    out = os.path.join(args.work, "cli_")
+    for flags, frames in ((["-f", "2"], [2]), (["-a"], [1, 2])):
+        for f in frames:
+            if os.path.exists("%s%04d.png" % (out, f)):
+                os.remove("%s%04d.png" % (out, f))
+        p = subprocess.run([bpy.app.binary_path, "-b", blend, "--python-expr", setup, "-E", "LANTERN", "-o", out,
+                            "-F", "PNG", "-x", "1"] + flags, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True, timeout=300, env=os.environ)
+        files = ["%s%04d.png" % (out, f) for f in frames]
+        check(p.returncode == 0 and all(os.path.isfile(f) for f in files) and "Lantern |" in p.stdout,
+              "blender -b interior.blend -E LANTERN %s writes %s" % (" ".join(flags), [os.path.basename(f) for f in files]))
+    a = bpy.data.images.load("%s0001.png" % out)
+    b = bpy.data.images.load("%s0002.png" % out)
+    pa, pb = np.array(a.pixels[:]), np.array(b.pixels[:])
+    check(a.size[0] == 96 and pa.max() > 0 and not np.array_equal(pa, pb),
+          "the animation's frames are rendered frame by frame (%dx%d, the camera moves)" % tuple(a.size))
+
+
 def main():
     global args
     argv = sys.argv[sys.argv.index("--") + 1:]
@@ -426,11 +450,13 @@ def main():
     ap.add_argument("--zip", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--scenes", required=True)
     ap.add_argument("--only", default="")
     args = ap.parse_args(argv)
     os.makedirs(args.work, exist_ok=True)
     tests = [test_install_and_enable, test_light_types, test_material_kinds, test_instancing,
-             test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library]
+             test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library,
+             test_command_line]
     for t in tests:
         if t is test_install_and_enable or not args.only or args.only in t.__name__:
             try:

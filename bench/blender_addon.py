@@ -1,0 +1,97 @@
+"""The Blender add-on's costs (issue 5), measured inside headless Blender:
+
+  blender -b --factory-startup --python bench/blender_addon.py -- \
+      --zip build/lantern-blender-addon.zip --lantern build/bin/lantern
+
+1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart);
+2. time from F12 (bpy.ops.render.render) to the first pixels in the Render Result;
+3. Blender-side overhead against the CLI on the same scene: scenes/cornell-glass.gltf
+   imported into Blender and rendered by Lantern there, against `lantern render`
+   of the same file, same size and samples; wall times, best of 3.
+Writes bench/results/blender_addon.md.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+import addon_utils
+import bpy
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def setup_lantern(width, height, spp):
+    sc = bpy.context.scene
+    sc.render.engine = "LANTERN"
+    sc.render.resolution_x, sc.render.resolution_y, sc.render.resolution_percentage = width, height, 100
+    sc.lantern.samples = spp
+    sc.lantern.integrator = "path"
+    sc.render.filepath = "/tmp/lantern_bench.exr"
+    sc.render.image_settings.file_format = "OPEN_EXR"
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:]
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--zip", required=True)
+    ap.add_argument("--lantern", required=True)
+    args = ap.parse_args(argv)
+    bpy.ops.preferences.addon_install(filepath=args.zip, overwrite=True)
+    addon_utils.enable("lantern", default_set=True)
+    from lantern import engine
+    rows = []
+
+    # 1 + 2: a 1M-triangle grid under a sun, 640x480, 1 spp.
+    bpy.ops.wm.read_homefile(use_empty=False)
+    addon_utils.enable("lantern", default_set=True)
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=708, y_subdivisions=708, size=6, location=(0, 0, -1))
+    setup_lantern(640, 480, 4)
+    best = None
+    for _ in range(3):
+        bpy.ops.render.render()
+        r = dict(engine.last_render)
+        if best is None or r["export_seconds"] < best["export_seconds"]:
+            best = r
+    rows.append(("export of %d triangles (Blender -> C API)" % best["triangles"], "%.3f s" % best["convert_seconds"],
+                 "target < 1 s"))
+    rows.append(("  of which Lantern's scene commit (BVH build)", "%.3f s" % (best["export_seconds"] - best["convert_seconds"]), ""))
+    rows.append(("F12 to first pixels, 1M triangles, 640x480", "%.3f s" % best["first_pixels_seconds"], ""))
+
+    # 3: the same glTF through Blender and through the CLI.
+    scene = os.path.join(ROOT, "scenes", "cornell-glass.gltf")
+    import numpy
+    if not hasattr(numpy, "bool"):
+        numpy.bool = bool
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    addon_utils.enable("lantern", default_set=True)
+    bpy.ops.import_scene.gltf(filepath=scene)
+    setup_lantern(640, 480, 64)
+    blender_wall = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        bpy.ops.render.render(write_still=True)
+        blender_wall.append(time.perf_counter() - t0)
+    cli_wall = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        subprocess.run([args.lantern, "render", scene, "-o", "/tmp/lantern_bench_cli.exr", "--width", "640", "--height",
+                        "480", "--spp", "64", "-q"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        cli_wall.append(time.perf_counter() - t0)
+    b, c = min(blender_wall), min(cli_wall)
+    rows.append(("cornell-glass 640x480 64 spp in Blender (F12 to done)", "%.2f s" % b, ""))
+    rows.append(("the same with the CLI (process start to image written)", "%.2f s" % c, ""))
+    rows.append(("Blender-side overhead", "%+.1f%%" % (100 * (b - c) / c), "target <= 10%"))
+
+    lines = ["# The Blender add-on's costs", "",
+             "Measured inside headless Blender 3.4.1 on this 2-core machine by bench/blender_addon.py; best of 3.", "",
+             "| what | measured | note |", "|---|---|---|"] + ["| %s | %s | %s |" % r for r in rows]
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(ROOT, "bench", "results", "blender_addon.md"), "w") as f:
+        f.write(text)
+    print(text, flush=True)
+    os._exit(0)
+
+
+main()
