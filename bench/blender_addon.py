@@ -3,7 +3,7 @@
   blender -b --factory-startup --python bench/blender_addon.py -- \
       --zip build/lantern-blender-addon.zip --lantern build/bin/lantern
 
-1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart);
+1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart), flat and auto-smooth;
 2. time from F12 (bpy.ops.render.render) to the first pixels in the Render Result;
 3. Blender-side overhead against the CLI on the same scene: scenes/cornell-glass.gltf
    imported into Blender and rendered by Lantern there, against `lantern render`
@@ -54,10 +54,24 @@ def main():
         r = dict(engine.last_render)
         if best is None or r["export_seconds"] < best["export_seconds"]:
             best = r
-    rows.append(("export of %d triangles (Blender -> C API)" % best["triangles"], "%.3f s" % best["convert_seconds"],
-                 "target < 1 s"))
-    rows.append(("  of which Lantern's scene commit (BVH build)", "%.3f s" % (best["export_seconds"] - best["convert_seconds"]), ""))
+    rows.append(("export of %d flat-shaded triangles (Blender -> C API)" % best["triangles"],
+                 "%.3f s" % best["convert_seconds"], "target < 1 s"))
+    rows.append(("then Lantern's scene commit (validation, BVH build)",
+                 "%.3f s" % (best["export_seconds"] - best["convert_seconds"]), ""))
     rows.append(("F12 to first pixels, 1M triangles, 640x480", "%.3f s" % best["first_pixels_seconds"], ""))
+    # The same grid with auto smooth: split normals, every triangle its own vertices.
+    grid = bpy.context.active_object
+    grid.data.use_auto_smooth = True
+    for p in grid.data.polygons:
+        p.use_smooth = True
+    best = None
+    for _ in range(3):
+        bpy.ops.render.render()
+        r = dict(engine.last_render)
+        if best is None or r["export_seconds"] < best["export_seconds"]:
+            best = r
+    rows.append(("export of the same with auto smooth (split normals)", "%.3f s" % best["convert_seconds"],
+                 "target < 1 s"))
 
     # 3: the same glTF through Blender and through the CLI.
     scene = os.path.join(ROOT, "scenes", "cornell-glass.gltf")
@@ -67,6 +81,7 @@ def main():
     bpy.ops.wm.read_factory_settings(use_empty=True)
     addon_utils.enable("lantern", default_set=True)
     bpy.ops.import_scene.gltf(filepath=scene)
+    bpy.context.scene.camera = next(o for o in bpy.context.scene.objects if o.type == "CAMERA")
     setup_lantern(640, 480, 64)
     blender_wall = []
     for _ in range(3):

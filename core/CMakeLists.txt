@@ -15,6 +15,7 @@ add_library(lantern_core STATIC
   render/settings.cpp
   render/film.cpp
   render/renderer.cpp
+  render/memory_budget.cpp
   integrator/integrator.cpp
   integrator/path.cpp
   integrator/photon.cpp

@@ -18,9 +18,11 @@ from .export import Exporter
 POLL_SECONDS = 0.02      # how often Esc and progress are checked
 UPDATE_SECONDS = 0.5     # how often the image in Blender's window is refreshed
 
-# For the tests: seconds after which the render behaves as if Esc was
-# pressed (None: never), and what the last render measured.
-debug_break_after = None
+# For the tests: seconds into a render after which it behaves as if Esc were
+# pressed (None: never; Blender's test_break() cannot be faked from Python),
+# and what the last render measured (export time, first pixels, cancel
+# latency, warnings).
+esc_after_seconds = None
 last_render = {}
 
 
@@ -97,11 +99,10 @@ class LanternRenderEngine(bpy.types.RenderEngine):
                 exporter._set(renderer, name, value)
             _lib.check(lib.ltnCommit(renderer), "render settings")
             _lib.check(lib.ltnRenderAsync(renderer, scene_handle), "render")
-            t_start = time.perf_counter()
             info = {"export_seconds": t_export, "convert_seconds": exporter.convert_seconds,
                     "triangles": exporter.triangles, "first_pixels_seconds": None, "t0": t0}
             last_render.update(info)
-            self._poll(lib, renderer, width, height, border, result, t_start, info)
+            self._poll(lib, renderer, width, height, border, result, info)
             code = lib.ltnWait(renderer)
             for m in log_messages:
                 warn(m)
@@ -123,12 +124,12 @@ class LanternRenderEngine(bpy.types.RenderEngine):
                 lib.ltnRelease(scene_handle)
             lib.ltnRelease(device)
 
-    def _should_stop(self, t_start):
+    def _esc_pressed(self, info):
         if self.test_break():
             return True
-        return debug_break_after is not None and time.perf_counter() - t_start >= debug_break_after
+        return esc_after_seconds is not None and time.perf_counter() - info["t0"] >= esc_after_seconds
 
-    def _poll(self, lib, renderer, width, height, border, result, t_start, info):
+    def _poll(self, lib, renderer, width, height, border, result, info):
         progress = _lib.Progress()
         st = _lib.Statistics()
         last_update = time.perf_counter()
@@ -137,7 +138,7 @@ class LanternRenderEngine(bpy.types.RenderEngine):
             lib.ltnGetProgress(renderer, ctypes.byref(progress))
             if progress.phase in (_lib.PHASE_DONE, _lib.PHASE_CANCELLED, _lib.PHASE_FAILED):
                 break
-            if cancelled_at is None and self._should_stop(t_start):
+            if cancelled_at is None and self._esc_pressed(info):
                 lib.ltnCancel(renderer)
                 cancelled_at = time.perf_counter()
             phase = _lib.PHASE_NAMES.get(progress.phase, "working")
@@ -151,7 +152,8 @@ class LanternRenderEngine(bpy.types.RenderEngine):
                 text += " | %d photons stored" % (st.global_photons + st.caustic_photons)
             self.update_stats("", text)
             now = time.perf_counter()
-            if progress.phase == 2 and progress.samples > 0 and now - last_update >= UPDATE_SECONDS:
+            first = info["first_pixels_seconds"] is None
+            if progress.phase == 2 and progress.samples > 0 and (first or now - last_update >= UPDATE_SECONDS):
                 self._deliver(lib, renderer, width, height, border, result)
                 self.update_result(result)
                 last_update = now

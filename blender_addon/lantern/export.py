@@ -45,6 +45,7 @@ class Exporter:
             _lib.check(1, "cannot create a scene")
         self.materials = {}   # Blender material (or None) -> scene material index
         self.mesh_cache = {}  # evaluated object name -> numpy arrays
+        self._texture_use = {}
         self.triangles = 0
         self.convert_seconds = 0.0
         self.handles = []     # objects to release once the scene is committed
@@ -131,6 +132,12 @@ class Exporter:
             return (1.0, 1.0, 1.0)
         return value
 
+    def uses_texture(self, mat):
+        """Whether the material's colour comes from an image texture (its mesh then needs UVs)."""
+        if mat not in self._texture_use:
+            self._texture_use[mat] = "base_color_texture" in self.translate_material(mat)[1]
+        return self._texture_use[mat]
+
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
         Glossy (sharp -> mirror), Glass and Emission; anything else is
@@ -200,32 +207,49 @@ class Exporter:
             return None
         try:
             me.calc_loop_triangles()
-            me.calc_normals_split()
             n = len(me.loop_triangles)
             if n == 0:
                 self.mesh_cache[key] = None
                 return None
             co = np.empty(len(me.vertices) * 3, np.float32)
             me.vertices.foreach_get("co", co)
-            tri = np.empty(n * 3, np.int32)
-            me.loop_triangles.foreach_get("vertices", tri)
-            normals = np.empty(n * 9, np.float32)
-            me.loop_triangles.foreach_get("split_normals", normals)
             mat = np.empty(n, np.int32)
             me.loop_triangles.foreach_get("material_index", mat)
-            uv = None
-            if me.uv_layers.active is not None:
+            slots = [s.material for s in obj.material_slots]
+            smooth = np.empty(len(me.polygons), bool)
+            me.polygons.foreach_get("use_smooth", smooth)
+            needs_uv = me.uv_layers.active is not None and any(self.uses_texture(m) for m in slots)
+            plain = not needs_uv and not me.has_custom_normals and not (me.use_auto_smooth and smooth.any())
+            if plain:
+                tri = np.empty(n * 3, np.int32)
+                me.loop_triangles.foreach_get("vertices", tri)
+            if plain and not smooth.any():
+                # Flat everywhere: shared vertices, the triangles' own normals.
+                arrays = dict(positions=co.reshape(-1, 3), normals=None, uv=None, indices=tri.astype(np.uint32))
+            elif plain and smooth.all():
+                # Smooth everywhere: shared vertices with their normals.
+                vn = np.empty(len(me.vertices) * 3, np.float32)
+                me.vertices.foreach_get("normal", vn)
+                arrays = dict(positions=co.reshape(-1, 3), normals=vn.reshape(-1, 3), uv=None, indices=tri.astype(np.uint32))
+            else:
+                # Split normals (auto smooth, custom, mixed) or UVs differ per
+                # corner: one vertex per loop (face corner), as Blender stores them.
+                me.calc_normals_split()
                 loops = np.empty(n * 3, np.int32)
                 me.loop_triangles.foreach_get("loops", loops)
-                uvs = np.empty(len(me.loops) * 2, np.float32)
-                me.uv_layers.active.data.foreach_get("uv", uvs)
-                uv = np.ascontiguousarray(uvs.reshape(-1, 2)[loops])
-                uv[:, 1] = 1 - uv[:, 1]  # Blender's v runs up the image, Lantern's (glTF's) down
-            # Split normals differ per corner: every triangle gets its own three vertices.
-            positions = np.ascontiguousarray(co.reshape(-1, 3)[tri])
-            slots = [s.material for s in obj.material_slots]
-            arrays = dict(positions=positions, normals=normals.reshape(-1, 3), uv=uv, material_index=mat,
-                          slots=slots, count=n)
+                lv = np.empty(len(me.loops), np.int32)
+                me.loops.foreach_get("vertex_index", lv)
+                normals = np.empty(len(me.loops) * 3, np.float32)
+                me.loops.foreach_get("normal", normals)
+                uv = None
+                if needs_uv:
+                    uv = np.empty(len(me.loops) * 2, np.float32)
+                    me.uv_layers.active.data.foreach_get("uv", uv)
+                    uv = uv.reshape(-1, 2)
+                    uv[:, 1] = 1 - uv[:, 1]  # Blender's v runs up the image, Lantern's (glTF's) down
+                arrays = dict(positions=np.ascontiguousarray(co.reshape(-1, 3)[lv]), normals=normals.reshape(-1, 3),
+                              uv=uv, indices=loops.astype(np.uint32))
+            arrays.update(material_index=mat, slots=slots, count=n)
         finally:
             obj.to_mesh_clear()
         self.mesh_cache[key] = arrays
@@ -241,14 +265,15 @@ class Exporter:
         lut = np.asarray(slot_index, np.uint32)
         tri_mat = lut[np.clip(a["material_index"], 0, len(lut) - 1)]
         n = a["count"]
-        indices = np.arange(n * 3, dtype=np.uint32)
+        verts = len(a["positions"])
         m = self._keep(lib.ltnNewMesh(self.device), "mesh")
         what = "mesh '%s'" % obj.name
-        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_POSITION, a["positions"].ctypes.data, n * 3), what)
-        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_NORMAL, a["normals"].ctypes.data, n * 3), what)
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_POSITION, a["positions"].ctypes.data, verts), what)
+        if a["normals"] is not None:
+            _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_NORMAL, a["normals"].ctypes.data, verts), what)
         if a["uv"] is not None:
-            _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_UV, a["uv"].ctypes.data, n * 3), what)
-        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_INDEX, indices.ctypes.data, n), what)
+            _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_UV, a["uv"].ctypes.data, verts), what)
+        _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_INDEX, a["indices"].ctypes.data, n), what)
         _lib.check(lib.ltnSetMeshBuffer(m, _lib.BUFFER_MATERIAL, tri_mat.ctypes.data, n), what)
         self._set(m, "transform", _column_major(matrix))
         self._commit(m, what)

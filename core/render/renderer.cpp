@@ -33,20 +33,9 @@ size_t peak_rss_bytes() {
   return size_t(ru.ru_maxrss) * 1024;
 }
 
-size_t physical_memory_bytes() { return size_t(sysconf(_SC_PHYS_PAGES)) * size_t(sysconf(_SC_PAGE_SIZE)); }
-
-static Film checked_film(const RenderSettings& s) {
-  size_t bytes = Film::bytes_for(s.width, s.height) + size_t(s.width) * s.height * 16;  // + one RGBA readback
-  if (bytes > physical_memory_bytes() / 2)
-    throw Error(ErrorCode::OutOfMemory, "a " + std::to_string(s.width) + " x " + std::to_string(s.height) +
-                                            " image needs " + std::to_string(bytes >> 20) +
-                                            " MiB, more than half of this machine's memory: lower width/height");
-  return Film(s.width, s.height);
-}
-
 RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings)
     : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
-      film_(checked_film(settings)) {
+      film_(settings.width, settings.height) {  // RenderSettings::from checked that it fits the memory budget
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
   pre_->warn_user = &warnings_;

@@ -9,6 +9,7 @@
 
 #include "integrator/integrator.h"
 #include "render/film.h"
+#include "render/memory_budget.h"
 #include "render/settings.h"
 
 namespace lantern {
@@ -67,6 +68,5 @@ class RenderJob {
 };
 
 size_t peak_rss_bytes();
-size_t physical_memory_bytes();
 
 }  // namespace lantern

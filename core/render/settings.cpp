@@ -1,5 +1,7 @@
 #include "render/settings.h"
 
+#include "render/memory_budget.h"
+
 #include <cmath>
 #include <string>
 
@@ -20,6 +22,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   s.time_limit = p.number("time_limit");
   s.seed = uint32_t(p.number("seed"));
   s.threads = int(p.number("threads"));
+  s.memory_limit = p.number("memory_limit");
   s.max_depth = int(p.number("path.max_depth"));
   s.rr_depth = int(p.number("path.rr_depth"));
   PhotonParams& ph = s.photon;
@@ -56,6 +59,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
     throw Error(ErrorCode::InvalidArgument, "photon.count = 0: the photon integrator needs photons (or use integrator path)");
   if (s.spp == 0 && s.time_limit <= 0)
     throw Error(ErrorCode::InvalidArgument, "spp = 0 means 'until the time limit', but time_limit is 0");
+  check_memory_budget(s);  // refused here, before anything is allocated
   return s;
 }
 

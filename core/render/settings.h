@@ -43,6 +43,7 @@ struct RenderSettings {
   double time_limit = 0;    // seconds; 0: none
   uint32_t seed = 0;
   int threads = 0;
+  double memory_limit = 0;  // bytes; 0: 3/4 of physical memory
   int max_depth = 32;
   int rr_depth = 3;
   PhotonParams photon;

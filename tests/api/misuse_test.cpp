@@ -110,7 +110,7 @@ TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   take_error();
   EXPECT_EQ(ltnSetInt(r, "width", 0), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("width"), std::string::npos);
-  EXPECT_EQ(ltnSetInt(r, "width", 100000), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ltnSetInt(r, "width", 2000000), LTN_ERROR_INVALID_ARGUMENT);  // beyond the range (what is within it but too big: MemoryBudget)
   take_error();
   EXPECT_EQ(ltnSetFloat(r, "time_limit", -1), LTN_ERROR_INVALID_ARGUMENT);
   take_error();
@@ -279,5 +279,36 @@ TEST(BadGLTF, EveryBrokenFileGetsAClearError) {
   EXPECT_EQ(ltnSceneLoadGLTF(s, write_file("cam.gltf", nocam).c_str(), "Nope"), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("no camera named 'Nope'"), std::string::npos);
   ltnRelease(s);
+  ltnRelease(d);
+}
+
+TEST(MemoryBudget, RendersThatWouldNotFitAreRefusedBeforeAllocating) {
+  LTNDevice d = ltnNewDevice();
+  LTNRenderer r = ltnNewRenderer(d);
+  // 100000 x 100000 pixels: ~400 GB of film.
+  ASSERT_EQ(ltnSetInt(r, "width", 100000), LTN_ERROR_NONE);
+  ASSERT_EQ(ltnSetInt(r, "height", 100000), LTN_ERROR_NONE);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_OUT_OF_MEMORY);
+  std::string e = take_error();
+  EXPECT_NE(e.find("lower width and height"), std::string::npos) << e;
+  ltnSetInt(r, "width", 64);
+  ltnSetInt(r, "height", 48);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_NONE) << take_error();
+  // Photon counts beyond memory.
+  ltnSetString(r, "integrator", "photon");
+  ltnSetInt(r, "photon.count", 10000000000LL);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_OUT_OF_MEMORY);
+  e = take_error();
+  EXPECT_NE(e.find("lower photon.count"), std::string::npos) << e;
+  // An explicit budget: what fits by default is refused under 1 MB, and the error says so.
+  ltnSetInt(r, "photon.count", 100000);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_NONE) << take_error();
+  ltnSetFloat(r, "memory_limit", 1e6);
+  EXPECT_EQ(ltnCommit(r), LTN_ERROR_OUT_OF_MEMORY);
+  e = take_error();
+  EXPECT_NE(e.find("raise memory_limit"), std::string::npos) << e;
+  ltnSetFloat(r, "memory_limit", -1);
+  EXPECT_EQ(take_error().empty(), false) << "a negative budget is refused";
+  ltnRelease(r);
   ltnRelease(d);
 }

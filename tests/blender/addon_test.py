@@ -237,6 +237,15 @@ def test_light_types():
     add_light("SUN", (0, 0, 5), 3.0, rotation=(math.radians(35), math.radians(20), 0), angle=math.radians(5))
     add_camera((4, -4, 3), (math.radians(65), 0, math.radians(45)), lens=30)
     compare("light_sun")
+    # The world: a Background node's colour x strength lights the same open scene.
+    bpy.data.objects.remove(bpy.data.objects["sun"])
+    world = bpy.data.worlds.new("sky")
+    world.use_nodes = True
+    bg = world.node_tree.nodes["Background"]
+    bg.inputs["Color"].default_value = (0.4, 0.6, 1.0, 1.0)
+    bg.inputs["Strength"].default_value = 1.5
+    bpy.context.scene.world = world
+    compare("world_background")
 
 
 def test_material_kinds():
@@ -366,7 +375,9 @@ def test_cancel():
     add_light("POINT", (0, 0, 2.5), 300.0)
     sc = bpy.context.scene
     engine = lantern_module("engine")
-    engine.debug_break_after = 0.5
+    # Esc 0.5 s into the render (the engine's hook beside test_break(), which
+    # headless Blender never sets).
+    engine.esc_after_seconds = 0.5
     sc.lantern.samples = 0
     sc.lantern.time_limit = 60
     sc.render.engine = "LANTERN"
@@ -374,9 +385,11 @@ def test_cancel():
     sc.render.filepath = os.path.join(args.work, "cancel.exr")
     sc.render.image_settings.file_format = "OPEN_EXR"
     t0 = time.time()
-    bpy.ops.render.render(write_still=True)
+    try:
+        bpy.ops.render.render(write_still=True)
+    finally:
+        engine.esc_after_seconds = None
     wall = time.time() - t0
-    engine.debug_break_after = None
     latency = engine.last_render.get("cancel_latency_seconds", 99)
     check(latency < 0.5, "a cancelled render stops %.3f s after test_break (< 0.5 s); whole render %.2f s" % (latency, wall))
     check(engine.last_render.get("cancelled") is True, "the render reports itself cancelled")

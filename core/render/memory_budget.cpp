@@ -1,0 +1,61 @@
+#include "render/memory_budget.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "render/film.h"
+#include "render/settings.h"
+#include "util/error.h"
+
+namespace lantern {
+
+size_t physical_memory_bytes() { return size_t(sysconf(_SC_PHYS_PAGES)) * size_t(sysconf(_SC_PAGE_SIZE)); }
+
+std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
+  const double pixels = double(s.width) * double(s.height);
+  std::vector<MemoryItem> items;
+  // the film's sums and counts, and one RGBA float copy for a host's readback
+  items.push_back({"image of " + std::to_string(s.width) + " x " + std::to_string(s.height), "width and height",
+                   double(Film::bytes_for(1, 1)) * pixels + 16 * pixels});
+  if (s.integrator == "photon") {
+    const PhotonParams& p = s.photon;
+    // Planning figures, measured on the benchmark scenes and rounded up:
+    // about two 24-byte records per trajectory while tracing (chunk buffers
+    // and the final arrays overlap once), plus cache sites and kd-tree axes.
+    items.push_back({"photon maps", "photon.count", double(p.count) * 64});
+    if (p.importance)
+      items.push_back({"importon map", "photon.importons", (p.importons > 0 ? double(p.importons) : pixels) * 48});
+  }
+  if (s.light.uses_photons())
+    items.push_back({"light-id photons", "light.photons", double(s.light.photons) * 72});  // record + site + decoded copy
+  return items;
+}
+
+double memory_budget(const RenderSettings& s) {
+  return s.memory_limit > 0 ? s.memory_limit : 0.75 * double(physical_memory_bytes());
+}
+
+static std::string human(double b) {
+  char buf[32];
+  if (b >= double(1ull << 30)) std::snprintf(buf, sizeof buf, "%.1f GiB", b / double(1ull << 30));
+  else std::snprintf(buf, sizeof buf, "%.1f MiB", b / double(1 << 20));
+  return buf;
+}
+
+void check_memory_budget(const RenderSettings& s) {
+  std::vector<MemoryItem> items = memory_estimate(s);
+  double total = 0;
+  for (const MemoryItem& i : items) total += i.bytes;
+  const double budget = memory_budget(s);
+  if (total <= budget) return;
+  const MemoryItem& big = *std::max_element(items.begin(), items.end(),
+                                            [](const MemoryItem& a, const MemoryItem& b) { return a.bytes < b.bytes; });
+  throw Error(ErrorCode::OutOfMemory,
+              "this render would need about " + human(total) + " (" + big.what + ": " + human(big.bytes) + "), more than " +
+                  (s.memory_limit > 0 ? "memory_limit (" : "3/4 of this machine's memory (") + human(budget) +
+                  "): lower " + big.parameter + (s.memory_limit > 0 ? " or raise memory_limit" : ""));
+}
+
+}  // namespace lantern
