@@ -312,3 +312,33 @@ TEST(MemoryBudget, RendersThatWouldNotFitAreRefusedBeforeAllocating) {
   ltnRelease(r);
   ltnRelease(d);
 }
+
+TEST(BadParameters, NaNOrInfAnywhereAndNonPositiveIORAreRefusedByName) {
+  LTNDevice d = ltnNewDevice();
+  LTNMaterial m = ltnNewMaterial(d, "diffuse");
+  EXPECT_EQ(ltnSetFloat3(m, "base_color", NAN, 0.5f, 0.5f), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'base_color' is NaN or infinite"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat(m, "emission_strength", INFINITY), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("emission_strength"), std::string::npos);
+  LTNMaterial g = ltnNewMaterial(d, "glass");
+  ltnSetFloat(g, "ior", 0.0);
+  EXPECT_EQ(ltnCommit(g), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("IOR"), std::string::npos);
+  LTNLight l = ltnNewLight(d, "point");
+  EXPECT_EQ(ltnSetFloat(l, "strength", NAN), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("strength"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat3(l, "position", 0, INFINITY, 0), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("position"), std::string::npos);
+  LTNCamera c = ltnNewCamera(d, "perspective");
+  EXPECT_EQ(ltnSetFloat(c, "fov", NAN), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("fov"), std::string::npos);
+  const float singular[16] = {0};
+  EXPECT_EQ(ltnSetFloatArray(c, "transform", singular, 16), LTN_ERROR_NONE);
+  EXPECT_EQ(ltnCommit(c), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("singular"), std::string::npos);
+  LTNRenderer r = ltnNewRenderer(d);
+  EXPECT_EQ(ltnSetFloat(r, "photon.q", NAN), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("photon.q"), std::string::npos);
+  for (LTNObject o : {m, g, l, c, r}) ltnRelease(o);
+  ltnRelease(d);
+}
