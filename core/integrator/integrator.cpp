@@ -22,7 +22,9 @@ Integrator::~Integrator() = default;
 
 void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx) {
   std::unique_ptr<LightIdMap> ids;
-  if (s.light.uses_photons() && !scene.lights().empty()) {
+  // With one light there is nothing to choose: the photon samplers are power
+  // sampling then, and their photons would only cost time.
+  if (s.light.uses_photons() && scene.lights().size() > 1) {
     // Keller-Wald 3: primary photons only, each with its light's id.
     ctx.set_phase(Phase::LightIds, uint64_t(s.light.photons));
     // Where the camera looks decides the automatic query radius.

@@ -67,14 +67,16 @@ void RenderJob::run() {
   int done = 0;
   // Progressive passes: 1, 1, 2, 4, ... up to 16 samples per pixel each, so a
   // host sees the whole image early and a time limit stops close to on time.
-  for (int pass = 0; !cancelled() && !out_of_time() && (settings_.spp == 0 || done < settings_.spp); ++pass) {
+  // The first pass always completes (unless cancelled), so a time limit spent
+  // by the preprocess still leaves a whole image rather than a black one.
+  for (int pass = 0; !cancelled() && (pass == 0 || !out_of_time()) && (settings_.spp == 0 || done < settings_.spp); ++pass) {
     int n = std::min(16, pass == 0 ? 1 : std::max(1, done));
     if (settings_.spp > 0) n = std::min(n, settings_.spp - done);
     int first = done;
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
         for (int t = r.begin(); t != r.end(); ++t) {
-          if (cancelled() || out_of_time()) return;
+          if (cancelled() || (pass > 0 && out_of_time())) return;
           int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
           int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
           RayCounter counter;
@@ -106,7 +108,7 @@ void RenderJob::run() {
         }
       });
     });
-    if (!cancelled() && !out_of_time()) {
+    if (!cancelled() && (pass == 0 || !out_of_time())) {
       done += n;
       spp_done_ = done;
     } else if (!cancelled() && settings_.time_limit > 0) {

@@ -29,6 +29,10 @@ TEST(RenderControl, ProgressThenCancelLeavesAValidImage) {
   r.render_async(s);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   LTNProgress p = r.progress();
+  for (int i = 0; i < 200 && p.phase != LTN_PHASE_RENDER; ++i) {  // a slow (sanitizer) build may still be preparing
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    p = r.progress();
+  }
   EXPECT_EQ(p.phase, LTN_PHASE_RENDER);
   EXPECT_GT(p.samples, 0u);
   EXPECT_EQ(ltnRenderAsync(r.get(), s.get()), LTN_ERROR_INVALID_OPERATION) << "one render at a time";
