@@ -31,7 +31,8 @@ uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
   Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
   int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
   uint64_t side = uint64_t(axis * 2 + (n[axis] < 0));
-  auto key = [](float v) { return uint64_t(int64_t(std::floor(v)) & 0x1fffff); };
+  // clamped: a float beyond int64's range would be undefined to convert
+  auto key = [](float v) { return uint64_t(int64_t(std::floor(std::min(std::max(v, -1e15f), 1e15f))) & 0x1fffff); };
   return (key(q.x) | key(q.y) << 21 | key(q.z) << 42) * 6 + side;  // wraps: a rare collision only shares a set
 }
 
@@ -60,7 +61,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   if (radius_ <= 0) {
     std::vector<Vec3> at = probes;
     if (at.empty())
-      for (const auto& s : thin_sites(sites, 0.02f * extent)) at.push_back(s.first);
+      for (const auto& s : thin_sites(sites, std::max(0.02f * extent, 1e-6f))) at.push_back(s.first);
     const int k = 16;
     std::vector<float> r;
     Neighbour heap[k];
@@ -72,7 +73,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
       radius_ = 1e30f;  // fewer than k photons in all: every photon counts everywhere
     } else {
       std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
-      radius_ = 3 * r[r.size() / 2];
+      radius_ = std::max(3 * r[r.size() / 2], 1e-6f * std::max(extent, 1.0f));  // photons piled on one point: not 0
     }
   }
   // One site per cell a third of the radius wide: as dense as a shading point needs.
