@@ -16,3 +16,6 @@ if(NANOFLANN_INCLUDE)
   target_link_libraries(kdtree_vs_nanoflann PRIVATE lantern_core)
   target_compile_definitions(kdtree_vs_nanoflann PRIVATE LANTERN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()
+
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE lantern)
