@@ -19,3 +19,6 @@ endif()
 
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE lantern)
+
+add_executable(scale_mesh scale_mesh.cpp)
+target_link_libraries(scale_mesh PRIVATE lantern)

@@ -46,7 +46,8 @@ bin="$root/build/bin"
 # issue 5: the Blender add-on's export time, time to first pixels, overhead against the CLI
 blender -b --factory-startup --python "$root/bench/blender_addon.py" -- --zip "$root/build/lantern-blender-addon.zip" \
   --lantern "$bin/lantern"
-# issue 6: soak, 200 renders through the C API and 50 through the add-on
+# issue 6: scale (10M triangles, 10k lights, 1e8 photons: ~6 min) and soak, 200 renders through the C API and 50 through the add-on
+/usr/bin/python3 "$root/bench/scale.py"
 /usr/bin/python3 "$root/bench/soak.py" 200
 blender -b "$root/scenes/interior.blend" --python "$root/bench/blender_soak.py" -- --zip "$root/build/lantern-blender-addon.zip"
 if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then "$bin/kdtree_vs_nanoflann" > "$results/kdtree.md"; fi
