@@ -32,6 +32,17 @@ def setup_lantern(width, height, spp):
     sc.render.image_settings.file_format = "OPEN_EXR"
 
 
+def best_render(engine):
+    """Renders three times; the run with the shortest export."""
+    best = None
+    for _ in range(3):
+        bpy.ops.render.render()
+        r = dict(engine.last_render)
+        if best is None or r["export_seconds"] < best["export_seconds"]:
+            best = r
+    return best
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:]
     ap = argparse.ArgumentParser()
@@ -48,12 +59,7 @@ def main():
     addon_utils.enable("lantern", default_set=True)
     bpy.ops.mesh.primitive_grid_add(x_subdivisions=708, y_subdivisions=708, size=6, location=(0, 0, -1))
     setup_lantern(640, 480, 4)
-    best = None
-    for _ in range(3):
-        bpy.ops.render.render()
-        r = dict(engine.last_render)
-        if best is None or r["export_seconds"] < best["export_seconds"]:
-            best = r
+    best = best_render(engine)
     rows.append(("export of %d flat-shaded triangles (Blender -> C API)" % best["triangles"],
                  "%.3f s" % best["convert_seconds"], "target < 1 s"))
     rows.append(("then Lantern's scene commit (validation, BVH build)",
@@ -64,12 +70,7 @@ def main():
     grid.data.use_auto_smooth = True
     for p in grid.data.polygons:
         p.use_smooth = True
-    best = None
-    for _ in range(3):
-        bpy.ops.render.render()
-        r = dict(engine.last_render)
-        if best is None or r["export_seconds"] < best["export_seconds"]:
-            best = r
+    best = best_render(engine)
     rows.append(("export of the same with auto smooth (split normals)", "%.3f s" % best["convert_seconds"],
                  "target < 1 s"))
 

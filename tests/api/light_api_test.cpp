@@ -13,11 +13,6 @@ using namespace test;
 
 namespace {
 
-std::string take_error() {
-  const char* m = nullptr;
-  ltnGetError(&m);
-  return m ? m : "";
-}
 
 // Rooms A (x 0..4) and B (x 4..8), z 0..4, 2.5 m high, split by one
 // zero-thickness wall at x = 4 with a door (z 1.5..2.5, up to y 2). Three

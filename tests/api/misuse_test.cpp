@@ -12,13 +12,6 @@ using namespace test;
 
 namespace {
 
-std::string take_error(LTNError* code = nullptr) {
-  const char* m = nullptr;
-  LTNError e = ltnGetError(&m);
-  if (code) *code = e;
-  return m ? m : "";
-}
-
 struct Log {
   std::vector<std::string> lines;
   static void fn(void* user, const char* message) { static_cast<Log*>(user)->lines.push_back(message); }

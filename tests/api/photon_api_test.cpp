@@ -10,11 +10,6 @@
 using namespace test;
 
 namespace {
-std::string take_error() {
-  const char* m = nullptr;
-  ltnGetError(&m);
-  return m ? m : "";
-}
 struct Log {
   std::vector<std::string> lines;
   static void fn(void* user, const char* message) { static_cast<Log*>(user)->lines.push_back(message); }

@@ -107,6 +107,15 @@ inline ImageStats stats(const std::vector<float>& rgba) {
 
 inline std::string scenes_dir() { return LANTERN_SCENES_DIR; }
 
+// The calling thread's first error message since the last call (and clears
+// it); its code into *code when asked.
+inline std::string take_error(LTNError* code = nullptr) {
+  const char* m = nullptr;
+  LTNError e = ltnGetError(&m);
+  if (code) *code = e;
+  return m ? m : "";
+}
+
 // Base64 for glTF data URIs the tests write themselves.
 inline std::string base64(const std::string& bytes) {
   static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
