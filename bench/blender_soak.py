@@ -38,29 +38,13 @@ def main():
         sc.lantern.seed = i
         bpy.ops.render.render()
         rss.append(rss_mib())
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    plt.figure(figsize=(5, 3.2))
-    plt.plot(range(len(rss)), rss)
-    plt.xlabel("render")
-    plt.ylabel("Blender's resident memory after it (MiB)")
-    plt.title("%d Lantern renders in one Blender (interior.blend)" % len(rss), fontsize=9)
-    plt.ylim(bottom=0)
-    plt.grid(alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(os.path.join(ROOT, "bench", "results", "blender_soak.png"), dpi=110)
-    tenth = max(1, len(rss) // 10)
-    early, late = sum(rss[tenth:2 * tenth]) / tenth, sum(rss[-tenth:]) / tenth
-    text = "\n".join([
-        "# Soak through the Blender add-on", "",
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import soak_report
+    text = soak_report.write(
+        "blender_soak", rss, "%d Lantern renders in one Blender (interior.blend)" % len(rss),
+        "Blender's resident memory after it (MiB)", "Soak through the Blender add-on",
         "bench/blender_soak.py: scenes/interior.blend at 10% (96x54), 2 spp, path and photon alternating, in one "
-        "headless Blender 3.4.1.", "",
-        "| renders | mean RSS, renders %d-%d | mean RSS, last %d | growth | max |" % (tenth, 2 * tenth - 1, tenth),
-        "|---|---|---|---|---|",
-        "| %d | %.1f MiB | %.1f MiB | %+.1f MiB | %.1f MiB |" % (len(rss), early, late, late - early, max(rss))]) + "\n"
-    with open(os.path.join(ROOT, "bench", "results", "blender_soak.md"), "w") as f:
-        f.write(text)
+        "headless Blender 3.4.1.")
     print(text, flush=True)
     os._exit(0)
 
