@@ -32,6 +32,17 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Lantern never reads errno: without this GCC guards every sqrtf with a call path.
 add_compile_options(-fno-math-errno)
 
+# The fuzz build (tests/fuzz, run by ./test.sh in build-fuzz/): clang's
+# libFuzzer coverage plus AddressSanitizer and UBSan on everything we compile.
+option(LANTERN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(LANTERN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LANTERN_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(capi)
 add_subdirectory(tools/lantern)

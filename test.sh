@@ -2,10 +2,11 @@
 # Sets everything up (packages including Blender for the Cycles checks, build)
 # and runs every test. Exits non-zero on any failure.
 #   ./test.sh              the Release build and every test
+#     (then the two libFuzzer targets for a minute each, tools/fuzz.sh)
 #   ./test.sh --sanitize   the suite again under AddressSanitizer + UBSan (+ leak checks), in build-asan/
 set -euo pipefail
 root=$(cd "$(dirname "$0")" && pwd)
-"$root/tools/install_deps.sh" --with-blender
+"$root/tools/install_deps.sh" --with-blender --with-fuzz
 if [[ "${1:-}" == "--sanitize" ]]; then
   flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS="$flags" \
@@ -20,3 +21,4 @@ fi
 "$root/tools/build.sh"
 cd "$root/build"
 ctest --output-on-failure -j 2 --timeout 900
+"$root/tools/fuzz.sh" 60

@@ -8,8 +8,11 @@ set_target_properties(lantern PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lantern.map)
-target_link_options(lantern PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lantern.map -Wl,--no-undefined)
+target_link_options(lantern PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lantern.map)
+if(NOT LANTERN_FUZZ)
+  # The fuzz build leaves libFuzzer's coverage symbols to the fuzz executable.
+  target_link_options(lantern PRIVATE -Wl,--no-undefined)
+endif()
 
 # "Other hosts": a Cornell box built from buffers through the C API alone.
 add_executable(cornell_c examples/cornell.c)

@@ -27,4 +27,13 @@ add_library(lantern_core STATIC
   photon/light_id_map.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lantern_core PUBLIC embree TBB::tbb TinyGLTF::TinyGLTF PkgConfig::OIIO)
+target_link_libraries(lantern_core PUBLIC embree TBB::tbb PkgConfig::OIIO)
+if(LANTERN_FUZZ)
+  # The fuzz build instruments the glTF parser as well (see io/tinygltf_impl.cpp).
+  find_library(STB_LIBRARY stb REQUIRED)
+  target_sources(lantern_core PRIVATE io/tinygltf_impl.cpp)
+  target_include_directories(lantern_core SYSTEM PRIVATE /usr/include/stb)
+  target_link_libraries(lantern_core PUBLIC ${STB_LIBRARY})
+else()
+  target_link_libraries(lantern_core PUBLIC TinyGLTF::TinyGLTF)
+endif()

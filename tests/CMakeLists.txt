@@ -53,3 +53,4 @@ add_test(NAME blender_addon
                  ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip ${PROJECT_SOURCE_DIR}/blender_addon/lantern
                  ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)
+add_subdirectory(fuzz)

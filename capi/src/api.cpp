@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -22,6 +23,7 @@
 #include "photon/photon.h"
 #include "photon/top_view.h"
 #include "lantern/lantern.h"
+#include "render/memory_budget.h"
 #include "render/params.h"
 #include "render/renderer.h"
 #include "render/settings.h"
@@ -68,6 +70,17 @@ struct LTNObjectImpl {
 };
 
 namespace {
+
+// An enum argument as the int a C host passed: C lets any int through, and
+// reading an out-of-range value as the C++ enum type is undefined.
+template <class E>
+int enum_value(const E& e) {
+  static_assert(sizeof(E) == sizeof(int), "LTN enums are int-sized");
+  int v;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
+
 
 std::mutex g_registry_mutex;
 std::unordered_set<const LTNObjectImpl*>& registry() {
@@ -194,8 +207,12 @@ struct ParamStore {
     bool ok = p.type == v.type || (p.type == PType::Float && v.type == PType::Int) ||
               (p.type == PType::Bool && v.type == PType::Int);
     if (!ok) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' has another type");
-    for (double x : v.v)
+    for (double x : v.v) {
       if (!std::isfinite(x)) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' is NaN or infinite");
+      if (std::abs(x) > double(std::numeric_limits<float>::max()))
+        throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' = " + std::to_string(x) +
+                                                    " is beyond the float range");
+    }
     v.type = p.type;
     values[name] = std::move(v);
   }
@@ -265,7 +282,8 @@ struct MeshImpl : ConfigurableImpl {
   void apply() override {
     if (const PValue* t = params.get("transform")) desc.transform = matrix_of(*t);
     if (const PValue* m = params.get("material")) {
-      if (m->v[0] < 0) throw Error(ErrorCode::InvalidArgument, "mesh material index must be >= 0");
+      if (m->v[0] < 0 || m->v[0] > double(UINT32_MAX))
+        throw Error(ErrorCode::InvalidArgument, "mesh material index must be in [0, 2^32)");
       desc.material = uint32_t(m->v[0]);
     }
     if (desc.positions.empty()) throw Error(ErrorCode::InvalidArgument, "the mesh has no POSITION buffer");
@@ -371,6 +389,9 @@ std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
   if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
   if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is already rendering (ltnWait or ltnCancel first)");
   if (r->worker.joinable()) r->worker.join();
+  // The scene is already allocated; it counts against memory_limit with the render.
+  const SceneStats& st = s->committed_scene->stats();
+  check_memory_budget(r->settings, double(st.bytes) + 64.0 * double(st.triangles));  // + Embree's BVH
   auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
   std::lock_guard<std::mutex> lock(r->mutex);
   r->current = job;
@@ -570,15 +591,18 @@ LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* 
     auto* m = check<MeshImpl>(mesh, Kind::Mesh);
     if (!data && count) throw Error(ErrorCode::InvalidArgument, "buffer data is NULL");
     if (count > (size_t(1) << 32)) throw Error(ErrorCode::InvalidArgument, "buffer has more than 2^32 elements");
+    static const size_t kElementBytes[] = {12, 12, 8, 12, 4};
+    int t = enum_value(type);
+    if (t >= 0 && t < 5) check_scene_allocation(double(count) * double(kElementBytes[t]), "a mesh buffer of " + std::to_string(count) + " elements", "the buffer's size");
     const float* f = static_cast<const float*>(data);
     const uint32_t* u = static_cast<const uint32_t*>(data);
-    switch (type) {
+    switch (enum_value(type)) {
       case LTN_BUFFER_POSITION: m->desc.positions.assign(reinterpret_cast<const Vec3*>(f), reinterpret_cast<const Vec3*>(f) + count); break;
       case LTN_BUFFER_NORMAL: m->desc.normals.assign(reinterpret_cast<const Vec3*>(f), reinterpret_cast<const Vec3*>(f) + count); break;
       case LTN_BUFFER_UV: m->desc.uvs.assign(reinterpret_cast<const Vec2*>(f), reinterpret_cast<const Vec2*>(f) + count); break;
       case LTN_BUFFER_INDEX: m->desc.indices.assign(u, u + 3 * count); break;
       case LTN_BUFFER_MATERIAL: m->desc.materials.assign(u, u + count); break;
-      default: throw Error(ErrorCode::InvalidArgument, "unknown buffer type " + std::to_string(int(type)));
+      default: throw Error(ErrorCode::InvalidArgument, "unknown buffer type " + std::to_string(enum_value(type)));
     }
     m->committed = false;
   });
@@ -834,8 +858,9 @@ LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t si
       throw Error(ErrorCode::InvalidArgument, "framebuffer size " + std::to_string(size) + " bytes is too small: " +
                                                   std::to_string(f.width()) + " x " + std::to_string(f.height()) +
                                                   " RGBA float needs " + std::to_string(need));
-    if (order != LTN_ROWS_TOP_DOWN && order != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order");
-    f.read_rgba(rgba, order == LTN_ROWS_BOTTOM_UP);
+    int o = enum_value(order);
+    if (o != LTN_ROWS_TOP_DOWN && o != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order " + std::to_string(o));
+    f.read_rgba(rgba, o == LTN_ROWS_BOTTOM_UP);
   });
 }
 
@@ -907,11 +932,13 @@ static const PhotonIntegrator& photon_integrator(RendererImpl* r) {
 LTN_API LTNError ltnReadPhotons(LTNRenderer renderer, LTNPhotonMap map, float* xyz, size_t capacity, size_t* count) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
-    if (map != LTN_PHOTON_MAP_GLOBAL && map != LTN_PHOTON_MAP_CAUSTIC) throw Error(ErrorCode::InvalidArgument, "unknown photon map");
+    int which = enum_value(map);
+    if (which != LTN_PHOTON_MAP_GLOBAL && which != LTN_PHOTON_MAP_CAUSTIC)
+      throw Error(ErrorCode::InvalidArgument, "unknown photon map " + std::to_string(which));
     if (!xyz && capacity) throw Error(ErrorCode::InvalidArgument, "xyz is NULL");
     if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is still rendering");
     const PhotonIntegrator& p = photon_integrator(r);
-    const KdTree<Photon>& m = map == LTN_PHOTON_MAP_GLOBAL ? p.maps().global : p.maps().caustic;
+    const KdTree<Photon>& m = which == LTN_PHOTON_MAP_GLOBAL ? p.maps().global : p.maps().caustic;
     if (count) *count = m.size();
     for (size_t i = 0; i < std::min(capacity, m.size()); ++i)
       for (int c = 0; c < 3; ++c) xyz[3 * i + c] = m.items()[i].pos[c];

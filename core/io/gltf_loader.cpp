@@ -2,12 +2,15 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <set>
 
 #include "io/image_io.h"
+#include "render/memory_budget.h"
 
 namespace lantern {
 
@@ -116,7 +119,10 @@ class Loader {
     if (n != comps)
       throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has " +
                                                std::to_string(n) + " components, expected " + std::to_string(comps));
-    std::vector<float> out(a.count * size_t(comps), 0.0f);
+    if (a.bufferView < 0)  // no data: zeros (plus sparse values), sized by `count` alone
+      check_scene_allocation(double(a.count) * comps * 4, std::string(what) + " accessor " + std::to_string(index) + " of count " +
+                                 std::to_string(a.count) + " without a bufferView", "its count");
+    std::vector<float> out;
     auto convert = [&](const unsigned char* src, int ctype, float* dst) {
       for (int c = 0; c < comps; ++c) {
         switch (ctype) {
@@ -150,7 +156,10 @@ class Loader {
     if (a.bufferView >= 0) {
       size_t stride;
       const unsigned char* base = view_data(a.bufferView, a.byteOffset, a.count, size_t(csize) * comps, what, index, stride);
+      out.resize(a.count * size_t(comps));  // only now: the file holds that many elements
       for (size_t i = 0; i < a.count; ++i) convert(base + i * stride, a.componentType, &out[i * comps]);
+    } else {
+      out.assign(a.count * size_t(comps), 0.0f);
     }
     if (a.sparse.isSparse) {
       const auto& sp = a.sparse;
@@ -174,7 +183,11 @@ class Loader {
       std::vector<float> f = read_floats(index, 1, "index");
       return std::vector<uint32_t>(f.begin(), f.end());
     }
-    if (a.bufferView < 0) return std::vector<uint32_t>(a.count, 0);
+    if (a.bufferView < 0) {
+      check_scene_allocation(double(a.count) * 4, "index accessor " + std::to_string(index) + " of count " + std::to_string(a.count) +
+                                                      " without a bufferView", "its count");
+      return std::vector<uint32_t>(a.count, 0);
+    }
     return read_uint_view(a.bufferView, a.byteOffset, a.componentType, a.count, "index", index);
   }
 
@@ -210,13 +223,33 @@ class Loader {
     const tinygltf::BufferView& bv = m_.bufferViews[view];
     if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
       throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " names a buffer that does not exist");
-    const std::vector<unsigned char>& data = m_.buffers[bv.buffer].data;
+    const unsigned char* bytes = view_bytes(view);
+    if (bv.byteStride && bv.byteStride < elem)
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": bufferView " + std::to_string(view) +
+                                               " has byteStride " + std::to_string(bv.byteStride) + ", less than one element (" +
+                                               std::to_string(elem) + " bytes)");
     stride = bv.byteStride ? bv.byteStride : elem;
-    size_t need = count ? offset + (count - 1) * stride + elem : 0;
-    if (bv.byteOffset + bv.byteLength > data.size() || need > bv.byteLength)
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " reads past the end of buffer " +
+    // Overflow-safe form of offset + (count - 1) * stride + elem <= byteLength.
+    bool fits = count == 0 || (offset <= bv.byteLength && elem <= bv.byteLength - offset &&
+                               count - 1 <= (bv.byteLength - offset - elem) / stride);
+    if (!fits)
+      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " reads past the end of bufferView " +
+                                               std::to_string(view) + " (truncated or short .bin?)");
+    return bytes + offset;
+  }
+
+  // A bufferView's bytes, once it is known to lie inside its buffer.
+  const unsigned char* view_bytes(int view) {
+    if (view < 0 || size_t(view) >= m_.bufferViews.size())
+      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " does not exist");
+    const tinygltf::BufferView& bv = m_.bufferViews[view];
+    if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
+      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " names a buffer that does not exist");
+    const std::vector<unsigned char>& data = m_.buffers[bv.buffer].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " lies past the end of buffer " +
                                                std::to_string(bv.buffer) + " (truncated or short .bin?)");
-    return data.data() + bv.byteOffset + offset;
+    return data.data() + bv.byteOffset;
   }
 
   // --- scene content --------------------------------------------------------
@@ -324,11 +357,12 @@ class Loader {
     int src = m_.textures[tex].source;
     auto cached = texture_of_image_.find(src);
     if (cached != texture_of_image_.end()) return cached->second;
-    if (src < 0 || size_t(src) >= m_.images.size() || m_.images[src].image.empty()) {
+    const tinygltf::Image* image = src >= 0 && size_t(src) < m_.images.size() ? &decoded(src) : nullptr;
+    if (!image || image->image.empty()) {
       warn_once("texture " + std::to_string(tex) + " has no decodable image: ignoring it");
       return -1;
     }
-    const tinygltf::Image& im = m_.images[src];
+    const tinygltf::Image& im = *image;
     TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image);
     int32_t id = int32_t(scene_.textures.size());
     scene_.textures.push_back(std::move(t));
@@ -336,8 +370,31 @@ class Loader {
     return id;
   }
 
+  // Images in bufferViews are decoded here, from a checked byte range (see
+  // decode_image_from_uri); images from URIs were decoded while parsing.
+  const tinygltf::Image& decoded(int src) {
+    const tinygltf::Image& im = m_.images[src];
+    if (im.bufferView < 0 || !im.image.empty()) return im;
+    auto it = decoded_.find(src);
+    if (it != decoded_.end()) return it->second;
+    tinygltf::Image copy = im;
+    const tinygltf::BufferView* bv = size_t(im.bufferView) < m_.bufferViews.size() ? &m_.bufferViews[im.bufferView] : nullptr;
+    std::string err, warn;
+    try {
+      const unsigned char* bytes = view_bytes(im.bufferView);
+      if (bv->byteLength > size_t(INT32_MAX)) throw Error(ErrorCode::InvalidScene, "image larger than 2 GiB");
+      if (!tinygltf::LoadImageData(&copy, src, &err, &warn, 0, 0, bytes, int(bv->byteLength), nullptr)) copy.image.clear();
+    } catch (const Error& e) {
+      warn_once("image " + std::to_string(src) + ": " + e.what());
+      copy.image.clear();
+    }
+    return decoded_.emplace(src, std::move(copy)).first->second;
+  }
+
   void camera(const tinygltf::Node& n, const Transform& world) {
-    const tinygltf::Camera& c = m_.cameras.at(size_t(n.camera));
+    if (size_t(n.camera) >= m_.cameras.size())
+      throw Error(ErrorCode::InvalidScene, "node '" + n.name + "' names camera " + std::to_string(n.camera) + ", which does not exist");
+    const tinygltf::Camera& c = m_.cameras[size_t(n.camera)];
     std::string names = n.name + (c.name.empty() ? "" : " / " + c.name);
     camera_names_ += (camera_names_.empty() ? "" : ", ") + names;
     bool wanted = options_.camera.empty() ? !scene_.has_camera : (options_.camera == n.name || options_.camera == c.name);
@@ -398,11 +455,23 @@ class Loader {
   SceneDesc& scene_;
   std::set<std::string> warned_;
   std::map<int, int32_t> texture_of_image_;
+  std::map<int, tinygltf::Image> decoded_;
   uint32_t material_base_ = 0;
   int default_material_ = -1;
   bool camera_found_ = false;
   std::string camera_names_;
 };
+
+// tinygltf 2.7 (Debian 12) hands an image in a bufferView to the decoder
+// without checking that the view lies inside its buffer (a heap overread
+// found by tests/fuzz). Such images are left undecoded here and decoded by
+// Loader::decoded from a checked range; images from URIs (files, data URIs)
+// come with tinygltf's own correctly sized bytes.
+bool decode_image_from_uri(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
+                           int height, const unsigned char* bytes, int size, void* user) {
+  if (image->bufferView >= 0) return true;
+  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, user);
+}
 
 bool is_binary_gltf(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -413,19 +482,14 @@ bool is_binary_gltf(const std::string& path) {
 
 }  // namespace
 
-void load_gltf(const std::string& path, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene) {
-  {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw Error(ErrorCode::Io, "cannot open '" + path + "': " + std::strerror(errno));
-  }
-  tinygltf::TinyGLTF ctx;
-  Model model;
-  std::string err, warn;
-  bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
-                                 : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
+namespace {
+
+// What both entry points do once tinygltf has parsed (or refused) the file.
+void load_parsed(bool ok, const std::string& name, const Model& model, std::string err, const std::string& warn,
+                 const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene) {
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw Error(ErrorCode::InvalidScene, "cannot load glTF '" + path + "': " + (err.empty() ? "unknown error" : err));
+    throw Error(ErrorCode::InvalidScene, "cannot load glTF '" + name + "': " + (err.empty() ? "unknown error" : err));
   }
   if (!warn.empty()) warnings.warn("glTF: " + warn);
   Loader(model, options, warnings, scene).load();
@@ -434,6 +498,35 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
     scene.has_camera = true;
     warnings.warn("the file has no camera: using a default camera that frames the scene");
   }
+}
+
+}  // namespace
+
+void load_gltf(const std::string& path, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene) {
+  {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw Error(ErrorCode::Io, "cannot open '" + path + "': " + std::strerror(errno));
+  }
+  tinygltf::TinyGLTF ctx;
+  ctx.SetImageLoader(decode_image_from_uri, nullptr);
+  Model model;
+  std::string err, warn;
+  bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
+                                 : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
+  load_parsed(ok, path, model, err, warn, options, warnings, scene);
+}
+
+void load_gltf_memory(const unsigned char* data, size_t size, const std::string& base_dir, const GltfLoadOptions& options,
+                      const Warnings& warnings, SceneDesc& scene) {
+  tinygltf::TinyGLTF ctx;
+  ctx.SetImageLoader(decode_image_from_uri, nullptr);
+  Model model;
+  std::string err, warn;
+  bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+  bool ok = binary ? ctx.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(std::min<size_t>(size, UINT32_MAX)), base_dir)
+                   : ctx.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                             unsigned(std::min<size_t>(size, UINT32_MAX)), base_dir);
+  load_parsed(ok, "<memory>", model, err, warn, options, warnings, scene);
 }
 
 CameraDesc default_camera(const SceneDesc& scene) {

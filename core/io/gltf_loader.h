@@ -19,6 +19,11 @@ struct GltfLoadOptions {
 // Appends the file's content to `scene`. Throws Error naming what is wrong.
 void load_gltf(const std::string& path, const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene);
 
+// The same from bytes in memory (.gltf JSON or .glb); relative URIs resolve
+// against base_dir. The fuzz target's entry point.
+void load_gltf_memory(const unsigned char* data, size_t size, const std::string& base_dir, const GltfLoadOptions& options,
+                      const Warnings& warnings, SceneDesc& scene);
+
 // A camera that frames the scene's bounds, for files without one.
 CameraDesc default_camera(const SceneDesc& scene);
 

@@ -44,8 +44,9 @@ static std::string human(double b) {
   return buf;
 }
 
-void check_memory_budget(const RenderSettings& s) {
+void check_memory_budget(const RenderSettings& s, double scene_bytes) {
   std::vector<MemoryItem> items = memory_estimate(s);
+  if (scene_bytes > 0) items.push_back({"the scene", "the scene's size", scene_bytes});
   double total = 0;
   for (const MemoryItem& i : items) total += i.bytes;
   const double budget = memory_budget(s);
@@ -56,6 +57,13 @@ void check_memory_budget(const RenderSettings& s) {
               "this render would need about " + human(total) + " (" + big.what + ": " + human(big.bytes) + "), more than " +
                   (s.memory_limit > 0 ? "memory_limit (" : "3/4 of this machine's memory (") + human(budget) +
                   "): lower " + big.parameter + (s.memory_limit > 0 ? " or raise memory_limit" : ""));
+}
+
+void check_scene_allocation(double bytes, const std::string& what, const std::string& lower) {
+  const double budget = 0.75 * double(physical_memory_bytes());
+  if (bytes <= budget) return;
+  throw Error(ErrorCode::OutOfMemory, what + " would need about " + human(bytes) + ", more than 3/4 of this machine's memory (" +
+                                          human(budget) + "): lower " + lower);
 }
 
 }  // namespace lantern

@@ -24,8 +24,19 @@ std::vector<MemoryItem> memory_estimate(const RenderSettings& s);
 // The budget in bytes: memory_limit, or 3/4 of physical memory when it is 0.
 double memory_budget(const RenderSettings& s);
 
-// Throws Error(OutOfMemory) when the estimate exceeds the budget.
-void check_memory_budget(const RenderSettings& s);
+// Throws Error(OutOfMemory) when the estimate, plus the scene's bytes when
+// the render starts, exceeds the budget.
+void check_memory_budget(const RenderSettings& s, double scene_bytes = 0);
+
+// Scene content is refused the same way, before it is allocated, when it
+// alone would pass 3/4 of physical memory (scenes exist before any renderer
+// and its memory_limit): mesh buffers, glTF accessors, the scene's arrays.
+// `what` names the allocation, `lower` what to make smaller.
+void check_scene_allocation(double bytes, const std::string& what, const std::string& lower);
+
+// Planning figures for a scene's own arrays and Embree's BVH, measured with
+// bench/scale.py (10M triangles: about 170 bytes per triangle) and rounded.
+constexpr double kSceneBytesPerTriangle = 160, kSceneBytesPerVertex = 32;
 
 size_t physical_memory_bytes();
 

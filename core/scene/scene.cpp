@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "render/memory_budget.h"
 #include "sample/warp.h"
 
 namespace lantern {
@@ -16,6 +17,28 @@ std::string mesh_label(const MeshDesc& m, size_t i) {
 }
 
 bool finite(float v) { return std::isfinite(v); }
+
+// Embree refuses (and Debian's build asserts on) rays whose origin or
+// direction components exceed about 1.8e18; Lantern keeps every world-space
+// coordinate and size well inside that, leaving room for o + t d.
+constexpr float kMaxCoordinate = 1e12f;
+bool within_world(Vec3 p) { return is_finite(p) && max_component(vmax(p, -p)) <= kMaxCoordinate; }
+bool within_world(float v) { return finite(v) && std::abs(v) <= kMaxCoordinate; }
+
+std::string far_away(const std::string& what, Vec3 p) {
+  std::ostringstream s;
+  s << what << " lies at (" << p.x << ", " << p.y << ", " << p.z << "): Lantern supports coordinates up to 1e12 from the origin";
+  return s.str();
+}
+
+// A last guard before Embree: a ray it would refuse (NaN, or beyond its
+// range) misses instead of aborting the host. Scene validation keeps such
+// rays from being made; this costs a few compares per ray.
+bool embree_accepts(Vec3 o, Vec3 d, float tmax) {
+  constexpr float kEmbreeLarge = 1.8e18f;
+  return is_finite(o) && is_finite(d) && max_component(vmax(o, -o)) < kEmbreeLarge &&
+         max_component(vmax(d, -d)) < kEmbreeLarge && tmax >= 0;
+}
 
 }  // namespace
 
@@ -90,6 +113,13 @@ struct AreaLightGeometry {
 Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) : device_(device) {
   rtcRetainDevice(device_);
   try {
+    double vertices = 0, triangles = 0;
+    for (const MeshDesc& m : desc.meshes) {
+      vertices += double(m.positions.size());
+      triangles += double(m.indices.size() / 3);
+    }
+    check_scene_allocation(vertices * kSceneBytesPerVertex + triangles * kSceneBytesPerTriangle,
+                           "a scene of " + std::to_string(size_t(triangles)) + " triangles", "the number of triangles");
     materials_.reserve(desc.materials.size());
     for (size_t i = 0; i < desc.materials.size(); ++i) {
       const MaterialDesc& m = desc.materials[i];
@@ -128,6 +158,10 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
     flatten_meshes(desc, warnings);
     build_lights(desc, warnings);
     camera_desc_ = desc.camera;
+    if (!within_world(camera_desc_.to_world.point(Vec3(0.0f))))
+      throw Error(ErrorCode::InvalidScene, far_away("the camera", camera_desc_.to_world.point(Vec3(0.0f))));
+    if (!within_world(camera_desc_.ortho_size))
+      throw Error(ErrorCode::InvalidScene, "the camera's ortho_size is larger than 1e12, the largest size Lantern supports");
     world_color_ = desc.world_color;
     if (!is_finite(world_color_) || min_component(world_color_) < 0)
       throw Error(ErrorCode::InvalidScene, "the world colour is negative, NaN or infinite");
@@ -173,14 +207,20 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
     mesh_tri_begin_.push_back(tri_material_.size());
     uint32_t base = uint32_t(positions_.size());
     bool has_normals = !m.normals.empty();
+    size_t bad_normals = 0;
     bool flip = m.transform.determinant() < 0;  // mirrored transforms flip the winding
     for (size_t i = 0; i < m.positions.size(); ++i) {
       Vec3 p = m.transform.point(m.positions[i]);
+      if (!within_world(p)) throw Error(ErrorCode::InvalidScene, far_away(what + ": position " + std::to_string(i) + " after the transform", p));
       positions_.push_back(p);
       lo = vmin(lo, p);
       hi = vmax(hi, p);
-      Vec3 n(0.0f);
-      if (has_normals && is_finite(m.normals[i]) && length(m.normals[i]) > 0) n = normalize(m.transform.normal(m.normals[i]));
+      Vec3 n(0.0f);  // zero: shade with the geometric normal
+      if (has_normals) {
+        Vec3 w = is_finite(m.normals[i]) ? m.transform.normal(m.normals[i]) : Vec3(0.0f);
+        if (is_finite(w) && length(w) > 0) n = normalize(w);
+        else ++bad_normals;
+      }
       normals_.push_back(n);
       uvs_.push_back(m.uvs.empty() ? Vec2{} : m.uvs[i]);
     }
@@ -209,6 +249,8 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
       tri_light_.push_back(-1);
     }
     if (skipped) warnings.warn(what + ": skipped " + std::to_string(skipped) + " zero-area triangle(s)");
+    if (bad_normals)
+      warnings.warn(what + ": " + std::to_string(bad_normals) + " normal(s) are NaN, infinite or zero: using the geometric normal there");
     stats_.skipped_triangles += skipped;
   }
   mesh_tri_begin_.push_back(tri_material_.size());
@@ -279,6 +321,9 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite parameter");
     if (d.strength < 0 || min_component(d.color) < 0)
       throw Error(ErrorCode::InvalidScene, what + " has a negative strength or colour");
+    if (!within_world(d.position)) throw Error(ErrorCode::InvalidScene, far_away(what, d.position));
+    if (!within_world(d.radius) || !within_world(d.size_x) || !within_world(d.size_y))
+      throw Error(ErrorCode::InvalidScene, what + " is larger than 1e12, the largest size Lantern supports");
     if (d.kind == LightKind::Mesh)
       throw Error(ErrorCode::InvalidScene, what + ": mesh lights come from emissive materials, not light objects");
     if ((d.kind == LightKind::Rect || d.kind == LightKind::Disk) && !(d.size_x > 0 && d.size_y > 0))
@@ -348,6 +393,7 @@ Vec3 Scene::offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
 
 bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (ray_log_) ray_log_->push_back({ray.o, ray.d, ray.tmax, false});
+  if (!embree_accepts(ray.o, ray.d, ray.tmax)) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -398,6 +444,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
 
 bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
   if (ray_log_) ray_log_->push_back({o, d, tmax, true});
+  if (!embree_accepts(o, d, tmax)) return true;  // no light through a ray Embree cannot trace
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;

@@ -2,7 +2,10 @@
 // naming the problem; nothing crashes.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -227,6 +230,20 @@ TEST(BadScene, NaNPositionsIndexOutOfRangeAndZeroAreaTriangles) {
     ltnRelease(s);
   }
   {
+    float normals[9] = {NAN, 0, 1, 0, 0, 0, 0, 0, 1};  // NaN, zero, fine
+    LTNScene s = ltnNewScene(d.get());
+    LTNMesh m = ltnNewMesh(d.get());
+    ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, pos, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_NORMAL, normals, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
+    ltnCommit(m);
+    ltnSceneAttachMesh(s, m);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_NONE);
+    EXPECT_TRUE(log.contains("2 normal(s) are NaN, infinite or zero: using the geometric normal"));
+    ltnRelease(m);
+    ltnRelease(s);
+  }
+  {
     LTNMesh m = ltnNewMesh(d.get());
     EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT) << "a mesh without positions";
     EXPECT_NE(take_error().find("POSITION"), std::string::npos);
@@ -333,5 +350,151 @@ TEST(BadParameters, NaNOrInfAnywhereAndNonPositiveIORAreRefusedByName) {
   EXPECT_EQ(ltnSetFloat(r, "photon.q", NAN), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("photon.q"), std::string::npos);
   for (LTNObject o : {m, g, l, c, r}) ltnRelease(o);
+  ltnRelease(d);
+}
+
+// What fuzzing found (tests/fuzz; the inputs themselves are replayed by
+// fuzz_*_corpus): each is now a clear error instead of a crash.
+TEST(FuzzFindings, EachCrashIsNowAClearError) {
+  LTNDevice d = ltnNewDevice();
+  // Coordinates beyond 1e12: Embree asserted on the camera rays.
+  float far_pos[9] = {0, 0, 0, 1e30f, 0, 0, 0, 1, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  {
+    LTNScene s = ltnNewScene(d);
+    LTNMesh m = ltnNewMesh(d);
+    ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, far_pos, 3);
+    ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
+    ltnCommit(m);
+    ltnSceneAttachMesh(s, m);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_INVALID_SCENE);
+    EXPECT_NE(take_error().find("coordinates up to 1e12"), std::string::npos);
+    ltnRelease(m);
+    ltnRelease(s);
+  }
+  {
+    LTNScene s = ltnNewScene(d);
+    LTNLight l = ltnNewLight(d, "point");
+    ltnSetFloat3(l, "position", 0, -1e30f, 0);
+    ltnCommit(l);
+    ltnSceneAttachLight(s, l);
+    EXPECT_EQ(ltnCommit(s), LTN_ERROR_INVALID_SCENE);
+    EXPECT_NE(take_error().find("coordinates up to 1e12"), std::string::npos);
+    ltnRelease(l);
+    ltnRelease(s);
+  }
+  // Doubles beyond float range: converting them was undefined.
+  LTNMaterial g = ltnNewMaterial(d, "glass");
+  EXPECT_EQ(ltnSetFloat(g, "ior", 1e300), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("beyond the float range"), std::string::npos);
+  LTNMesh m = ltnNewMesh(d);
+  ltnSetInt(m, "material", int64_t(1) << 40);
+  ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, far_pos, 3);
+  ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
+  EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("material index"), std::string::npos);
+  // Enum arguments outside their values, as a C host may pass them.
+  LTNScene s = ltnNewScene(d);
+  ltnCommit(s);
+  LTNRenderer r = ltnNewRenderer(d);
+  ltnSetInt(r, "width", 4);
+  ltnSetInt(r, "height", 4);
+  ltnSetInt(r, "spp", 1);
+  ltnCommit(r);
+  ASSERT_EQ(ltnRender(r, s), LTN_ERROR_NONE) << take_error();
+  float px[64];
+  int two = 2;
+  LTNRowOrder bad_order;
+  std::memcpy(&bad_order, &two, sizeof two);
+  EXPECT_EQ(ltnReadFramebuffer(r, px, sizeof px, bad_order), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("unknown row order 2"), std::string::npos);
+  LTNBufferType bad_buffer;
+  std::memcpy(&bad_buffer, &two, sizeof two);
+  int nine = 9;
+  std::memcpy(&bad_buffer, &nine, sizeof nine);
+  EXPECT_EQ(ltnSetMeshBuffer(m, bad_buffer, px, 1), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("unknown buffer type 9"), std::string::npos);
+  for (LTNObject o : {g, m, s, r}) ltnRelease(o);
+  ltnRelease(d);
+
+  // glTF: a node naming a camera that does not exist (was std::out_of_range).
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::string cam = triangle_gltf(pos, idx);
+  cam.replace(cam.find("\"nodes\":[{\"mesh\":0}]"), 20, "\"nodes\":[{\"mesh\":0,\"camera\":3}]");
+  std::string msg;
+  EXPECT_EQ(load(write_file("camera-index.gltf", cam), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("names camera 3, which does not exist"), std::string::npos) << msg;
+}
+
+// Accessors whose type, stride or size does not fit their data.
+TEST(BadGLTF, WrongAccessorTypesStridesAndCounts) {
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  std::string msg;
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string s = triangle_gltf(pos, idx);
+    size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(load(write_file("vec2.gltf", variant("\"count\":3,\"type\":\"VEC3\"", "\"count\":3,\"type\":\"VEC2\"")), msg),
+            LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("has 2 components, expected 3"), std::string::npos) << msg;
+  EXPECT_EQ(load(write_file("ctype.gltf", variant("\"componentType\":5126", "\"componentType\":5125")), msg),
+            LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("unsupported component type 5125"), std::string::npos) << msg;
+  EXPECT_EQ(load(write_file("stride.gltf", variant("\"byteOffset\":0,\"byteLength\":36", "\"byteOffset\":0,\"byteLength\":36,\"byteStride\":4")),
+                 msg),
+            LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("byteStride 4, less than one element (12 bytes)"), std::string::npos) << msg;
+  EXPECT_EQ(load(write_file("count.gltf", variant("\"count\":3,\"type\":\"VEC3\"", "\"count\":4,\"type\":\"VEC3\"")), msg),
+            LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("reads past the end"), std::string::npos) << msg;
+  // a count that would overflow offset + count * stride
+  EXPECT_EQ(load(write_file("overflow.gltf", variant("\"count\":3,\"type\":\"VEC3\"", "\"count\":1537228672809129301,\"type\":\"VEC3\"")),
+                 msg),
+            LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("reads past the end"), std::string::npos) << msg;
+  // a huge count without data is refused before allocating
+  std::string nodata = variant("{\"bufferView\":0,\"componentType\":5126,\"count\":3", "{\"componentType\":5126,\"count\":100000000000");
+  EXPECT_EQ(load(write_file("nodata.gltf", nodata), msg), LTN_ERROR_OUT_OF_MEMORY);
+  EXPECT_NE(msg.find("without a bufferView"), std::string::npos) << msg;
+}
+
+// Scene sizes count against memory: buffers and scenes that could not fit
+// are refused before they are allocated.
+TEST(MemoryBudget, SceneSizesAreRefusedBeforeAllocating) {
+  LTNDevice d = ltnNewDevice();
+  // The scene counts against a renderer's memory_limit when the render starts:
+  // a 100 kB limit fits a 4 x 4 image but not a sphere of 8,000 triangles.
+  {
+    Device dev;
+    Scene s(dev);
+    int mat = diffuse(dev, s, 0.5f);
+    s.attach_mesh(mesh(dev, sphere(0, 0, 0, 1), mat));
+    Object l = new_light(dev, "point");
+    l.set("position", 0.0f, 3.0f, 0.0f);
+    l.commit();
+    s.attach_light(l);
+    s.commit();
+    Renderer r = renderer(dev, 4, 4, 1);
+    r.set("light.sampler", "power");
+    r.set("memory_limit", 100000.0);
+    r.commit();
+    EXPECT_EQ(ltnRender(r.get(), s.get()), LTN_ERROR_OUT_OF_MEMORY);
+    EXPECT_NE(take_error().find("the scene"), std::string::npos);
+    r.set("memory_limit", 0.0);
+    r.commit();
+    EXPECT_EQ(ltnRender(r.get(), s.get()), LTN_ERROR_NONE);
+  }
+  // 2^32 positions (48 GiB) from a 12-byte array: refused by size alone, the
+  // array is never read (on machines where 48 GiB is over the budget).
+  if (0.75 * double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) < 48.0 * (1ull << 30)) {
+    LTNMesh m = ltnNewMesh(d);
+    float p[3] = {0, 0, 0};
+    EXPECT_EQ(ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, p, size_t(1) << 32), LTN_ERROR_OUT_OF_MEMORY);
+    EXPECT_NE(take_error().find("lower the buffer's size"), std::string::npos);
+    ltnRelease(m);
+  }
   ltnRelease(d);
 }

@@ -115,3 +115,45 @@ TEST(RenderControl, ConcurrentRendersMatchSequentialOnes) {
   EXPECT_EQ(a2.framebuffer(), a_alone);
   EXPECT_EQ(b2.framebuffer(), b_alone);
 }
+
+// Cancel works in every phase, not only while rendering pixels: each case
+// makes one preprocess phase long, waits until the render is in it, cancels,
+// and expects a prompt stop with a readable, finite image.
+TEST(RenderControl, CancelInEveryPreprocessPhaseStopsPromptly) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/occluded-lights.gltf");
+  s.commit();
+  struct Case {
+    LTNPhase phase;
+    const char* integrator;
+    int64_t light_photons, importons, photons;
+  };
+  const Case cases[] = {{LTN_PHASE_LIGHT_IDS, "path", 50000000, 0, 0},
+                        {LTN_PHASE_IMPORTONS, "photon", 1000, 50000000, 1000},
+                        {LTN_PHASE_PHOTONS, "photon", 1000, 1000, 50000000},
+                        {LTN_PHASE_BUILD, "photon", 1000, 1000, 3000000}};
+  for (const Case& c : cases) {
+    Renderer r(d);
+    r.set("integrator", c.integrator).set("width", 32).set("height", 24).set("spp", 4);
+    r.set("light.photons", c.light_photons);
+    if (c.importons) r.set("photon.importons", c.importons).set("photon.count", c.photons);
+    r.commit();
+    r.render_async(s);
+    LTNProgress p = r.progress();
+    for (int i = 0; i < 120000 && p.phase != c.phase && p.phase != LTN_PHASE_DONE; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      p = r.progress();
+    }
+    ASSERT_EQ(p.phase, c.phase) << "never saw phase " << c.phase;
+    auto t0 = Clock::now();
+    r.cancel();
+    EXPECT_EQ(r.wait(), LTN_ERROR_CANCELLED);
+    ltnGetError(nullptr);
+    double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    std::printf("phase %d: cancel took %.1f ms\n", int(c.phase), ms);
+    EXPECT_LT(ms, 1000) << "phase " << c.phase;
+    EXPECT_EQ(r.progress().phase, LTN_PHASE_CANCELLED);
+    for (float v : r.framebuffer()) ASSERT_TRUE(std::isfinite(v));
+  }
+}
