@@ -50,5 +50,7 @@ blender -b --factory-startup --python "$root/bench/blender_addon.py" -- --zip "$
 /usr/bin/python3 "$root/bench/scale.py"
 /usr/bin/python3 "$root/bench/soak.py" 200
 blender -b "$root/scenes/interior.blend" --python "$root/bench/blender_soak.py" -- --zip "$root/build/lantern-blender-addon.zip"
+# issue 6: leaks and memory errors under valgrind (20 renders of the C API soak, ~10 min)
+"$root/bench/valgrind.sh" 20
 if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then "$bin/kdtree_vs_nanoflann" > "$results/kdtree.md"; fi
 cat "$results"/*.md

@@ -5,7 +5,7 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libembree-dev libtbb-dev libtinygltf-dev nlohmann-json3-dev
           libstb-dev libopenimageio-dev openimageio-tools libgtest-dev libcli11-dev
-          python3-numpy python3-matplotlib python3-openimageio)
+          python3-numpy python3-matplotlib python3-openimageio valgrind)
 for option in "$@"; do
   case "$option" in
     --with-blender) packages+=(blender) ;;
