@@ -35,16 +35,29 @@ class Scene:
         self.camera = None
 
     # --- materials --------------------------------------------------------
-    def material(self, name, color=(0.8, 0.8, 0.8), kind="diffuse", ior=1.5, emission=None):
+    def material(self, name, color=(0.8, 0.8, 0.8), kind="diffuse", ior=1.5, emission=None,
+                 roughness=None, metallic=0.0, specular=0.5, transmission=0.0):
+        """kind: Blender's BSDF the material is: "diffuse" (Lambert), "mirror" or
+        "glossy" (GGX, no Fresnel), "glass", or "principled". extras.lantern_bsdf
+        names it for Lantern and the Cycles references; the glTF fields say the
+        same for other readers."""
         if name in self.material_index:
             return self.material_index[name]
+        bsdf = "glossy" if kind == "mirror" else kind
+        if roughness is None:
+            roughness = {"diffuse": 1.0, "principled": 0.5}.get(bsdf, 0.0)
+        if bsdf != "principled":
+            metallic = 1.0 if bsdf == "glossy" else 0.0
         m = {"name": name, "pbrMetallicRoughness": {
             "baseColorFactor": [color[0], color[1], color[2], 1.0],
-            "metallicFactor": 1.0 if kind == "mirror" else 0.0,
-            "roughnessFactor": 0.0 if kind != "diffuse" else 1.0}}
-        if kind == "glass":
-            m["extensions"] = {"KHR_materials_transmission": {"transmissionFactor": 1.0},
+            "metallicFactor": metallic,
+            "roughnessFactor": roughness},
+            "extras": {"lantern_bsdf": bsdf}}
+        if bsdf == "glass" or transmission > 0:
+            m["extensions"] = {"KHR_materials_transmission": {"transmissionFactor": 1.0 if bsdf == "glass" else transmission},
                                "KHR_materials_ior": {"ior": ior}}
+        if bsdf == "principled" and specular != 0.5:
+            m.setdefault("extensions", {})["KHR_materials_specular"] = {"specularFactor": specular / 0.5}
         if emission is not None:
             strength = max(emission)
             m["emissiveFactor"] = [c / strength for c in emission]

@@ -232,7 +232,9 @@ struct ParamStore {
 
 const std::vector<PSpec> kMaterialParams = {{"base_color", PType::Float3}, {"base_color_texture", PType::String},
                                             {"ior", PType::Float}, {"emission", PType::Float3},
-                                            {"emission_strength", PType::Float}};
+                                            {"emission_strength", PType::Float}, {"roughness", PType::Float},
+                                            {"metallic", PType::Float}, {"specular", PType::Float},
+                                            {"transmission", PType::Float}, {"transmission_roughness", PType::Float}};
 const std::vector<PSpec> kMeshParams = {{"transform", PType::Matrix}, {"material", PType::Int}};
 const std::vector<PSpec> kLightParams = {{"color", PType::Float3}, {"strength", PType::Float}, {"position", PType::Float3},
                                          {"direction", PType::Float3}, {"up", PType::Float3}, {"radius", PType::Float},
@@ -264,7 +266,17 @@ struct MaterialImpl : ConfigurableImpl {
     m.base_color = params.f3("base_color", m.base_color);
     m.ior = params.f("ior", m.ior);
     m.emission = params.f3("emission", Vec3(0.0f)) * params.f("emission_strength", 1.0f);
-    if (m.kind == MaterialKind::Glass && !(m.ior > 0))
+    m.roughness = params.f("roughness", m.roughness);
+    m.metallic = params.f("metallic", m.metallic);
+    m.specular = params.f("specular", m.specular);
+    m.transmission = params.f("transmission", m.transmission);
+    m.transmission_roughness = params.f("transmission_roughness", m.transmission_roughness);
+    for (auto [name, v] : {std::pair<const char*, float>{"roughness", m.roughness}, {"metallic", m.metallic},
+                           {"specular", m.specular}, {"transmission", m.transmission},
+                           {"transmission_roughness", m.transmission_roughness}})
+      if (!(v >= 0 && v <= 1))
+        throw Error(ErrorCode::InvalidArgument, std::string("material ") + name + " must be in [0, 1] (got " + std::to_string(v) + ")");
+    if ((m.kind == MaterialKind::Glass || m.kind == MaterialKind::Principled) && !(m.ior > 0))
       throw Error(ErrorCode::InvalidArgument, "glass IOR must be > 0 (got " + std::to_string(m.ior) + ")");
     if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
       throw Error(ErrorCode::InvalidArgument, "material colours and emission must not be negative");
@@ -572,10 +584,12 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
     std::string k = str(kind, "material kind");
     MaterialKind mk;
     if (k == "diffuse") mk = MaterialKind::Diffuse;
-    else if (k == "mirror") mk = MaterialKind::Mirror;
+    else if (k == "mirror" || k == "glossy") mk = MaterialKind::Glossy;
     else if (k == "glass") mk = MaterialKind::Glass;
-    else throw Error(ErrorCode::InvalidArgument, "unknown material kind '" + k + "' (diffuse, mirror, glass)");
+    else if (k == "principled") mk = MaterialKind::Principled;
+    else throw Error(ErrorCode::InvalidArgument, "unknown material kind '" + k + "' (diffuse, mirror, glossy, glass, principled)");
     out = make_object<MaterialImpl>(d, mk);
+    if (mk == MaterialKind::Principled) static_cast<MaterialImpl*>(out)->desc.roughness = 0.5f;  // Blender's default
   });
   return out;
 }

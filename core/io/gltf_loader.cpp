@@ -21,7 +21,8 @@ using tinygltf::Model;
 
 // Honoured extensions (the rest are named in one warning each).
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_transmission", "KHR_materials_ior",
-                                                    "KHR_materials_emissive_strength", "KHR_lights_punctual"};
+                                                    "KHR_materials_emissive_strength", "KHR_lights_punctual",
+                                                    "KHR_materials_specular"};
 
 class Loader {
  public:
@@ -329,17 +330,35 @@ class Loader {
     return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
   }
 
+  // glTF's metallic-roughness material is Blender's Principled BSDF (what
+  // Blender's importer builds): roughnessFactor, metallicFactor,
+  // KHR_materials_transmission, KHR_materials_ior and KHR_materials_specular
+  // (F0 = ((ior - 1) / (ior + 1))^2 x specularFactor; Principled Specular =
+  // F0 / 0.08, so the glTF default F0 = 0.04 is Specular 0.5). Lantern's own
+  // scenes name Blender's other BSDFs in extras.lantern_bsdf ("diffuse",
+  // "glossy", "glass"), which the Cycles references rebuild the same way.
   MaterialDesc material(const tinygltf::Material& g) {
     MaterialDesc m;
     m.name = g.name;
     const auto& pbr = g.pbrMetallicRoughness;
     if (pbr.baseColorFactor.size() >= 3) m.base_color = {float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2])};
-    double transmission = ext_number(g.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0);
-    if (transmission >= 0.5) {
-      m.kind = MaterialKind::Glass;
-      m.ior = float(ext_number(g.extensions, "KHR_materials_ior", "ior", 1.5));
-    } else if (pbr.metallicFactor >= 0.5) {
-      m.kind = MaterialKind::Mirror;
+    auto unit = [](double v) { return float(std::isfinite(v) ? std::min(1.0, std::max(0.0, v)) : 0.0); };
+    m.kind = MaterialKind::Principled;
+    m.roughness = unit(pbr.roughnessFactor);
+    m.metallic = unit(pbr.metallicFactor);
+    m.transmission = unit(ext_number(g.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0));
+    m.ior = float(ext_number(g.extensions, "KHR_materials_ior", "ior", 1.5));
+    float f0 = (m.ior - 1) / (m.ior + 1);
+    f0 *= f0 * float(ext_number(g.extensions, "KHR_materials_specular", "specularFactor", 1.0));
+    m.specular = unit(f0 / 0.08f);
+    if (g.extensions.count("KHR_materials_specular") && g.extensions.at("KHR_materials_specular").Has("specularColorFactor"))
+      warn_once("KHR_materials_specular: specularColorFactor is not supported (Principled has no specular colour): using white");
+    if (g.extras.Has("lantern_bsdf")) {
+      std::string bsdf = g.extras.Get("lantern_bsdf").IsString() ? g.extras.Get("lantern_bsdf").Get<std::string>() : "";
+      if (bsdf == "diffuse") m.kind = MaterialKind::Diffuse;
+      else if (bsdf == "glossy") m.kind = MaterialKind::Glossy;
+      else if (bsdf == "glass") m.kind = MaterialKind::Glass;
+      else if (bsdf != "principled") warn_once("material '" + g.name + "': unknown extras.lantern_bsdf '" + bsdf + "': using Principled");
     }
     if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture.index);
     if (g.emissiveFactor.size() == 3) {

@@ -1,8 +1,8 @@
-// glTF 2.0 -> SceneDesc (tinygltf). The mapping every scene and Cycles check
-// relies on: KHR_materials_transmission >= 0.5 -> glass (KHR_materials_ior,
-// default 1.5); else metallic >= 0.5 -> mirror; else diffuse with
-// baseColorFactor x texture. emissiveFactor x KHR_materials_emissive_strength
-// -> emitted radiance. KHR_lights_punctual: I cd -> I/683 W/sr, E lux ->
+// glTF 2.0 -> SceneDesc (tinygltf). Materials are Blender's Principled BSDF
+// (metallic, roughness, KHR_materials_transmission / _ior / _specular), or
+// the Diffuse, Glossy or Glass BSDF Lantern's own scenes name in
+// extras.lantern_bsdf; baseColorFactor x texture. emissiveFactor x
+// KHR_materials_emissive_strength -> emitted radiance. KHR_lights_punctual: I cd -> I/683 W/sr, E lux ->
 // E/683 W/m^2 (what Blender's importer does).
 #pragma once
 #include <string>

@@ -1,5 +1,6 @@
 #include "material/bsdf.h"
 
+#include "material/microfacet.h"
 #include "sample/warp.h"
 
 namespace lantern {
@@ -19,72 +20,312 @@ float fresnel_dielectric(float cos_i, float eta) {
 
 namespace {
 
-// A diffuse lobe lives on the side wo leaves from; a shading normal must not
-// let light through a surface the geometric normal says it cannot cross.
-bool same_side(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) * dot(wi, sp.ng) > 0; }
+// ---- the lobes, in a local frame: +z is the shading normal on wo's side ----
 
-Vec3 reflect(Vec3 w, Vec3 n) { return n * (2 * dot(w, n)) - w; }
+Vec3 reflect_z(Vec3 w, Vec3 h) { return h * (2 * dot(w, h)) - w; }
+
+// Refraction of w about h (w on h's side); eta = n beyond / n on w's side.
+bool refract(Vec3 w, Vec3 h, float eta, Vec3& out) {
+  float c = dot(w, h);
+  float sin2_t = (1 - c * c) / (eta * eta);
+  if (sin2_t >= 1) return false;
+  float cos_t = std::sqrt(1 - sin2_t);
+  out = normalize(-w / eta + h * (c / eta - cos_t));
+  return true;
+}
+
+float schlick_weight(float c) {
+  float m = std::min(1.0f, std::max(0.0f, 1 - c));
+  float m2 = m * m;
+  return m2 * m2 * m;
+}
+
+// Cycles' Principled diffuse (Burley 2015, "Extending the Disney BRDF",
+// section 2.3: a Lambert part and a retro-reflection part), without the
+// base colour: value times cos(wi).
+float principled_diffuse(float roughness, Vec3 wo, Vec3 wi) {
+  if (wi.z <= 0 || wo.z <= 0) return 0;
+  float fl = schlick_weight(wi.z), fv = schlick_weight(wo.z);
+  float rr = roughness * (dot(wi, wo) + 1);  // 2 roughness cos^2(theta_d)
+  float f = (1 - 0.5f * fv) * (1 - 0.5f * fl) + rr * (fl + fv + fl * fv * (rr - 1));
+  return f * kInvPi * wi.z;
+}
+
+// The Principled specular layer's Fresnel (Cycles' interpolate_fresnel_color):
+// the dielectric Fresnel of the IOR the Specular input implies, rescaled to
+// run from the layer's F0 (0.08 x specular, or the base colour for metals) to 1.
+struct SpecularFresnel {
+  Vec3 f0;
+  float ior;
+  Vec3 operator()(float cos_h) const {
+    float fd0 = fresnel_dielectric(1, ior);
+    float fh = fd0 < 1 ? std::max(0.0f, (fresnel_dielectric(cos_h, ior) - fd0) / (1 - fd0)) : 0;
+    return f0 * (1 - fh) + Vec3(fh);
+  }
+};
+
+// GGX reflection with Fresnel F: f cos(wi), and its sampling density.
+template <class Fresnel>
+Vec3 ggx_reflection_eval(const Ggx& g, const Fresnel& F, Vec3 wo, Vec3 wi, float& pdf) {
+  pdf = 0;
+  if (wo.z <= 0 || wi.z <= 0) return Vec3(0.0f);
+  Vec3 h = normalize(wo + wi);
+  float d = g.D(h);
+  pdf = g.pdf_visible(wo, h) / (4 * dot(wo, h));
+  return F(dot(wo, h)) * (d * g.G2(wo, wi) / (4 * wo.z));
+}
+
+// A rough dielectric, Walter et al. 2007 with visible-normal sampling (the
+// form of pbrt-v4's DielectricBxDF): Fresnel at the microfacet picks
+// reflection or refraction. eta = n beyond the surface / n on wo's side.
+// Reflection is tinted by `reflect_tint`, refraction by `refract_tint`.
+struct RoughDielectric {
+  Ggx g;
+  float eta;
+  Vec3 reflect_tint, refract_tint;
+
+  Vec3 eval(Vec3 wo, Vec3 wi, Transport mode, float& pdf) const {
+    pdf = 0;
+    if (wo.z <= 0 || wi.z == 0) return Vec3(0.0f);
+    bool reflect = wi.z > 0;
+    float etap = reflect ? 1 : eta;
+    Vec3 h = wi * etap + wo;
+    if (dot(h, h) == 0) return Vec3(0.0f);
+    h = normalize(h);
+    if (h.z < 0) h = -h;
+    if (dot(h, wi) * wi.z < 0 || dot(h, wo) <= 0) return Vec3(0.0f);  // back-facing microfacets
+    float F = fresnel_dielectric(dot(wo, h), eta);
+    float vis = g.pdf_visible(wo, h);
+    if (reflect) {
+      pdf = vis / (4 * dot(wo, h)) * F;
+      return reflect_tint * (F * g.D(h) * g.G2(wo, wi) / (4 * wo.z));
+    }
+    float denom = dot(wi, h) + dot(wo, h) / etap;
+    denom *= denom;
+    float dwh_dwi = std::abs(dot(wi, h)) / denom;
+    pdf = vis * dwh_dwi * (1 - F);
+    float ft = (1 - F) * g.D(h) * g.G2(wo, wi) * std::abs(dot(wi, h) * dot(wo, h) / (wo.z * denom));
+    if (mode == Transport::Radiance) ft /= etap * etap;
+    return refract_tint * ft;
+  }
+
+  bool sample(Vec3 wo, Vec2 u, float uc, Transport mode, Vec3& wi, Vec3& value, float& pdf, bool& transmitted) const {
+    Vec3 h = g.sample_visible(wo, u);
+    float F = fresnel_dielectric(dot(wo, h), eta);
+    if (uc < F) {
+      wi = reflect_z(wo, h);
+      transmitted = false;
+      if (wi.z <= 0) return false;
+    } else {
+      if (!refract(wo, h, eta, wi)) return false;
+      transmitted = true;
+      if (wi.z >= 0) return false;
+    }
+    value = eval(wo, wi, mode, pdf);
+    return pdf > 0;
+  }
+};
+
+// ---- a material's lobes at one shading point ------------------------------
+
+// The lobes of a material, weighted as Blender mixes them, with the
+// probability of sampling each.
+struct Lobes {
+  // Weights (Cycles' closure weights): diffuse, specular layer, dielectric.
+  Vec3 diffuse{0.0f};
+  float specular = 0, dielectric = 0;
+  float p_diffuse = 0, p_specular = 0, p_dielectric = 0;
+  bool diffuse_lambert = false;
+  float roughness = 0;
+  Ggx spec{1}, glass{1};
+  bool spec_delta = false, glass_delta = false;
+  SpecularFresnel spec_fresnel{Vec3(0.0f), 1};
+  Vec3 glass_reflect_tint{1.0f}, glass_refract_tint{1.0f};
+  float ior = 1.5f;
+};
+
+float clamp01(float x) { return std::min(1.0f, std::max(0.0f, x)); }
+float alpha_of(float roughness) { return std::max(1e-4f, roughness * roughness); }
+
+Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
+  const Material& m = *sp.material;
+  Lobes l;
+  l.roughness = clamp01(m.roughness);
+  l.ior = m.ior;
+  switch (m.kind) {
+    case MaterialKind::Diffuse:
+      l.diffuse = sp.base_color;
+      l.diffuse_lambert = true;
+      break;
+    case MaterialKind::Glossy:
+      l.specular = 1;
+      l.spec_fresnel = SpecularFresnel{sp.base_color, 1};  // no Fresnel: F = base colour
+      break;
+    case MaterialKind::Glass:
+      l.dielectric = 1;
+      l.glass_reflect_tint = l.glass_refract_tint = sp.base_color;
+      break;
+    case MaterialKind::Principled: {
+      float metallic = clamp01(m.metallic), transmission = clamp01(m.transmission) * (1 - metallic);
+      l.diffuse = sp.base_color * ((1 - metallic) * (1 - clamp01(m.transmission)));
+      l.specular = 1 - transmission;
+      float spec = clamp01(m.specular);
+      // Cycles: ior = 2 / (1 - sqrt(0.08 specular)) - 1, F0 = lerp(0.08 specular, base, metallic).
+      float ior = 2 / (1 - std::sqrt(0.08f * spec)) - 1;
+      l.spec_fresnel = SpecularFresnel{Vec3(0.08f * spec) * (1 - metallic) + sp.base_color * metallic, ior};
+      if (spec <= 0 && metallic <= 0) l.specular = 0;
+      l.dielectric = transmission;
+      l.glass_reflect_tint = Vec3(1.0f);
+      l.glass_refract_tint = sp.base_color;
+      // Cycles' GGX: refraction roughness 1 - (1 - roughness)(1 - transmission roughness).
+      float tr = 1 - (1 - l.roughness) * (1 - clamp01(m.transmission_roughness));
+      l.glass = Ggx{alpha_of(tr)};
+      l.glass_delta = tr < kDeltaRoughness;
+      break;
+    }
+  }
+  l.spec = Ggx{alpha_of(l.roughness)};
+  l.spec_delta = l.roughness < kDeltaRoughness;
+  if (m.kind != MaterialKind::Principled) {
+    l.glass = l.spec;
+    l.glass_delta = l.spec_delta;
+  }
+  // Sampling probabilities: each lobe's weight times its expected albedo.
+  float wd = average(l.diffuse);
+  float ws = l.specular > 0 ? l.specular * average(l.spec_fresnel(std::max(0.0f, cos_o))) : 0;
+  float wt = l.dielectric * std::max(average(l.glass_reflect_tint), average(l.glass_refract_tint));
+  float sum = wd + ws + wt;
+  if (sum > 0) {
+    l.p_diffuse = wd / sum;
+    l.p_specular = ws / sum;
+    l.p_dielectric = wt / sum;
+  }
+  return l;
+}
+
+// The local frame of a hit: +z is the shading normal on wo's side.
+struct LocalFrame {
+  Frame frame;
+  bool outside;  // wo is on the side the geometric normal points to
+  LocalFrame(const ShadingPoint& sp, Vec3 wo) : outside(dot(wo, sp.ng) > 0) { frame = Frame(outside ? sp.ns : -sp.ns); }
+};
+
+// A lobe must not send light through a surface the geometric normal says it
+// cannot cross (reflection), or keep it on wo's side (refraction).
+bool reflects(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) * dot(wi, sp.ng) > 0; }
+
+float dielectric_eta(const LocalFrame& f, float ior) { return f.outside ? ior : 1 / ior; }
+
+// f cos and pdf of the non-delta lobes (mode matters for refraction only).
+Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode, float& pdf) {
+  pdf = 0;
+  LocalFrame f(sp, wo);
+  Vec3 lo = f.frame.to_local(wo), li = f.frame.to_local(wi);
+  if (lo.z <= 0) return Vec3(0.0f);
+  Lobes l = lobes_of(sp, lo.z);
+  bool same = reflects(sp, wo, wi);
+  Vec3 value(0.0f);
+  if (l.p_diffuse > 0 && same && li.z > 0) {
+    float v = l.diffuse_lambert ? li.z * kInvPi : principled_diffuse(l.roughness, lo, li);
+    value += l.diffuse * v;
+    pdf += l.p_diffuse * cosine_hemisphere_pdf(li.z);
+  }
+  if (l.specular > 0 && !l.spec_delta && same) {
+    float p;
+    value += ggx_reflection_eval(l.spec, l.spec_fresnel, lo, li, p) * l.specular;
+    pdf += l.p_specular * p;
+  }
+  if (l.dielectric > 0 && !l.glass_delta && (li.z > 0) == same) {
+    RoughDielectric d{l.glass, dielectric_eta(f, l.ior), l.glass_reflect_tint, l.glass_refract_tint};
+    float p;
+    value += d.eval(lo, li, mode, p) * l.dielectric;
+    pdf += l.p_dielectric * p;
+  }
+  return value;
+}
 
 }  // namespace
 
-Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
-  if (sp.material->kind != MaterialKind::Diffuse || !same_side(sp, wo, wi)) return Vec3(0.0f);
-  return sp.base_color * (kInvPi * std::abs(dot(wi, sp.ns)));
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode) {
+  float pdf;
+  return eval_lobes(sp, wo, wi, mode, pdf);
 }
 
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
-  if (sp.material->kind != MaterialKind::Diffuse || !same_side(sp, wo, wi)) return 0;
-  return cosine_hemisphere_pdf(std::abs(dot(wi, sp.ns)));
+  float pdf;
+  eval_lobes(sp, wo, wi, Transport::Radiance, pdf);
+  return pdf;
 }
 
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& s) {
-  bool outside = dot(wo, sp.ng) > 0;
-  Vec3 n = outside ? sp.ns : -sp.ns;  // shading normal on wo's side
-  switch (sp.material->kind) {
-    case MaterialKind::Diffuse: {
-      Vec3 local = cosine_hemisphere(u);
-      s.wi = Frame(n).to_world(local);
-      if (!same_side(sp, wo, s.wi) || local.z <= 0) return false;
-      s.pdf = cosine_hemisphere_pdf(local.z);
-      s.weight = sp.base_color;  // (rho/pi * cos) / (cos/pi)
-      s.delta = false;
-      s.transmitted = false;
-      return true;
-    }
-    case MaterialKind::Mirror: {
-      s.wi = reflect(wo, n);
-      if (!same_side(sp, wo, s.wi)) return false;
-      s.weight = sp.base_color;
-      s.pdf = 1;
-      s.delta = true;
-      s.transmitted = false;
-      return true;
-    }
-    case MaterialKind::Glass: {
-      // eta relates the side wo is on to the other side: entering if outside.
-      float eta = outside ? sp.material->ior : 1 / sp.material->ior;
-      float cos_o = dot(wo, n);
-      float F = fresnel_dielectric(cos_o, eta);
+  LocalFrame f(sp, wo);
+  Vec3 lo = f.frame.to_local(wo);
+  if (lo.z <= 0) return false;
+  Lobes l = lobes_of(sp, lo.z);
+  s.delta = false;
+  s.transmitted = false;
+  s.eta = 1;
+  // Pick a lobe with uc, then reuse uc's remainder within it.
+  if (uc < l.p_diffuse) {
+    Vec3 li = cosine_hemisphere(u);
+    if (li.z <= 0) return false;
+    s.wi = f.frame.to_world(li);
+    if (!reflects(sp, wo, s.wi)) return false;
+  } else if (uc < l.p_diffuse + l.p_specular) {
+    if (l.spec_delta) {
+      Vec3 li(-lo.x, -lo.y, lo.z);
+      s.wi = f.frame.to_world(li);
+      if (!reflects(sp, wo, s.wi)) return false;
       s.delta = true;
       s.pdf = 1;
-      if (uc < F) {
-        s.wi = reflect(wo, n);
-        s.weight = sp.base_color;  // (F * tint / cos) * cos / F
-        s.transmitted = false;
-        return same_side(sp, wo, s.wi);
+      s.weight = l.spec_fresnel(lo.z) * (l.specular / l.p_specular);
+      return true;
+    }
+    Vec3 h = l.spec.sample_visible(lo, u);
+    Vec3 li = reflect_z(lo, h);
+    if (li.z <= 0) return false;
+    s.wi = f.frame.to_world(li);
+    if (!reflects(sp, wo, s.wi)) return false;
+  } else if (l.p_dielectric > 0) {
+    float eta = dielectric_eta(f, l.ior);
+    float ut = std::min(0.99999994f, (uc - l.p_diffuse - l.p_specular) / l.p_dielectric);
+    if (l.glass_delta) {
+      float F = fresnel_dielectric(lo.z, eta);
+      s.delta = true;
+      s.pdf = 1;
+      if (ut < F) {
+        s.wi = f.frame.to_world(Vec3(-lo.x, -lo.y, lo.z));
+        s.weight = l.glass_reflect_tint * (l.dielectric / l.p_dielectric);
+        return reflects(sp, wo, s.wi);
       }
-      float sin2_t = (1 - cos_o * cos_o) / (eta * eta);
-      float cos_t = std::sqrt(std::max(0.0f, 1 - sin2_t));
-      s.wi = normalize(-wo / eta + n * (cos_o / eta - cos_t));
-      if (same_side(sp, wo, s.wi)) return false;  // the shading normal bent it back
-      s.weight = sp.base_color;
+      Vec3 li;
+      if (!refract(lo, Vec3(0, 0, 1), eta, li)) return false;
+      s.wi = f.frame.to_world(li);
+      if (reflects(sp, wo, s.wi)) return false;  // the shading normal bent it back
+      s.weight = l.glass_refract_tint * (l.dielectric / l.p_dielectric);
       if (mode == Transport::Radiance) s.weight *= 1 / (eta * eta);
       s.transmitted = true;
       s.eta = eta;
       return true;
     }
+    RoughDielectric d{l.glass, eta, l.glass_reflect_tint, l.glass_refract_tint};
+    Vec3 li, value;
+    float p;
+    bool transmitted;
+    if (!d.sample(lo, u, ut, mode, li, value, p, transmitted)) return false;
+    s.wi = f.frame.to_world(li);
+    if (reflects(sp, wo, s.wi) == transmitted) return false;
+    s.transmitted = transmitted;
+    s.eta = transmitted ? eta : 1;
+  } else {
+    return false;
   }
-  return false;
+  // A non-delta direction: weigh it by every non-delta lobe (the mixture's
+  // density), so that sampling agrees with bsdf_eval and bsdf_pdf.
+  Vec3 value = eval_lobes(sp, wo, s.wi, mode, s.pdf);
+  if (!(s.pdf > 0)) return false;
+  s.weight = value / s.pdf;
+  return true;
 }
 
 }  // namespace lantern

@@ -1,8 +1,14 @@
-// BSDFs of Lantern's materials, evaluated and sampled at a surface hit. One
+// BSDFs of Lantern's materials (MaterialKind: Blender's Diffuse, Glossy,
+// Glass and Principled BSDFs), evaluated and sampled at a surface hit. One
 // implementation shared by every integrator (path, photon, ...).
-//   diffuse: Lambert, two-sided; mirror: perfect reflection, reflectance =
-//   base colour, no Fresnel; glass: smooth dielectric with exact Fresnel, the
-//   tint multiplying reflection and refraction (as Cycles' sharp Glass BSDF).
+//   Diffuse: Lambert, two-sided. Glossy: GGX reflection (microfacet.h),
+//   reflectance = base colour, no Fresnel; a perfect mirror below
+//   kDeltaRoughness. Glass: a dielectric with exact Fresnel, tinted on
+//   reflection and refraction (Cycles' Glass BSDF); smooth: delta lobes,
+//   rough: Walter et al. 2007. Principled (Cycles 3.4's v1): Burley's
+//   diffuse x (1 - metallic)(1 - transmission), plus a GGX specular layer
+//   with Fresnel from F0 = lerp(0.08 x specular, base colour, metallic), plus
+//   a rough dielectric x transmission (1 - metallic), refraction tinted.
 #pragma once
 #include "material/material.h"
 #include "math/vec.h"
@@ -31,11 +37,15 @@ struct ShadingPoint {
   Vec3 ng, ns;
 };
 
-// f(wo, wi) * |cos(ns, wi)| for the non-delta part (diffuse); 0 for delta lobes.
-Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
+// f(wo, wi) * |cos(ns, wi)| of the non-delta lobes; 0 for delta lobes.
+// `mode` matters for refraction only (radiance compresses by 1/eta^2).
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode = Transport::Radiance);
+// The density bsdf_sample draws non-delta directions with (solid angle):
+// the lobes' densities weighted by the probability of picking each.
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
 // Samples wi given wo (both pointing away from the surface). `uc` picks the
-// lobe for glass. Returns false when the path is absorbed.
+// lobe. For non-delta samples weight = bsdf_eval / bsdf_pdf. Returns false
+// when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& out);
 
 // Unpolarised Fresnel reflectance of a smooth dielectric; cos_i > 0 on the side

@@ -7,13 +7,42 @@
 
 namespace lantern {
 
+// Below this roughness a lobe is an exact delta (mirror, smooth glass):
+// GGX at alpha < 1e-4 is a delta in all but floating-point trouble.
+constexpr float kDeltaRoughness = 0.01f;
+
 struct Material {
   MaterialKind kind = MaterialKind::Diffuse;
   Vec3 base_color{0.8f};
   int32_t base_color_texture = -1;
+  float roughness = 0, metallic = 0, specular = 0.5f, transmission = 0, transmission_roughness = 0;
   float ior = 1.5f;
   Vec3 emission{0.0f};
-  bool is_delta() const { return kind != MaterialKind::Diffuse; }
+
+  // Every lobe is a delta: no light sampling, no photons stored, no MIS.
+  bool is_delta() const {
+    switch (kind) {
+      case MaterialKind::Diffuse: return false;
+      case MaterialKind::Glossy:
+      case MaterialKind::Glass: return roughness < kDeltaRoughness;
+      case MaterialKind::Principled:
+        return roughness < kDeltaRoughness && (metallic >= 1 || transmission >= 1) &&
+               (transmission_roughness < kDeltaRoughness || metallic >= 1);
+    }
+    return false;
+  }
+  // Rough enough for a photon map to hold what it reflects (photon.glossy_threshold):
+  // photons are stored here and the radiance estimate evaluates this BSDF;
+  // smoother surfaces pass photons on, as specular ones do, so caustics
+  // through them survive (they are caustic paths).
+  bool holds_photons(float glossy_threshold) const {
+    if (kind == MaterialKind::Diffuse) return true;
+    if (kind == MaterialKind::Principled) {
+      bool diffuse_base = metallic < 1 && transmission < 1;
+      return diffuse_base || roughness >= glossy_threshold;
+    }
+    return roughness >= glossy_threshold && !is_delta();
+  }
 };
 
 // Bilinearly filtered, repeating RGB texture; texel rows run top to bottom and

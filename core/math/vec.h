@@ -42,6 +42,7 @@ inline float length(Vec3 a) { return std::sqrt(dot(a, a)); }
 inline Vec3 normalize(Vec3 a) { return a / length(a); }
 inline float max_component(Vec3 a) { return std::max(a.x, std::max(a.y, a.z)); }
 inline float min_component(Vec3 a) { return std::min(a.x, std::min(a.y, a.z)); }
+inline float average(Vec3 a) { return (a.x + a.y + a.z) * (1.0f / 3.0f); }
 // n flipped, if needed, into the hemisphere of `towards`.
 inline Vec3 facing(Vec3 n, Vec3 towards) { return dot(n, towards) >= 0 ? n : -n; }
 inline Vec3 vmin(Vec3 a, Vec3 b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; }

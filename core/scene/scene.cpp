@@ -128,8 +128,13 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
         throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite value");
       if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
         throw Error(ErrorCode::InvalidScene, what + " has a negative colour or emission");
-      if (m.kind == MaterialKind::Glass && !(m.ior > 0))
+      if ((m.kind == MaterialKind::Glass || (m.kind == MaterialKind::Principled && m.transmission > 0)) && !(m.ior > 0))
         throw Error(ErrorCode::InvalidScene, what + " has IOR " + std::to_string(m.ior) + "; it must be > 0");
+      for (auto [name, v] : {std::pair<const char*, float>{"roughness", m.roughness}, {"metallic", m.metallic},
+                             {"specular", m.specular}, {"transmission", m.transmission},
+                             {"transmission_roughness", m.transmission_roughness}})
+        if (!(v >= 0 && v <= 1))
+          throw Error(ErrorCode::InvalidScene, what + ": " + name + " = " + std::to_string(v) + " is outside [0, 1]");
       if (m.base_color_texture >= int32_t(desc.textures.size()))
         throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(m.base_color_texture) +
                                                  " but the scene has " + std::to_string(desc.textures.size()));
@@ -139,6 +144,11 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       c.kind = m.kind;
       c.base_color = m.base_color;
       c.base_color_texture = m.base_color_texture;
+      c.roughness = m.roughness;
+      c.metallic = m.metallic;
+      c.specular = m.specular;
+      c.transmission = m.transmission;
+      c.transmission_roughness = m.transmission_roughness;
       c.ior = m.ior;
       c.emission = m.emission;
       materials_.push_back(c);

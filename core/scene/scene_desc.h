@@ -10,14 +10,27 @@
 
 namespace lantern {
 
-enum class MaterialKind : uint8_t { Diffuse = 0, Mirror = 1, Glass = 2 };
+// The BSDFs of Blender's shader nodes, which Lantern matches one to one:
+//   Diffuse: Lambert (Blender's Diffuse BSDF at roughness 0);
+//   Glossy: GGX reflection tinted by base_color, no Fresnel (Glossy BSDF;
+//     roughness 0 is a perfect mirror);
+//   Glass: a smooth or GGX-rough dielectric tinted by base_color (Glass BSDF);
+//   Principled: Blender 3.4's Principled BSDF (v1): a diffuse base with a
+//     dielectric specular layer, metallic and transmission mixed in.
+// glTF materials are Principled; Lantern's own scenes name the others.
+enum class MaterialKind : uint8_t { Diffuse = 0, Glossy = 1, Glass = 2, Principled = 3 };
 
 struct MaterialDesc {
   std::string name;
   MaterialKind kind = MaterialKind::Diffuse;
-  Vec3 base_color{0.8f, 0.8f, 0.8f};  // albedo, mirror reflectance or glass tint
+  Vec3 base_color{0.8f, 0.8f, 0.8f};  // albedo, glossy reflectance or glass tint
   int32_t base_color_texture = -1;     // index into SceneDesc::textures, multiplies base_color
-  float ior = 1.5f;                    // glass only
+  float roughness = 0;                 // [0, 1]; alpha = roughness^2 (Glossy, Glass, Principled)
+  float metallic = 0;                  // Principled: [0, 1]
+  float specular = 0.5f;               // Principled: [0, 1], F0 = 0.08 x specular for dielectrics
+  float transmission = 0;              // Principled: [0, 1]
+  float transmission_roughness = 0;    // Principled: [0, 1]
+  float ior = 1.5f;                    // Glass, Principled transmission
   Vec3 emission{0, 0, 0};              // emitted radiance (W/m^2/sr), both sides, as Cycles
 };
 

@@ -5,9 +5,9 @@ Run inside Blender (Debian's 3.4.1):
       SCENE.gltf OUT.exr --width 256 --height 192 --samples 1024 --seed 1 [--time-limit S]
 
 The settings are the ones shared/BENCHMARKS.md fixes for references: the exact
-BSDFs of Lantern's glTF mapping (Diffuse / sharp Glossy / sharp Glass /
-Emission, rebuilt here from the glTF JSON so the importer's Principled guesses
-do not matter), box filter 1 px, no clamping, light threshold 0, no denoising,
+BSDFs of Lantern's glTF mapping (Diffuse / Glossy / Glass / Principled (GGX)
+and Emission, rebuilt here from the glTF JSON and its extras.lantern_bsdf so
+the importer's guesses do not matter), box filter 1 px, no clamping, light threshold 0, no denoising,
 no adaptive sampling, 32 bounces, caustics on, black world, Standard view
 transform, 32-bit linear EXR. Punctual lights are rebuilt with Lantern's units
 (I cd -> I/683 W/sr, E lux -> E/683 W/m^2).
@@ -45,11 +45,14 @@ def import_gltf(path):
 
 
 def lantern_material_kind(m):
+    kind = m.get("extras", {}).get("lantern_bsdf")
+    if kind:
+        return kind
     ext = m.get("extensions", {})
     if ext.get("KHR_materials_transmission", {}).get("transmissionFactor", 0.0) >= 0.5:
         return "glass"
     if m.get("pbrMetallicRoughness", {}).get("metallicFactor", 1.0) >= 0.5:
-        return "mirror"
+        return "glossy"
     return "diffuse"
 
 
@@ -57,23 +60,38 @@ def rebuild_material(mat, m):
     """Replaces the imported node tree with the exact BSDF Lantern uses."""
     pbr = m.get("pbrMetallicRoughness", {})
     color = list(pbr.get("baseColorFactor", [1, 1, 1, 1]))[:3] + [1.0]
+    roughness = pbr.get("roughnessFactor", 1.0)
     ext = m.get("extensions", {})
+    ior = ext.get("KHR_materials_ior", {}).get("ior", 1.5)
     mat.use_nodes = True
     nt = mat.node_tree
     nt.nodes.clear()
     out = nt.nodes.new("ShaderNodeOutputMaterial")
     kind = lantern_material_kind(m)
-    if kind == "glass":
+    if kind == "principled":
+        bsdf = nt.nodes.new("ShaderNodeBsdfPrincipled")
+        bsdf.distribution = "GGX"
+        f0 = ((ior - 1) / (ior + 1)) ** 2 * ext.get("KHR_materials_specular", {}).get("specularFactor", 1.0)
+        bsdf.inputs["Base Color"].default_value = color
+        bsdf.inputs["Metallic"].default_value = pbr.get("metallicFactor", 1.0)
+        bsdf.inputs["Roughness"].default_value = roughness
+        bsdf.inputs["Specular"].default_value = min(1.0, f0 / 0.08)
+        bsdf.inputs["Transmission"].default_value = ext.get("KHR_materials_transmission", {}).get("transmissionFactor", 0.0)
+        bsdf.inputs["IOR"].default_value = ior
+    elif kind == "glass":
         bsdf = nt.nodes.new("ShaderNodeBsdfGlass")
-        bsdf.distribution = "SHARP"
-        bsdf.inputs["IOR"].default_value = ext.get("KHR_materials_ior", {}).get("ior", 1.5)
-    elif kind == "mirror":
+        bsdf.distribution = "SHARP" if roughness == 0 else "GGX"
+        bsdf.inputs["Roughness"].default_value = roughness
+        bsdf.inputs["IOR"].default_value = ior
+    elif kind == "glossy":
         bsdf = nt.nodes.new("ShaderNodeBsdfGlossy")
-        bsdf.distribution = "SHARP"
+        bsdf.distribution = "SHARP" if roughness == 0 else "GGX"
+        bsdf.inputs["Roughness"].default_value = roughness
     else:
         bsdf = nt.nodes.new("ShaderNodeBsdfDiffuse")
         bsdf.inputs["Roughness"].default_value = 0.0
-    bsdf.inputs["Color"].default_value = color
+    if kind != "principled":
+        bsdf.inputs["Color"].default_value = color
     shader = bsdf.outputs[0]
     emissive = m.get("emissiveFactor", [0, 0, 0])
     strength = ext.get("KHR_materials_emissive_strength", {}).get("emissiveStrength", 1.0)

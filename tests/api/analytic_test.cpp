@@ -171,7 +171,7 @@ TEST(Analytic, PointLightUnitsFromGLTF) {
 "cameras":[{"type":"perspective","perspective":{"yfov":0.01,"znear":0.01}}],
 "extensionsUsed":["KHR_lights_punctual"],
 "extensions":{"KHR_lights_punctual":{"lights":[{"type":"point","intensity":%g}]}},
-"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[%g,%g,%g,1],"metallicFactor":0}}],
+"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[%g,%g,%g,1],"metallicFactor":0},"extras":{"lantern_bsdf":"diffuse"}}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],
 "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-50,0,-50],"max":[50,0,50]},
  {"bufferView":1,"componentType":5125,"count":6,"type":"SCALAR"}],

@@ -99,9 +99,13 @@ LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* 
 
 /* ---- scene content ------------------------------------------------------- */
 
-/* Materials: kind "diffuse", "mirror" or "glass". Parameters:
+/* Materials: Blender's BSDFs. kind "diffuse" (Lambert), "glossy" (GGX, no
+ * Fresnel; "mirror" is glossy at roughness 0), "glass" (a dielectric, smooth
+ * or GGX-rough) or "principled" (Blender 3.4's Principled BSDF). Parameters:
  *   base_color (float3, 0.8), base_color_texture (string: image path),
- *   ior (float, 1.5, glass), emission (float3, 0), emission_strength (float, 1). */
+ *   roughness (float in [0, 1]; 0, principled 0.5; alpha = roughness^2),
+ *   metallic, specular (0.5), transmission, transmission_roughness (principled, [0, 1]),
+ *   ior (float, 1.5: glass, principled transmission), emission (float3, 0), emission_strength (float, 1). */
 LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind);
 
 typedef enum LTNBufferType {

@@ -1,0 +1,313 @@
+// The microfacet BSDFs (issue 7): sampling matches evaluation (chi-square
+// tests as Mitsuba and pbrt run them), reciprocity, finite values at grazing
+// angles, and furnace tests whose expected energy loss is computed by an
+// independent quadrature of the analytic BSDF.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "material/bsdf.h"
+#include "material/microfacet.h"
+
+using namespace lantern;
+
+namespace {
+
+ShadingPoint point_for(const Material& m) {
+  ShadingPoint sp;
+  sp.material = &m;
+  sp.base_color = m.base_color;
+  sp.ng = sp.ns = Vec3(0, 0, 1);
+  return sp;
+}
+
+Material make(MaterialKind kind, float roughness, Vec3 color = Vec3(0.8f)) {
+  Material m;
+  m.kind = kind;
+  m.roughness = roughness;
+  m.base_color = color;
+  return m;
+}
+
+Material principled(float roughness, float metallic, float specular, float transmission = 0) {
+  Material m = make(MaterialKind::Principled, roughness, Vec3(0.8f, 0.5f, 0.3f));
+  m.metallic = metallic;
+  m.specular = specular;
+  m.transmission = transmission;
+  return m;
+}
+
+Vec3 direction(float theta, float phi) {
+  return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+}
+
+// Regularised upper incomplete gamma Q(a, x): the chi-square p-value is Q(dof/2, chi2/2).
+double gamma_q(double a, double x) {
+  if (x <= 0) return 1;
+  double gln = std::lgamma(a);
+  if (x < a + 1) {  // series for P
+    double sum = 1 / a, term = sum;
+    for (int n = 1; n < 1000; ++n) {
+      term *= x / (a + n);
+      sum += term;
+      if (std::abs(term) < std::abs(sum) * 1e-14) break;
+    }
+    return 1 - sum * std::exp(-x + a * std::log(x) - gln);
+  }
+  // Lentz's continued fraction for Q
+  double b = x + 1 - a, c = 1e300, d = 1 / b, h = d;
+  for (int i = 1; i < 1000; ++i) {
+    double an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    if (std::abs(d) < 1e-300) d = 1e-300;
+    c = b + an / c;
+    if (std::abs(c) < 1e-300) c = 1e-300;
+    d = 1 / d;
+    double del = d * c;
+    h *= del;
+    if (std::abs(del - 1) < 1e-14) break;
+  }
+  return std::exp(-x + a * std::log(x) - gln) * h;
+}
+
+// Bins the sphere in (theta, phi); compares the histogram of sampled
+// directions with bsdf_pdf integrated over each bin.
+struct ChiSquare {
+  static constexpr int kTheta = 24, kPhi = 48;
+  double p_value = 0;
+  double max_weight_error = 0;  // |weight - eval / pdf| relative, over the samples
+
+  ChiSquare(const ShadingPoint& sp, Vec3 wo, int samples, uint32_t seed) {
+    std::vector<double> observed(kTheta * kPhi, 0.0), expected(kTheta * kPhi, 0.0);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> U(0, 1);
+    for (int i = 0; i < samples; ++i) {
+      BsdfSample s;
+      if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) || s.delta) continue;
+      float theta = std::acos(std::min(1.0f, std::max(-1.0f, s.wi.z)));
+      float phi = std::atan2(s.wi.y, s.wi.x);
+      if (phi < 0) phi += 2 * kPi;
+      int ti = std::min(kTheta - 1, int(theta / kPi * kTheta)), pi = std::min(kPhi - 1, int(phi / (2 * kPi) * kPhi));
+      observed[ti * kPhi + pi] += 1;
+      Vec3 f = bsdf_eval(sp, wo, s.wi);
+      float pdf = bsdf_pdf(sp, wo, s.wi);
+      if (pdf > 0) {
+        double err = std::abs(double(s.weight.x) - double(f.x) / pdf) / std::max(1e-3, double(f.x) / pdf);
+        max_weight_error = std::max(max_weight_error, err);
+      }
+    }
+    // Midpoint rule inside each bin, refined where a narrow lobe makes it
+    // disagree with a rule half as fine (roughness 0.1 lobes are ~1 degree wide).
+    auto integrate = [&](int ti, int pi, int sub) {
+      double sum = 0;
+      for (int a = 0; a < sub; ++a)
+        for (int b = 0; b < sub; ++b) {
+          double th = (ti + (a + 0.5) / sub) * kPi / kTheta, ph = (pi + (b + 0.5) / sub) * 2 * kPi / kPhi;
+          sum += bsdf_pdf(sp, wo, direction(float(th), float(ph))) * std::sin(th);
+        }
+      return sum * (kPi / kTheta) * (2 * kPi / kPhi) / (sub * sub);
+    };
+    for (int ti = 0; ti < kTheta; ++ti)
+      for (int pi = 0; pi < kPhi; ++pi) {
+        double coarse = integrate(ti, pi, 8), fine = integrate(ti, pi, 16);
+        for (int sub = 32; sub <= 256 && std::abs(fine - coarse) > 1e-4 * std::max(fine, 1e-3); sub *= 2) {
+          coarse = fine;
+          fine = integrate(ti, pi, sub);
+        }
+        expected[ti * kPhi + pi] = fine * samples;
+      }
+    // Pool the bins expected to hold fewer than 5 samples (the test's validity condition).
+    double chi2 = 0, pooled_obs = 0, pooled_exp = 0;
+    int dof = -1;
+    for (size_t i = 0; i < observed.size(); ++i) {
+      if (expected[i] < 5) {
+        pooled_obs += observed[i];
+        pooled_exp += expected[i];
+        continue;
+      }
+      chi2 += (observed[i] - expected[i]) * (observed[i] - expected[i]) / expected[i];
+      ++dof;
+    }
+    if (pooled_exp > 5) {
+      chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
+      ++dof;
+    } else if (pooled_obs > 20) {
+      chi2 = 1e30;  // samples where the pdf says there are none
+    }
+    p_value = dof > 0 ? gamma_q(0.5 * dof, 0.5 * chi2) : 0;
+  }
+};
+
+struct Case {
+  const char* name;
+  Material m;
+};
+
+std::vector<Case> chi2_cases() {
+  std::vector<Case> c;
+  for (float r : {0.2f, 0.5f, 0.8f}) c.push_back({"glossy", make(MaterialKind::Glossy, r)});
+  for (float r : {0.2f, 0.5f, 0.8f}) c.push_back({"principled specular 0.5", principled(r, 0, 0.5f)});
+  for (float r : {0.1f, 0.4f}) c.push_back({"principled metallic", principled(r, 1, 0.5f)});
+  for (float r : {0.1f, 0.3f, 0.6f}) c.push_back({"rough glass", make(MaterialKind::Glass, r, Vec3(1.0f))});
+  c.push_back({"principled transmission", principled(0.3f, 0, 0.5f, 1)});
+  return c;
+}
+
+}  // namespace
+
+TEST(Microfacet, GgxIsNormalisedAndVisibleNormalsIntegrateToOne) {
+  // integral D(h) h.z dh = 1, and integral of the visible-normal density = 1 (Heitz 2014, eq. 2 and 17).
+  for (float alpha : {0.05f, 0.3f, 1.0f}) {
+    Ggx g{alpha};
+    Vec3 wo = normalize(Vec3(0.6f, 0.1f, 0.5f));
+    double proj = 0, vis = 0;
+    const int nt = 2000, np = 64;
+    for (int i = 0; i < nt; ++i)
+      for (int j = 0; j < np; ++j) {
+        // theta_h on a grid dense near the pole, where D peaks for small alpha
+        double u = (i + 0.5) / nt, th = 0.5 * kPi * u * u, dth = 0.5 * kPi * 2 * u / nt;
+        double ph = (j + 0.5) * 2 * kPi / np;
+        Vec3 h = direction(float(th), float(ph));
+        double dw = std::sin(th) * dth * 2 * kPi / np;
+        proj += g.D(h) * h.z * dw;
+        vis += g.pdf_visible(wo, h) * dw;
+      }
+    EXPECT_NEAR(proj, 1.0, 2e-3) << "alpha " << alpha;
+    EXPECT_NEAR(vis, 1.0, 2e-3) << "alpha " << alpha;
+  }
+}
+
+TEST(Microfacet, SamplingMatchesEvaluationChiSquare) {
+  std::vector<Case> cases = chi2_cases();
+  const float angles[] = {0.2f, 0.8f, 1.35f};
+  const int tests = int(cases.size()) * 3 * 2;
+  const double alpha = 0.01 / tests;  // Sidak-style correction: the whole suite fails by chance 1% of the time
+  uint32_t seed = 1;
+  for (const Case& c : cases) {
+    ShadingPoint sp = point_for(c.m);
+    for (float theta : angles)
+      for (float side : {1.0f, -1.0f}) {
+        if (side < 0 && c.m.kind != MaterialKind::Glass && c.m.transmission == 0) continue;  // two-sided reflection: same
+        Vec3 wo = direction(theta, 0.3f) * Vec3(1, 1, side);
+        ChiSquare t(sp, wo, 400000, seed++);
+        EXPECT_GT(t.p_value, alpha) << c.name << " roughness " << c.m.roughness << " theta " << theta << " side " << side;
+        EXPECT_LT(t.max_weight_error, 1e-3) << c.name << ": weight != eval / pdf";
+      }
+  }
+}
+
+TEST(Microfacet, ReciprocityAndAdjointRefraction) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (const Case& c : chi2_cases()) {
+    ShadingPoint sp = point_for(c.m);
+    for (int i = 0; i < 2000; ++i) {
+      Vec3 wo = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
+      Vec3 wi = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
+      if (std::abs(wo.z) < 0.02f || std::abs(wi.z) < 0.02f) continue;
+      // f(wo, wi) = f(wi, wo) for reflection; for refraction the importance
+      // BSDF is the adjoint of the radiance one (Veach 1997, 5.2).
+      Vec3 a = bsdf_eval(sp, wo, wi, Transport::Importance) / std::abs(wi.z);
+      Vec3 b = bsdf_eval(sp, wi, wo, Transport::Radiance) / std::abs(wo.z);
+      ASSERT_NEAR(a.x, b.x, 1e-3f * std::max(1.0f, std::abs(b.x))) << c.name << " " << c.m.roughness;
+    }
+  }
+}
+
+TEST(Microfacet, FiniteAndNonNegativeAtGrazingAngles) {
+  for (const Case& c : chi2_cases()) {
+    ShadingPoint sp = point_for(c.m);
+    for (float zo : {1e-7f, 1e-4f, 0.01f, -1e-6f})
+      for (float zi : {1e-7f, 1e-4f, 0.5f, -1e-6f, -0.3f}) {
+        Vec3 wo = normalize(Vec3(1, 0.2f, zo)), wi = normalize(Vec3(-0.7f, 0.1f, zi));
+        Vec3 f = bsdf_eval(sp, wo, wi);
+        float pdf = bsdf_pdf(sp, wo, wi);
+        ASSERT_TRUE(std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(pdf)) << c.name;
+        ASSERT_GE(min_component(f), 0.0f) << c.name;
+        ASSERT_GE(pdf, 0.0f) << c.name;
+        BsdfSample s;
+        if (bsdf_sample(sp, wo, {0.3f, 0.7f}, 0.5f, Transport::Radiance, s)) {
+          ASSERT_TRUE(std::isfinite(s.weight.x) && std::isfinite(s.wi.x)) << c.name;
+          ASSERT_GE(min_component(s.weight), 0.0f) << c.name;
+        }
+      }
+  }
+}
+
+// Directional albedo by quadrature of bsdf_eval over the sphere: the
+// expected energy, computed without the sampling code.
+double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo, Transport mode) {
+  const int nt = 1200, np = 240;
+  double sum = 0;
+  for (int i = 0; i < nt; ++i)
+    for (int j = 0; j < np; ++j) {
+      double th = (i + 0.5) * kPi / nt, ph = (j + 0.5) * 2 * kPi / np;
+      sum += bsdf_eval(sp, wo, direction(float(th), float(ph)), mode).x * std::sin(th);
+    }
+  return sum * (kPi / nt) * (2 * kPi / np);
+}
+
+// Furnace: F = 1 everywhere, so all a single-scattering microfacet model
+// loses is light that would scatter more than once among the microfacets:
+// reflections its masking-shadowing term G2 / G1 says are blocked, and
+// microfacets that send light below the horizon. The expected loss is the
+// quadrature's (about 1% at roughness 0.3, a fifth at 0.6, two thirds at 1);
+// the Monte Carlo mean of the sampling weights must reproduce it within 4
+// standard errors, and the loss must grow with roughness. An analytic bound
+// checks the quadrature itself: at alpha = 1, D = 1/pi, and only microfacets
+// within 45 degrees of the normal reflect normally incident light above the
+// horizon, which caps the albedo at integral over them of D cos = 1/2.
+TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> U(0, 1);
+  double previous_loss = -1;
+  for (float r : {0.3f, 0.6f, 1.0f}) {
+    Material m = principled(r, 1, 0.5f);
+    m.base_color = Vec3(1.0f);  // F0 = 1: a perfect conductor
+    ShadingPoint sp = point_for(m);
+    Vec3 wo = direction(0.5f, 0);
+    double expected = albedo_by_quadrature(sp, wo, Transport::Radiance);
+    double sum = 0, sum2 = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      BsdfSample s;
+      double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) ? s.weight.x : 0;
+      sum += w;
+      sum2 += w * w;
+    }
+    double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+    double loss = 1 - expected;
+    std::printf("conductor roughness %.1f: albedo %.4f by quadrature, %.4f +- %.4f sampled (loss %.1f%%)\n", r,
+                expected, mean, se, 100 * loss);
+    EXPECT_NEAR(mean, expected, 4 * se + 2e-3);
+    EXPECT_GT(loss, previous_loss);
+    EXPECT_GE(loss, 0.0);
+    EXPECT_LT(loss, r < 0.5f ? 0.03 : 0.7);
+    previous_loss = loss;
+    if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1), Transport::Radiance), 0.5);
+  }
+  // A rough dielectric (white glass): reflection + refraction, importance
+  // transport (no 1/eta^2), from both sides.
+  for (float r : {0.1f, 0.3f, 0.6f})
+    for (float side : {1.0f, -1.0f}) {
+      Material m = make(MaterialKind::Glass, r, Vec3(1.0f));
+      ShadingPoint sp = point_for(m);
+      Vec3 wo = direction(0.4f, 0) * Vec3(1, 1, side);
+      double sum = 0, sum2 = 0;
+      const int n = 200000;
+      for (int i = 0; i < n; ++i) {
+        BsdfSample s;
+        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Importance, s) ? s.weight.x : 0;
+        sum += w;
+        sum2 += w * w;
+      }
+      double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+      std::printf("glass roughness %.1f side %+.0f: albedo %.4f +- %.4f sampled\n", r, side, mean, se);
+      EXPECT_LE(mean, 1.0 + 4 * se);
+      EXPECT_GT(mean, r < 0.5f ? 0.95 : 0.8);
+    }
+}
