@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     camera.generate(px.x * width, px.y * height, ray.o, ray.d);
     SurfaceHit hit;
     Vec3 w(1.0f);
-    if (!first_diffuse_hit(scene, ray.o, ray.d, s, hit, w, 16)) continue;
+    if (!first_diffuse_hit(scene, ray.o, ray.d, s, hit, w, 16, 0.3f)) continue;
     Vec3 n0 = facing(hit.ng, -ray.d);
     pts.push_back({hit.p, n0});
     Vec3 wi = Frame(n0).to_world(cosine_hemisphere(s.next_2d()));

@@ -2,10 +2,14 @@
 // importance-driven deposition and automatic caustics.
 //   preprocess: importons -> importance map -> photons (deposition by
 //               importance, caustic/global split, q) -> two kd-trees
-//   per camera path: emission and specular chains exactly; at the first
-//               diffuse hit direct light by light sampling, caustics from the
-//               caustic map, indirect light by final gathering whose diffuse
-//               hits read the maps directly (ALGORITHM.md section 4).
+//   per camera path: emission, specular and smooth glossy chains traced (MIS
+//               with light sampling on glossy); at the first surface that
+//               holds photons (diffuse, or glossy at least
+//               photon.glossy_threshold rough) direct light by light
+//               sampling, caustics from the caustic map, indirect light by
+//               final gathering (BSDF-sampled) whose hits read the maps
+//               directly (ALGORITHM.md section 4). Every estimate weighs
+//               photons by the surface's BSDF.
 #include "integrator/photon.h"
 
 #include "light/direct_light.h"
@@ -19,7 +23,10 @@
 namespace lantern {
 
 PhotonIntegrator::PhotonIntegrator(const RenderSettings& s)
-    : gather_rays_(s.photon.gather_rays), visualize_(s.photon.visualize), precompute_(s.photon.precompute) {
+    : gather_rays_(s.photon.gather_rays),
+      visualize_(s.photon.visualize),
+      precompute_(s.photon.precompute),
+      glossy_threshold_(s.photon.glossy_threshold) {
   global_est_.neighbours = s.photon.global_neighbours;
   caustic_est_.neighbours = s.photon.caustic_neighbours;
 }
@@ -40,6 +47,7 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
     is.neighbours = p.importon_neighbours;
     is.max_radius = radius * 4;
     is.seed = s.seed;
+    is.glossy_threshold = p.glossy_threshold;
     Camera camera(scene.camera_desc(), s.width, s.height);
     importance_ = std::make_unique<ImportanceMap>(scene, camera, s.width, s.height, is, ctx.cancel);
     stats_.importons = importance_->size();
@@ -54,6 +62,7 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   ps.eps = p.eps;
   ps.eps_discard = p.eps_discard;
   ps.seed = s.seed;
+  ps.glossy_threshold = p.glossy_threshold;
   maps_ = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done);
   stats_.photons_traced = maps_.traced;
   stats_.photon_trace_seconds = maps_.trace_seconds;
@@ -66,75 +75,100 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   maps_.cache_sites = {};
   stats_.photon_bytes = maps_.global.bytes() + maps_.caustic.bytes() + cache_.bytes();
   bool any_diffuse = false;
-  for (uint32_t i = 0; i < scene.stats().materials && !any_diffuse; ++i) any_diffuse = !scene.material(i).is_delta();
+  for (uint32_t i = 0; i < scene.stats().materials && !any_diffuse; ++i)
+    any_diffuse = scene.material(i).holds_photons(glossy_threshold_);
   if (!any_diffuse) ctx.warn("the scene has no diffuse surface: photon maps stay empty and only specular paths render");
 }
 
-Vec3 PhotonIntegrator::map_radiance(const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, bool include_global) const {
-  Vec3 n = facing(hit.ng, wo);
-  Vec3 L = diffuse_radiance_estimate(maps_.caustic, hit.p, n, sp.base_color, caustic_est_);
-  if (include_global) L += diffuse_radiance_estimate(maps_.global, hit.p, n, sp.base_color, global_est_);
+Vec3 PhotonIntegrator::map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const {
+  Vec3 L = radiance_estimate(maps_.caustic, sp, p, wo, caustic_est_);
+  if (include_global) L += radiance_estimate(maps_.global, sp, p, wo, global_est_);
   return L;
 }
 
 Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler& sampler, RayCounter& counter) const {
   Vec3 L(0.0f), beta(1.0f);
   Ray ray = camera_ray;
+  // Emission a BSDF ray finds is MIS-weighted against the light sample of
+  // the vertex it left (glossy vertices below photon.glossy_threshold);
+  // after delta lobes and the camera it counts in full.
+  bool after_delta = true;
+  float prev_pdf = 0;
+  Vec3 prev_p = ray.o;
+  LightSet set;
   for (int depth = 0; depth < 32; ++depth) {
     SurfaceHit hit;
     ++counter.rays;
     if (!scene.intersect(ray, hit)) {
-      L += beta * escaped_radiance(scene, ray.d, nullptr, nullptr, 0);
+      L += beta * escaped_radiance(scene, ray.d, &lights(), after_delta ? nullptr : &set, prev_pdf);
       break;
     }
-    // Emission and specular chains are traced exactly: no MIS partner here.
-    if (hit.light >= 0) L += beta * surface_light_radiance(scene.lights()[hit.light], hit.ng, ray.d);
+    if (hit.light >= 0) {
+      Vec3 Le = surface_light_radiance(scene.lights()[hit.light], hit.ng, ray.d);
+      float w = after_delta || is_black(Le) ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
+      L += beta * Le * w;
+    }
     if (hit.is_area_light) break;
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
-    if (sp.material->is_delta()) {
-      if (!follow_specular(hit, sp, sampler, Transport::Radiance, beta, ray)) break;
+    if (!sp.material->holds_photons(glossy_threshold_)) {
+      // Specular, or glossy too smooth to hold photons: traced on, as a path
+      // tracer does, with light sampling where the lobe is not a delta.
+      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, true);
+      Vec2 u = sampler.next_2d();
+      float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
+      BsdfSample bs;
+      if (!bsdf_sample(sp, wo, u, uc, Transport::Radiance, bs)) break;
+      beta *= bs.weight;
+      if (is_black(beta)) break;
+      after_delta = bs.delta;
+      prev_pdf = bs.pdf;
+      prev_p = hit.p;
+      ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
       continue;
     }
-    // The first diffuse hit.
+    // The first surface that holds photons.
     if (visualize_) {  // the paper's figures: the maps' estimate, no gathering
-      L += beta * map_radiance(hit, sp, wo, true);
+      L += beta * map_radiance(sp, hit.p, wo, true);
       break;
     }
-    LightSet set;
     L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, false);
-    L += beta * map_radiance(hit, sp, wo, false);  // caustics
-    // Final gathering: cosine-distributed rays; their diffuse hits read both
-    // maps (global + caustic there). Specular hits are left out: light that
-    // reaches x through a specular bounce is the caustic map's at x.
-    Frame frame(facing(hit.ns, wo));
+    L += beta * map_radiance(sp, hit.p, wo, false);  // caustics
+    // Final gathering: rays sampled by the BSDF (cosine-distributed for
+    // Lambert); their hits on photon-holding surfaces read both maps (global
+    // + caustic there). Emission they find is light sampling's, except
+    // through a delta lobe; light that reaches x through a specular bounce
+    // is the caustic map's at x.
     Vec3 gathered(0.0f);
     for (int g = 0; g < gather_rays_; ++g) {
-      Vec3 wi = frame.to_world(cosine_hemisphere(sampler.next_2d()));
-      if (dot(wi, hit.ng) * dot(wo, hit.ng) <= 0) continue;
-      Ray gr{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f};
+      Vec2 u = sampler.next_2d();
+      float uc = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
+      BsdfSample bs;
+      if (!bsdf_sample(sp, wo, u, uc, Transport::Radiance, bs)) continue;
+      Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
       SurfaceHit gh;
       ++counter.rays;
       if (!scene.intersect(gr, gh)) {
-        gathered += scene.world_color();  // direct light from the world (suns are light-sampled)
+        gathered += bs.weight * scene.world_color();  // direct light from the world (suns are light-sampled)
         continue;
       }
+      if (bs.delta && gh.light >= 0) gathered += bs.weight * surface_light_radiance(scene.lights()[gh.light], gh.ng, bs.wi);
       if (gh.is_area_light) continue;
       ShadingPoint gsp = shading_point(scene, gh);
-      if (gsp.material->is_delta()) continue;
-      // Christensen's precomputed estimate where a site agrees, the maps otherwise.
-      Vec3 gn = facing(gh.ng, -wi), E;
-      if (precompute_ && cache_.lookup(gh.p, gn, E, &scene))
-        gathered += gsp.base_color * E * kInvPi;
+      if (!gsp.material->holds_photons(glossy_threshold_)) continue;
+      // Christensen's precomputed estimate where a site agrees (Lambert), the maps otherwise.
+      Vec3 E;
+      if (precompute_ && gsp.material->kind == MaterialKind::Diffuse && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene))
+        gathered += bs.weight * gsp.base_color * E * kInvPi;
       else
-        gathered += map_radiance(gh, gsp, -wi, true);
+        gathered += bs.weight * map_radiance(gsp, gh.p, -bs.wi, true);
     }
     if (gather_rays_ > 0) {
-      L += beta * sp.base_color * gathered / float(gather_rays_);  // rho/pi * cos / (cos/pi)
+      L += beta * gathered / float(gather_rays_);
     } else {
       // No gathering: indirect light read from the global map at x itself,
       // primary photons (direct light, already sampled above) left out.
-      L += beta * diffuse_radiance_estimate(maps_.global, hit.p, facing(hit.ng, wo), sp.base_color, indirect_est_);
+      L += beta * radiance_estimate(maps_.global, sp, hit.p, wo, indirect_est_);
     }
     break;
   }

@@ -19,11 +19,12 @@ class PhotonIntegrator final : public Integrator {
   const ImportanceMap* importance() const { return importance_.get(); }
 
  private:
-  Vec3 map_radiance(const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, bool include_global) const;
+  Vec3 map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const;
 
   int gather_rays_;
   bool visualize_;
   bool precompute_;
+  float glossy_threshold_;
   EstimateSettings global_est_, caustic_est_, indirect_est_;
   std::unique_ptr<ImportanceMap> importance_;
   PhotonMaps maps_;

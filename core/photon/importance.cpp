@@ -10,12 +10,13 @@
 
 namespace lantern {
 
-bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth) {
+bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth,
+                       float glossy_threshold) {
   Ray ray{o, d, 1e30f};
   for (int depth = 0; depth < max_depth; ++depth) {
     if (!scene.intersect(ray, hit) || hit.is_area_light) return false;
     ShadingPoint sp = shading_point(scene, hit);
-    if (!sp.material->is_delta()) return true;
+    if (sp.material->holds_photons(glossy_threshold)) return true;
     if (!follow_specular(hit, sp, sampler, Transport::Importance, weight, ray)) return false;
   }
   return false;
@@ -49,7 +50,7 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
       Vec3 w(w0);
       for (int depth = 0; depth < s.max_depth; ++depth) {
         SurfaceHit hit;
-        if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth)) break;
+        if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth, s.glossy_threshold)) break;
         Vec3 n = facing(hit.ng, -ray.d);
         float weight = max_component(w);
         out.push_back(Importon{{hit.p.x, hit.p.y, hit.p.z}, {n.x, n.y, n.z}, weight});
@@ -82,7 +83,7 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
     camera.generate(px.x * width, px.y * height, ray.o, ray.d);
     SurfaceHit hit;
     Vec3 w(1.0f);
-    if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth)) continue;
+    if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth, s.glossy_threshold)) continue;
     Vec3 n = facing(hit.ng, -ray.d);
     test_points_.push_back({hit.p, n});
     float W = density(hit.p, n);

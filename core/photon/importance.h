@@ -31,6 +31,7 @@ struct ImportanceSettings {
   float cos_agree = 0.866f;  // normals within 30 degrees agree
   uint32_t seed = 0;
   int max_depth = 8;
+  float glossy_threshold = 0.3f;  // photon.glossy_threshold: importons land where photons are stored
 };
 
 class ImportanceMap {
@@ -64,6 +65,8 @@ class ImportanceMap {
 // specular chain's throughput.
 struct SurfaceHit;
 class Sampler;
-bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth);
+// "Diffuse" is what holds photons (Material::holds_photons(glossy_threshold)).
+bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth,
+                       float glossy_threshold);
 
 }  // namespace lantern

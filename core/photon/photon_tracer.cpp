@@ -68,7 +68,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           }
           break;
         }
-        if (!sp.material->is_delta()) {
+        if (sp.material->holds_photons(s.glossy_threshold)) {
           // Keller-Wald 2.3: classify by the last scattering event. L S+ D and
           // L D S+ D (indirect caustics) are caustic photons; the rest global.
           const bool caustic = after_specular;
@@ -96,17 +96,21 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
               ++out.rejected;
             }
           }
-          // Russian roulette by albedo keeps the photon's power constant.
-          float survive = std::min(1.0f, max_component(sp.base_color));
+          // Scatter by the BSDF; Russian roulette by the sample's weight (the
+          // albedo, for Lambert) keeps the photon's power constant.
           Vec2 u_dir2 = sampler.next_2d();
           float u_rr = sampler.next_1d();
+          float u_lobe = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
+          BsdfSample bs;
+          if (!bsdf_sample(sp, wo, u_dir2, u_lobe, Transport::Importance, bs)) break;
+          float survive = std::min(1.0f, max_component(bs.weight));
           if (u_rr >= survive) break;
-          phi *= sp.base_color / survive;
-          Vec3 wi = Frame(facing(hit.ns, wo)).to_world(cosine_hemisphere(u_dir2));
-          if (dot(wi, hit.ng) * dot(wo, hit.ng) <= 0) break;
-          ray = Ray{Scene::offset_origin(hit.p, hit.ng, wi), wi, 1e30f};
+          phi *= bs.weight / survive;
+          ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
           after_specular = false;
         } else {
+          // Specular, or glossy below photon.glossy_threshold: passed on, and
+          // what it lights next is a caustic (L S+ D with S glossy too).
           if (!follow_specular(hit, sp, sampler, Transport::Importance, phi, ray)) break;
           after_specular = true;
         }

@@ -22,6 +22,7 @@ struct PhotonSettings {
   // Keller-Wald 3's light-id photons: keep only first diffuse hits, all in
   // `global`, no importance, no caustic map.
   bool primary_only = false;
+  float glossy_threshold = 0.3f;  // photon.glossy_threshold: where photons are stored
 };
 
 struct PhotonMaps {

@@ -44,8 +44,8 @@ class RadianceCache {
   float max_reach2_ = 0;
 };
 
-// The irradiance term of diffuse_radiance_estimate: the estimate without
-// albedo/pi; `radius2` (optional) receives the squared radius it used.
+// The irradiance term of radiance_estimate for a Lambert surface (the
+// estimate without albedo/pi); `radius2` (optional) receives the squared radius it used.
 Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2 = nullptr);
 
 }  // namespace lantern

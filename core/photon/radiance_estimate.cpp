@@ -1,5 +1,6 @@
 #include "photon/radiance_estimate.h"
 
+#include "material/bsdf.h"
 #include "photon/radiance_cache.h"
 #include "scene/scene.h"
 
@@ -14,11 +15,13 @@ bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
   return !scene.occluded(a, d / len, len);
 }
 
-Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 albedo, const EstimateSettings& s) {
-  return albedo * irradiance_estimate(map, x, n, s) * kInvPi;
-}
+namespace {
 
-Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2) {
+// The cone-filtered sum over the k nearest photons around x (Jensen 2001,
+// eq. 7.6, k = 1): sum of weight(photon) x power x (1 - d / r), divided by
+// (1 - 2/3) pi r^2. `weight` is 1 for irradiance, the BSDF for radiance.
+template <class Weight>
+Vec3 photon_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2, Weight weight) {
   constexpr int kMax = 512;
   Neighbour heap[kMax];
   int k = std::min(s.neighbours, kMax);
@@ -34,14 +37,32 @@ Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const Estima
     const Photon& ph = map.items()[heap[i].index];
     Vec3 d = ph.position() - x;
     if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface
-    if (dot(ph.incoming(), n) <= 0) continue;       // arrived on the other side
+    Vec3 wi = ph.incoming();
+    if (dot(wi, n) <= 0) continue;                   // arrived on the other side
     if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
     if (s.visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
     float w = 1 - std::sqrt(heap[i].dist2) / r;     // cone filter
-    sum += ph.power() * w;
+    sum += ph.power() * weight(wi) * w;
   }
-  // sum / ((1 - 2/3) pi r^2); the radiance is this times albedo / pi
   return sum * (3.0f * kInvPi / std::max(r2, 1e-20f));
+}
+
+}  // namespace
+
+Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2) {
+  return photon_estimate(map, x, n, s, radius2, [](Vec3) { return 1.0f; });
+}
+
+Vec3 radiance_estimate(const KdTree<Photon>& map, const ShadingPoint& sp, Vec3 x, Vec3 wo, const EstimateSettings& s) {
+  Vec3 n = facing(sp.ng, wo);
+  if (sp.material->kind == MaterialKind::Diffuse)  // Lambert: the BSDF leaves the sum
+    return sp.base_color * irradiance_estimate(map, x, n, s) * kInvPi;
+  // Any other BSDF: each photon weighted by f(wo, wi), its cosine taken out
+  // (the photon's power is flux through the surface already).
+  return photon_estimate(map, x, n, s, nullptr, [&](Vec3 wi) {
+    float c = std::abs(dot(wi, sp.ns));
+    return c > 1e-4f ? bsdf_eval(sp, wo, wi) / c : Vec3(0.0f);
+  });
 }
 
 }  // namespace lantern

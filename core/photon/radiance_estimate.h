@@ -1,5 +1,5 @@
-// Radiance leaving a diffuse surface, estimated from a photon map (Jensen
-// 2001, eq. 7.6) with the cone filter (k = 1, normalisation 1 - 2/3): the k
+// Radiance leaving a surface, estimated from a photon map (Jensen 2001,
+// eq. 7.6) with the cone filter (k = 1, normalisation 1 - 2/3): the k
 // nearest photons within max_radius that arrived on the viewer's side and lie
 // close to the tangent plane (a flattened disc, so corners do not leak).
 #pragma once
@@ -25,7 +25,11 @@ struct EstimateSettings {
 // segment between them, lifted by a hair, hits nothing.
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius);
 
-// n faces the side the radiance leaves towards; albedo is the surface's.
-Vec3 diffuse_radiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, Vec3 albedo, const EstimateSettings& s);
+struct ShadingPoint;
+
+// Radiance leaving x towards wo, from the photons that arrived on wo's side:
+// each weighted by the surface's BSDF for its direction (Lambert: albedo/pi
+// for all, the classic estimate).
+Vec3 radiance_estimate(const KdTree<Photon>& map, const ShadingPoint& sp, Vec3 x, Vec3 wo, const EstimateSettings& s);
 
 }  // namespace lantern

@@ -46,6 +46,8 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "radius around a shading point in which photons tell which lights reach it; 0 = automatic from the photon density"},
       {"light.photons", ParamType::Int, "200000", 0, 1e10, "",
        "photon trajectories traced to find which lights reach where (photon samplers only)"},
+      {"photon.glossy_threshold", ParamType::Float, "0.3", 0, 1, "",
+       "photons are stored on surfaces at least this rough (and on every diffuse one); smoother glossy surfaces pass them on as specular ones do, so caustics through them stay"},
       {"photon.visualize", ParamType::Bool, "0", 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
   };
   return specs;

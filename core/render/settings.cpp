@@ -39,6 +39,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.max_radius = float(p.number("photon.max_radius"));
   ph.visualize = p.number("photon.visualize") != 0;
   ph.precompute = p.number("photon.precompute") != 0;
+  ph.glossy_threshold = float(p.number("photon.glossy_threshold"));
   LightParams& l = s.light;
   for (int i = 0; i < 5; ++i)
     if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);

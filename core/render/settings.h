@@ -20,6 +20,7 @@ struct PhotonParams {
   float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
   bool visualize = false;
   bool precompute = true;
+  float glossy_threshold = 0.3f;
 };
 
 // Direct light (Keller-Wald 3): how shading points choose lights.
