@@ -423,7 +423,34 @@ def indirect_caustic():
     return s
 
 
-SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic]
+# Issue 7's Cycles check: (kind, roughness, extra) for each sphere, left to right.
+MATERIAL_ROW = [("principled", 0.2, {}), ("principled", 0.5, {}), ("principled", 0.8, {}),
+                ("principled", 0.1, {"metallic": 1.0}), ("principled", 0.4, {"metallic": 1.0}),
+                ("glass", 0.1, {}), ("glass", 0.3, {})]
+
+
+def materials():
+    """Seven spheres in a row, one material each (MATERIAL_ROW): Principled
+    with Specular 0.5 at roughness 0.2, 0.5, 0.8; metallic at 0.1 and 0.4;
+    rough glass at 0.1 and 0.3. A Lambert floor and wall, a large emissive
+    panel overhead and a point light for sharp highlights. Each sphere fills
+    one seventh of the image's width, so the check can compare them one by one."""
+    s = Scene("materials")
+    s.quads("floor", [rect_y(0, -5, 5, -3, 3, 1)], s.material("floor", (0.6, 0.6, 0.6)))
+    s.quads("wall", [rect_z(-1.2, -5, 5, 0, 4, 1)], s.material("wall", (0.5, 0.55, 0.6)))
+    s.quads("panel", [rect_y(3.0, -3.5, 3.5, -1.0, 0.5, -1)], s.material("panel", (0, 0, 0), emission=(3.0, 2.9, 2.7)))
+    s.point_light("key", (1.5, 2.2, 2.5), 120.0)
+    colors = {"principled": (0.8, 0.25, 0.15), "metal": (0.95, 0.75, 0.45), "glass": (0.9, 0.95, 1.0)}
+    for i, (kind, roughness, extra) in enumerate(MATERIAL_ROW):
+        color = colors["metal" if extra.get("metallic") else kind]
+        name = "%s_%s_%.1f" % (kind, "metal" if extra.get("metallic") else "dielectric", roughness)
+        m = s.material(name, color, kind, roughness=roughness, **extra)
+        s.sphere("sphere_%d" % i, (-3.0 + i, 0.42, 0.0), 0.4, m)
+    s.look_at((0.0, 1.1, 6.5), (0.0, 0.45, 0.0), 17.5, 3.5)
+    return s
+
+
+SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials]
 
 
 def main():

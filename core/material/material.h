@@ -35,13 +35,18 @@ struct Material {
   // photons are stored here and the radiance estimate evaluates this BSDF;
   // smoother surfaces pass photons on, as specular ones do, so caustics
   // through them survive (they are caustic paths).
+  // Transmissive surfaces never hold photons: an estimate counts photons on
+  // the viewer's side only, and the light they pass is what matters.
   bool holds_photons(float glossy_threshold) const {
-    if (kind == MaterialKind::Diffuse) return true;
-    if (kind == MaterialKind::Principled) {
-      bool diffuse_base = metallic < 1 && transmission < 1;
-      return diffuse_base || roughness >= glossy_threshold;
+    switch (kind) {
+      case MaterialKind::Diffuse: return true;
+      case MaterialKind::Glass: return false;
+      case MaterialKind::Glossy: return roughness >= glossy_threshold && !is_delta();
+      case MaterialKind::Principled:
+        if (transmission > 0 && metallic < 1) return false;
+        return metallic < 1 || roughness >= glossy_threshold;  // a diffuse base holds them
     }
-    return roughness >= glossy_threshold && !is_delta();
+    return false;
   }
 };
 

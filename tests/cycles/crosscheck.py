@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Lantern `path` and `photon` against Blender Cycles, an independent renderer.
 
-For cornell-box and cornell-glass, both renderers render the same glTF at a
+For cornell-box, cornell-glass and materials (issue 7: Principled with
+Specular 0.5 at roughness 0.2 / 0.5 / 0.8, metallic at 0.1 / 0.4, rough glass
+at 0.1 / 0.3, one sphere each), both renderers render the same glTF at a
 small size with two seeds each. Checks:
-  - mean per channel within 2% (of Cycles' mean);
+  - mean per channel within 2% (of Cycles' mean), for materials also per
+    sphere (its seventh of the image, rows around the spheres);
   - per-pixel RMSE between the two renderers' two-seed means within what both
     sample counts predict: the variance of a two-seed mean is estimated from
     the seeds' difference, E[(a - b)^2] / 4, for each renderer, and the
@@ -63,34 +66,51 @@ def main():
         else:
             failed += 1
 
-    for scene in ("cornell-box", "cornell-glass"):
+    # materials.gltf (issue 7): one sphere per seventh of the width; each
+    # sphere's strip (rows around the spheres) is compared on its own.
+    sphere_names = ["principled r0.2", "principled r0.5", "principled r0.8", "metallic r0.1", "metallic r0.4",
+                    "glass r0.1", "glass r0.3"]
+
+    def regions(scene, shape):
+        h, w = shape[:2]
+        out = [("image", (slice(None), slice(None)))]
+        if scene == "materials":
+            rows = slice(int(0.35 * h), int(0.85 * h))
+            for i, name in enumerate(sphere_names):
+                out.append((name, (rows, slice(i * w // 7, (i + 1) * w // 7))))
+        return out
+
+    for scene in ("cornell-box", "cornell-glass", "materials"):
+        width, height = (args.width * 7 // 2, args.width) if scene == "materials" else (args.width, args.height)
         gltf = os.path.join(args.scenes, scene + ".gltf")
         L, C = [], []
         for seed in (1, 2):
             out = os.path.join(args.work, "%s.lantern.%d.exr" % (scene, seed))
-            run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
+            run([args.lantern, "render", gltf, "-o", out, "--width", str(width), "--height", str(height),
                  "--spp", str(args.spp), "--seed", str(seed), "--integrator", "path", "-q"])
             L.append(read_exr(out))
             out = os.path.join(args.work, "%s.cycles.%d.exr" % (scene, seed))
             run([args.blender, "-b", "--factory-startup", "--python", cycles_script, "--", gltf, out,
-                 "--width", str(args.width), "--height", str(args.height), "--samples", str(args.spp),
+                 "--width", str(width), "--height", str(height), "--samples", str(args.spp),
                  "--seed", str(seed)])
             C.append(read_exr(out))
         Lm, Cm = (L[0] + L[1]) / 2, (C[0] + C[1]) / 2
         # photon with final gathering, and with indirect light read from the global map (gather_rays = 0)
         for label, extra in (("photon", []), ("photon gather_rays=0", ["--set", "photon.gather_rays=0"])):
             out = os.path.join(args.work, "%s.%s.exr" % (scene, label.replace(" ", "_").replace("=", "")))
-            run([args.lantern, "render", gltf, "-o", out, "--width", str(args.width), "--height", str(args.height),
+            run([args.lantern, "render", gltf, "-o", out, "--width", str(width), "--height", str(height),
                  "--spp", "16", "--seed", "1", "--integrator", "photon", "-q"] + extra)
             P = read_exr(out)
             for c, name in enumerate("RGB"):
                 mp, mc = P[:, :, c].mean(), Cm[:, :, c].mean()
                 rel = abs(mp - mc) / mc
                 check(rel <= 0.03, "%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 3%%)" % (scene, label, name, mp, mc, 100 * rel))
-        for c, name in enumerate("RGB"):
-            ml, mc = Lm[:, :, c].mean(), Cm[:, :, c].mean()
-            rel = abs(ml - mc) / mc
-            check(rel <= 0.02, "%s mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 2%%)" % (scene, name, ml, mc, 100 * rel))
+        for region, (rows, cols) in regions(scene, Lm.shape):
+            for c, name in enumerate("RGB"):
+                ml, mc = Lm[rows, cols, c].mean(), Cm[rows, cols, c].mean()
+                rel = abs(ml - mc) / mc
+                label = scene if region == "image" else "%s %s" % (scene, region)
+                check(rel <= 0.02, "%s mean %s: Lantern %.5f, Cycles %.5f, difference %.2f%% (limit 2%%)" % (label, name, ml, mc, 100 * rel))
         var_l = np.mean((L[0] - L[1]) ** 2) / 4
         var_c = np.mean((C[0] - C[1]) ** 2) / 4
         rmse = np.sqrt(np.mean((Lm - Cm) ** 2))
