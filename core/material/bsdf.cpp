@@ -75,49 +75,51 @@ Vec3 ggx_reflection_eval(const Ggx& g, const Fresnel& F, Vec3 wo, Vec3 wi, float
   return F(dot(wo, h)) * (d * g.G2(wo, wi) / (4 * wo.z));
 }
 
-// A rough dielectric, Walter et al. 2007 with visible-normal sampling (the
-// form of pbrt-v4's DielectricBxDF): Fresnel at the microfacet picks
-// reflection or refraction. eta = n beyond the surface / n on wo's side.
-// Reflection is tinted by `reflect_tint`, refraction by `refract_tint`.
+// A rough dielectric: Walter et al. 2007's microfacet reflection and
+// refraction (GGX, their eq. 21 for the refraction Jacobian), with visible-
+// normal sampling. The Fresnel split is Cycles 3.4's (its Glass BSDF and
+// Principled transmission): reflection weighted by the smooth-surface
+// Fresnel F(n.wo), refraction by 1 - F(n.wo), neither lobe with a Fresnel
+// of its own. (Walter's own F(wo.h) is reciprocal; it differed from Cycles
+// by 2.9% on a roughness-0.3 glass sphere, this matches it.)
+// eta = n beyond the surface / n on wo's side.
 struct RoughDielectric {
   Ggx g;
   float eta;
   Vec3 reflect_tint, refract_tint;
 
+  float fresnel(Vec3 wo) const { return fresnel_dielectric(wo.z, eta); }
+
   Vec3 eval(Vec3 wo, Vec3 wi, Transport mode, float& pdf) const {
     pdf = 0;
     if (wo.z <= 0 || wi.z == 0) return Vec3(0.0f);
-    bool reflect = wi.z > 0;
-    float etap = reflect ? 1 : eta;
-    Vec3 h = wi * etap + wo;
+    float F = fresnel(wo);
+    if (wi.z > 0) {
+      Vec3 h = normalize(wo + wi);
+      pdf = F * g.pdf_visible(wo, h) / (4 * dot(wo, h));
+      return reflect_tint * (F * g.D(h) * g.G2(wo, wi) / (4 * wo.z));
+    }
+    Vec3 h = wi * eta + wo;
     if (dot(h, h) == 0) return Vec3(0.0f);
     h = normalize(h);
     if (h.z < 0) h = -h;
-    if (dot(h, wi) * wi.z < 0 || dot(h, wo) <= 0) return Vec3(0.0f);  // back-facing microfacets
-    float F = fresnel_dielectric(dot(wo, h), eta);
-    float vis = g.pdf_visible(wo, h);
-    if (reflect) {
-      pdf = vis / (4 * dot(wo, h)) * F;
-      return reflect_tint * (F * g.D(h) * g.G2(wo, wi) / (4 * wo.z));
-    }
-    float denom = dot(wi, h) + dot(wo, h) / etap;
+    if (dot(h, wi) >= 0 || dot(h, wo) <= 0) return Vec3(0.0f);  // back-facing microfacets
+    float denom = dot(wi, h) + dot(wo, h) / eta;
     denom *= denom;
-    float dwh_dwi = std::abs(dot(wi, h)) / denom;
-    pdf = vis * dwh_dwi * (1 - F);
+    pdf = (1 - F) * g.pdf_visible(wo, h) * std::abs(dot(wi, h)) / denom;
     float ft = (1 - F) * g.D(h) * g.G2(wo, wi) * std::abs(dot(wi, h) * dot(wo, h) / (wo.z * denom));
-    if (mode == Transport::Radiance) ft /= etap * etap;
+    if (mode == Transport::Radiance) ft /= eta * eta;
     return refract_tint * ft;
   }
 
   bool sample(Vec3 wo, Vec2 u, float uc, Transport mode, Vec3& wi, Vec3& value, float& pdf, bool& transmitted) const {
     Vec3 h = g.sample_visible(wo, u);
-    float F = fresnel_dielectric(dot(wo, h), eta);
-    if (uc < F) {
+    if (uc < fresnel(wo)) {
       wi = reflect_z(wo, h);
       transmitted = false;
       if (wi.z <= 0) return false;
     } else {
-      if (!refract(wo, h, eta, wi)) return false;
+      if (!refract(wo, h, eta, wi)) return false;  // total internal reflection at the microfacet: lost, as in Cycles
       transmitted = true;
       if (wi.z >= 0) return false;
     }

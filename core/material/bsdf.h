@@ -5,7 +5,7 @@
 //   reflectance = base colour, no Fresnel; a perfect mirror below
 //   kDeltaRoughness. Glass: a dielectric with exact Fresnel, tinted on
 //   reflection and refraction (Cycles' Glass BSDF); smooth: delta lobes,
-//   rough: Walter et al. 2007. Principled (Cycles 3.4's v1): Burley's
+//   rough: Walter et al. 2007 with Cycles' Fresnel split (see bsdf.cpp). Principled (Cycles 3.4's v1): Burley's
 //   diffuse x (1 - metallic)(1 - transmission), plus a GGX specular layer
 //   with Fresnel from F0 = lerp(0.08 x specular, base colour, metallic), plus
 //   a rough dielectric x transmission (1 - metallic), refraction tinted.

@@ -200,7 +200,7 @@ TEST(Microfacet, SamplingMatchesEvaluationChiSquare) {
   }
 }
 
-TEST(Microfacet, ReciprocityAndAdjointRefraction) {
+TEST(Microfacet, Reciprocity) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> U(0, 1);
   for (const Case& c : chi2_cases()) {
@@ -209,8 +209,10 @@ TEST(Microfacet, ReciprocityAndAdjointRefraction) {
       Vec3 wo = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
       Vec3 wi = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
       if (std::abs(wo.z) < 0.02f || std::abs(wi.z) < 0.02f) continue;
-      // f(wo, wi) = f(wi, wo) for reflection; for refraction the importance
-      // BSDF is the adjoint of the radiance one (Veach 1997, 5.2).
+      // f(wo, wi) = f(wi, wo). Dielectrics are left out: Cycles' Fresnel
+      // split, which Lantern matches, weighs them by F(n.wo), which is not
+      // reciprocal (RoughDielectric in bsdf.cpp).
+      if (c.m.kind == MaterialKind::Glass || c.m.transmission > 0) continue;
       Vec3 a = bsdf_eval(sp, wo, wi, Transport::Importance) / std::abs(wi.z);
       Vec3 b = bsdf_eval(sp, wi, wo, Transport::Radiance) / std::abs(wo.z);
       ASSERT_NEAR(a.x, b.x, 1e-3f * std::max(1.0f, std::abs(b.x))) << c.name << " " << c.m.roughness;
@@ -291,7 +293,9 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1), Transport::Radiance), 0.5);
   }
   // A rough dielectric (white glass): reflection + refraction, importance
-  // transport (no 1/eta^2), from both sides.
+  // transport (no 1/eta^2), from both sides. From inside, microfacets that
+  // would refract beyond the critical angle lose their light (22% at
+  // roughness 0.6), as in Cycles' single-scattering glass.
   for (float r : {0.1f, 0.3f, 0.6f})
     for (float side : {1.0f, -1.0f}) {
       Material m = make(MaterialKind::Glass, r, Vec3(1.0f));
@@ -306,8 +310,11 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
         sum2 += w * w;
       }
       double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
-      std::printf("glass roughness %.1f side %+.0f: albedo %.4f +- %.4f sampled\n", r, side, mean, se);
+      // The quadrature resolves lobes from roughness 0.3 up; at 0.1 almost nothing is lost.
+      double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo, Transport::Importance) : 1.0;
+      std::printf("glass roughness %.1f side %+.0f: albedo %.4f by quadrature, %.4f +- %.4f sampled\n", r, side, expected,
+                  mean, se);
       EXPECT_LE(mean, 1.0 + 4 * se);
-      EXPECT_GT(mean, r < 0.5f ? 0.95 : 0.8);
+      EXPECT_NEAR(mean, expected, r >= 0.3f ? 4 * se + 3e-3 : 0.01);
     }
 }
