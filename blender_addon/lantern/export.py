@@ -140,8 +140,8 @@ class Exporter:
 
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
-        Glossy (sharp -> mirror), Glass and Emission; anything else is
-        diffuse with the material's colour, with one warning."""
+        Glossy and Glass (with their roughness; GGX) and Emission; anything
+        else is diffuse with the material's colour, with one warning."""
         if mat is None:
             return "diffuse", {"base_color": (0.8, 0.8, 0.8)}
         fallback = ("diffuse", {"base_color": tuple(mat.diffuse_color)[:3]})
@@ -155,36 +155,38 @@ class Exporter:
         params = {}
         t = node.type
         if t == "BSDF_PRINCIPLED":
-            color = self._color(self._input(node, "Base Color", mat), params, mat)
-            metallic = self._input(node, "Metallic", mat)
-            transmission = self._input(node, "Transmission", mat)
+            params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
+            for name, key in (("Metallic", "metallic"), ("Specular", "specular"), ("Roughness", "roughness"),
+                              ("Transmission", "transmission"), ("Transmission Roughness", "transmission_roughness")):
+                params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
+            params["ior"] = self._input(node, "IOR", mat)
             emission = self._input(node, "Emission", mat)
             strength = self._input(node, "Emission Strength", mat)
-            params["base_color"] = color
             if max(emission) > 0 and strength > 0:
                 params["emission"] = emission
                 params["emission_strength"] = strength
-            if transmission >= 0.5:
-                params["ior"] = self._input(node, "IOR", mat)
-                return "glass", params
-            if metallic >= 0.5:
-                return "mirror", params
-            return "diffuse", params
+            ignored = [name for name in ("Subsurface", "Specular Tint", "Anisotropic", "Sheen", "Clearcoat")
+                       if self._input(node, name, mat) > 0]
+            if ignored:
+                self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
+            if node.distribution != "GGX":
+                self.warn("material '%s': Principled %s rendered as GGX" % (mat.name, node.distribution))
+            return "principled", params
         if t == "BSDF_DIFFUSE":
             params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
+            if self._input(node, "Roughness", mat) > 0:
+                self.warn("material '%s': Diffuse roughness (Oren-Nayar) is not supported: rendered Lambert" % mat.name)
             return "diffuse", params
-        if t == "BSDF_GLOSSY":
+        if t in ("BSDF_GLOSSY", "BSDF_GLASS"):
             params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
-            if node.distribution != "SHARP" and self._input(node, "Roughness", mat) > 0:
-                self.warn("material '%s': rough Glossy is rendered as a sharp mirror (rough metals come "
-                          "with Lantern's microfacet materials)" % mat.name)
-            return "mirror", params
-        if t == "BSDF_GLASS":
-            params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
-            params["ior"] = self._input(node, "IOR", mat)
-            if node.distribution != "SHARP" and self._input(node, "Roughness", mat) > 0:
-                self.warn("material '%s': rough Glass is rendered as smooth glass" % mat.name)
-            return "glass", params
+            sharp = node.distribution == "SHARP"
+            params["roughness"] = 0.0 if sharp else min(1.0, max(0.0, float(self._input(node, "Roughness", mat))))
+            if not sharp and node.distribution != "GGX" and params["roughness"] > 0:
+                self.warn("material '%s': %s distribution rendered as GGX" % (mat.name, node.distribution))
+            if t == "BSDF_GLASS":
+                params["ior"] = self._input(node, "IOR", mat)
+                return "glass", params
+            return "glossy", params
         if t == "EMISSION":
             color = self._input(node, "Color", mat)
             strength = self._input(node, "Strength", mat)
