@@ -281,7 +281,20 @@ struct MaterialImpl : ConfigurableImpl {
     if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
       throw Error(ErrorCode::InvalidArgument, "material colours and emission must not be negative");
     if (const PValue* t = params.get("base_color_texture")) {
-      texture = t->s.empty() ? nullptr : std::make_shared<TextureDesc>(texture_from_file(t->s));
+      texture = nullptr;
+      if (!t->s.empty()) {
+        try {
+          texture = std::make_shared<TextureDesc>(texture_from_file(t->s));
+        } catch (const Error& e) {
+          // A missing or broken image must not stop the render: magenta shows where it is.
+          device->warnings.warn(std::string(e.what()) + ": using magenta instead");
+          TextureDesc magenta;
+          magenta.name = t->s + " (missing)";
+          magenta.width = magenta.height = 1;
+          magenta.rgb = {1.0f, 0.0f, 1.0f};
+          texture = std::make_shared<TextureDesc>(std::move(magenta));
+        }
+      }
     }
     desc = m;
   }

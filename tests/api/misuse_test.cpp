@@ -498,3 +498,38 @@ TEST(MemoryBudget, SceneSizesAreRefusedBeforeAllocating) {
   }
   ltnRelease(d);
 }
+
+// Materials (issue 7): roughness and friends outside [0, 1] are refused by
+// name; a missing texture file warns and renders magenta instead of failing.
+TEST(BadMaterials, RangesAndMissingTextures) {
+  Device dev;
+  Log log;
+  ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
+  for (const char* name : {"roughness", "metallic", "specular", "transmission", "transmission_roughness"}) {
+    LTNMaterial m = ltnNewMaterial(dev.get(), "principled");
+    ltnSetFloat(m, name, 1.5);
+    EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT) << name;
+    EXPECT_NE(take_error().find(name), std::string::npos) << name;
+    ltnRelease(m);
+  }
+  Scene s(dev);
+  Object m = new_material(dev, "principled");
+  m.set("base_color_texture", "/nonexistent/lantern-texture.png").set("specular", 0.0f).commit();
+  EXPECT_TRUE(log.contains("using magenta instead"));
+  int mat = s.attach_material(m);
+  s.attach_mesh(mesh(dev, sphere(0, 0, -3, 1), mat));
+  Object l = new_light(dev, "point");
+  l.set("position", 0.0f, 2.0f, 0.0f).set("strength", 20.0f).commit();
+  s.attach_light(l);
+  s.commit();
+  Renderer r = renderer(dev, 16, 16, 4);
+  r.commit();
+  r.render(s);
+  double sum[3] = {0, 0, 0};
+  std::vector<float> px = r.framebuffer();
+  for (size_t i = 0; i < px.size(); i += 4)
+    for (int c = 0; c < 3; ++c) sum[c] += px[i + c];
+  EXPECT_GT(sum[0], 0);
+  EXPECT_LT(sum[1], 0.01 * sum[0]) << "magenta has no green";
+  EXPECT_NEAR(sum[2], sum[0], 1e-3 * sum[0]);
+}
