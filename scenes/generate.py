@@ -33,10 +33,12 @@ class Scene:
         self.nodes = []
         self.lights = []
         self.camera = None
+        self.images = []  # PNG bytes, embedded as data URIs
 
     # --- materials --------------------------------------------------------
     def material(self, name, color=(0.8, 0.8, 0.8), kind="diffuse", ior=1.5, emission=None,
-                 roughness=None, metallic=0.0, specular=0.5, transmission=0.0):
+                 roughness=None, metallic=0.0, specular=0.5, transmission=0.0, base_color_texture=None,
+                 normal_texture=None):
         """kind: Blender's BSDF the material is: "diffuse" (Lambert), "mirror" or
         "glossy" (GGX, no Fresnel), "glass", or "principled". extras.lantern_bsdf
         names it for Lantern and the Cycles references; the glTF fields say the
@@ -53,6 +55,10 @@ class Scene:
             "metallicFactor": metallic,
             "roughnessFactor": roughness},
             "extras": {"lantern_bsdf": bsdf}}
+        if base_color_texture is not None:
+            m["pbrMetallicRoughness"]["baseColorTexture"] = {"index": base_color_texture}
+        if normal_texture is not None:
+            m["normalTexture"] = {"index": normal_texture}
         if bsdf == "glass" or transmission > 0:
             m["extensions"] = {"KHR_materials_transmission": {"transmissionFactor": 1.0 if bsdf == "glass" else transmission},
                                "KHR_materials_ior": {"ior": ior}}
@@ -69,8 +75,14 @@ class Scene:
         return self.material_index[name]
 
     # --- geometry ---------------------------------------------------------
-    def add_mesh(self, name, positions, indices, material, normals=None):
-        self.meshes.append((name, positions, normals, indices, material))
+    def add_mesh(self, name, positions, indices, material, normals=None, uvs=None):
+        self.meshes.append((name, positions, normals, indices, material, uvs))
+        self.nodes.append({"name": name, "mesh": len(self.meshes) - 1})
+
+    def texture(self, png):
+        """Adds a PNG image (bytes) and returns its texture index (repeat, linear filtering)."""
+        self.images.append(png)
+        return len(self.images) - 1
         self.nodes.append({"name": name, "mesh": len(self.meshes) - 1})
 
     def quads(self, name, quads, material):
@@ -136,7 +148,7 @@ class Scene:
             blob.extend(data)
             return len(views) - 1
 
-        for name, pos, nrm, idx, mat in self.meshes:
+        for name, pos, nrm, idx, mat, uvs in self.meshes:
             pdata = b"".join(struct.pack("<3f", *p) for p in pos)
             lo = [min(p[i] for p in pos) for i in range(3)]
             hi = [max(p[i] for p in pos) for i in range(3)]
@@ -148,6 +160,11 @@ class Scene:
                 ndata = b"".join(struct.pack("<3f", *n) for n in nrm)
                 accessors.append({"bufferView": add_view(ndata, 34962), "componentType": 5126,
                                   "count": len(nrm), "type": "VEC3"})
+            if uvs is not None:
+                attrs["TEXCOORD_0"] = len(accessors)
+                tdata = b"".join(struct.pack("<2f", *t) for t in uvs)
+                accessors.append({"bufferView": add_view(tdata, 34962), "componentType": 5126,
+                                  "count": len(uvs), "type": "VEC2"})
             idata = b"".join(struct.pack("<I", i) for i in idx)
             accessors.append({"bufferView": add_view(idata, 34963), "componentType": 5125,
                               "count": len(idx), "type": "SCALAR"})
@@ -169,6 +186,10 @@ class Scene:
             "buffers": [{"byteLength": len(blob),
                          "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()}],
         }
+        if self.images:
+            doc["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()} for png in self.images]
+            doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729, "wrapS": 10497, "wrapT": 10497}]
+            doc["textures"] = [{"sampler": 0, "source": i} for i in range(len(self.images))]
         if self.camera:
             doc["cameras"] = [self.camera]
         if self.lights:
@@ -182,6 +203,16 @@ class Scene:
 
 
 # --- building blocks ---------------------------------------------------------
+def png(width, height, pixel):
+    """An 8-bit RGB PNG of pixel(x, y) -> (r, g, b) in 0..255, without libraries."""
+    import zlib
+    rows = b"".join(b"\0" + bytes(c for x in range(width) for c in pixel(x, y)) for y in range(height))
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
+
+
 def rect_x(x, y0, y1, z0, z1, facing):
     """Quad in the plane x = const, facing +x (facing=1) or -x (facing=-1)."""
     q = [(x, y0, z0), (x, y1, z0), (x, y1, z1), (x, y0, z1)]
@@ -450,7 +481,56 @@ def materials():
     return s
 
 
-SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials]
+def glossy_interior():
+    """Issue 7's benchmark room: Principled defaults everywhere (Specular 0.5,
+    Roughness 0.5) on walls, floor, ceiling and furniture, a brushed-metal
+    cylinder-like block (metallic, roughness 0.3), a frosted-glass sphere
+    (Principled transmission 1, roughness 0.3), two ceiling panels and a
+    point lamp."""
+    s = Scene("glossy-interior")
+    h, wx, wz = 2.8, 5.0, 4.0
+    p = lambda name, color, **kw: s.material(name, color, "principled", **kw)
+    s.quads("floor", [rect_y(0, 0, wx, 0, wz, 1)], p("floor", (0.45, 0.32, 0.22)))
+    s.quads("ceiling", ceiling_with_hole(h, 0, wx, 0, wz, 1.5, 3.5, 1.6, 2.4), p("ceiling", (0.8, 0.8, 0.8)))
+    s.quads("walls", [rect_x(0, 0, h, 0, wz, 1), rect_x(wx, 0, h, 0, wz, -1), rect_z(0, 0, wx, 0, h, 1),
+                      rect_z(wz, 0, wx, 0, h, -1)], p("walls", (0.7, 0.68, 0.62)))
+    s.quads("lamp", [rect_y(h - 0.001, 1.5, 3.5, 1.6, 2.4, -1)], s.material("lamp", (0, 0, 0), emission=(14.0, 13.0, 11.0)))
+    s.quads("table", box((1.2, 0.0, 1.0), (3.2, 0.75, 2.2)), p("table", (0.6, 0.15, 0.1)))
+    s.quads("brushed_metal", box((3.6, 0.0, 0.6), (4.3, 1.4, 1.3)), p("brushed_metal", (0.9, 0.9, 0.92), metallic=1.0, roughness=0.3))
+    s.sphere("frosted_glass", (2.2, 1.1, 1.6), 0.35, p("frosted_glass", (0.95, 0.97, 1.0), roughness=0.3, transmission=1.0))
+    s.point_light("reading_lamp", (0.6, 1.6, 3.2), 300.0, (1.0, 0.85, 0.6))
+    s.look_at((4.6, 1.7, 3.7), (1.8, 0.7, 1.2), 60, 4 / 3)
+    return s
+
+
+def textured_floor():
+    """Issue 7's texture check: a Principled floor with a checker base-colour
+    texture and a tangent-space normal map of round bumps (uv 0..4, repeating),
+    lit at a grazing angle by a point light so the bumps show, and by a panel."""
+    s = Scene("textured-floor")
+    checker = s.texture(png(64, 64, lambda x, y: (200, 60, 40) if (x // 16 + y // 16) % 2 else (230, 220, 200)))
+
+    def bump(x, y):  # a dome per 16 x 16 cell; +Y of the map points up the image (towards -v)
+        cx, cy = (x % 16) - 7.5, (y % 16) - 7.5
+        r2 = (cx * cx + cy * cy) / 49.0
+        if r2 >= 1:
+            return (128, 128, 255)
+        nx, ny = cx / 7.0 * 0.8, -cy / 7.0 * 0.8
+        nz = math.sqrt(max(0.0, 1 - nx * nx - ny * ny))
+        return tuple(int(round((c * 0.5 + 0.5) * 255)) for c in (nx, ny, nz))
+    normals = s.texture(png(64, 64, bump))
+    floor = s.material("floor", (1, 1, 1), "principled", roughness=0.4, base_color_texture=checker, normal_texture=normals)
+    pos = [(-2, 0, -2), (-2, 0, 2), (2, 0, 2), (2, 0, -2)]
+    uvs = [(0, 0), (0, 4), (4, 4), (4, 0)]
+    s.add_mesh("floor", pos, [0, 1, 2, 0, 2, 3], floor, normals=[(0, 1, 0)] * 4, uvs=uvs)
+    s.quads("back", [rect_z(-2, -2, 2, 0, 2, 1)], s.material("back", (0.6, 0.6, 0.6)))
+    s.quads("panel", [rect_y(2.5, -1, 1, -1, 0, -1)], s.material("panel", (0, 0, 0), emission=(2.0, 2.0, 2.0)))
+    s.point_light("grazing", (-2.5, 0.6, 0.5), 400.0)
+    s.look_at((0, 2.2, 3.2), (0, 0, -0.3), 45, 4 / 3)
+    return s
+
+
+SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials, glossy_interior, textured_floor]
 
 
 def main():

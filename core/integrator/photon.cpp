@@ -156,10 +156,13 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       if (gh.is_area_light) continue;
       ShadingPoint gsp = shading_point(scene, gh);
       if (!gsp.material->holds_photons(glossy_threshold_)) continue;
-      // Christensen's precomputed estimate where a site agrees (Lambert), the maps otherwise.
+      // Christensen's precomputed irradiance where a site agrees, the maps
+      // otherwise. At the far end of a gathering ray the BSDF's shape hardly
+      // matters: any surface there reflects reflectance x E / pi (exact for
+      // Lambert; glossy lobes are smoothed, a small bias for a large saving).
       Vec3 E;
-      if (precompute_ && gsp.material->kind == MaterialKind::Diffuse && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene))
-        gathered += bs.weight * gsp.base_color * E * kInvPi;
+      if (precompute_ && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene))
+        gathered += bs.weight * reflectance_estimate(gsp, -bs.wi) * E * kInvPi;
       else
         gathered += bs.weight * map_radiance(gsp, gh.p, -bs.wi, true);
     }

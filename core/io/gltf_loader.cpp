@@ -22,7 +22,7 @@ using tinygltf::Model;
 // Honoured extensions (the rest are named in one warning each).
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_transmission", "KHR_materials_ior",
                                                     "KHR_materials_emissive_strength", "KHR_lights_punctual",
-                                                    "KHR_materials_specular"};
+                                                    "KHR_materials_specular", "KHR_texture_transform"};
 
 class Loader {
  public:
@@ -360,21 +360,49 @@ class Loader {
       else if (bsdf == "glass") m.kind = MaterialKind::Glass;
       else if (bsdf != "principled") warn_once("material '" + g.name + "': unknown extras.lantern_bsdf '" + bsdf + "': using Principled");
     }
-    if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture.index);
+    if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture, true, m.base_color_transform);
+    if (pbr.metallicRoughnessTexture.index >= 0)
+      m.metallic_roughness_texture = texture(pbr.metallicRoughnessTexture, false, m.metallic_roughness_transform);
+    if (g.normalTexture.index >= 0) {
+      m.normal_texture = texture(g.normalTexture, false, m.normal_transform);
+      m.normal_scale = float(g.normalTexture.scale);
+    }
     if (g.emissiveFactor.size() == 3) {
       float s = float(ext_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0));
       m.emission = Vec3(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2])) * s;
     }
     if (g.emissiveTexture.index >= 0) warn_once("emissive textures are not supported yet: using emissiveFactor alone");
-    if (g.normalTexture.index >= 0) warn_once("normal maps are not supported yet: ignoring normalTexture");
+    if (g.occlusionTexture.index >= 0) warn_once("occlusionTexture is ignored (a path tracer computes occlusion)");
     return m;
   }
 
-  int32_t texture(int tex) {
+  // A material's texture reference: its image (sRGB colour or linear data)
+  // and KHR_texture_transform. Lantern reads TEXCOORD_0 only.
+  template <class Info>
+  int32_t texture(const Info& info, bool srgb, TextureTransform& transform) {
+    auto ext = info.extensions.find("KHR_texture_transform");
+    int texcoord = info.texCoord;
+    if (ext != info.extensions.end()) {
+      const tinygltf::Value& v = ext->second;
+      auto number = [&](const tinygltf::Value& x, double fallback) { return x.IsNumber() || x.IsInt() ? x.GetNumberAsDouble() : fallback; };
+      if (v.Has("offset") && v.Get("offset").ArrayLen() == 2)
+        transform.offset = {float(number(v.Get("offset").Get(0), 0)), float(number(v.Get("offset").Get(1), 0))};
+      if (v.Has("scale") && v.Get("scale").ArrayLen() == 2)
+        transform.scale = {float(number(v.Get("scale").Get(0), 1)), float(number(v.Get("scale").Get(1), 1))};
+      if (v.Has("rotation")) transform.rotation = float(number(v.Get("rotation"), 0));
+      if (v.Has("texCoord")) texcoord = v.Get("texCoord").GetNumberAsInt();
+      if (!std::isfinite(transform.offset.x + transform.offset.y + transform.scale.x + transform.scale.y + transform.rotation))
+        throw Error(ErrorCode::InvalidScene, "KHR_texture_transform of texture " + std::to_string(info.index) + " is not finite");
+    }
+    if (texcoord != 0) warn_once("textures on TEXCOORD_" + std::to_string(texcoord) + " are read with TEXCOORD_0 (Lantern keeps one uv set)");
+    return texture(info.index, srgb);
+  }
+
+  int32_t texture(int tex, bool srgb) {
     if (tex < 0 || size_t(tex) >= m_.textures.size())
       throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " does not exist");
     int src = m_.textures[tex].source;
-    auto cached = texture_of_image_.find(src);
+    auto cached = texture_of_image_.find({src, srgb});
     if (cached != texture_of_image_.end()) return cached->second;
     const tinygltf::Image* image = src >= 0 && size_t(src) < m_.images.size() ? &decoded(src) : nullptr;
     if (!image || image->image.empty()) {
@@ -382,10 +410,10 @@ class Loader {
       return -1;
     }
     const tinygltf::Image& im = *image;
-    TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image);
+    TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image, srgb);
     int32_t id = int32_t(scene_.textures.size());
     scene_.textures.push_back(std::move(t));
-    texture_of_image_[src] = id;
+    texture_of_image_[{src, srgb}] = id;
     return id;
   }
 
@@ -473,7 +501,7 @@ class Loader {
   const Warnings& warnings_;
   SceneDesc& scene_;
   std::set<std::string> warned_;
-  std::map<int, int32_t> texture_of_image_;
+  std::map<std::pair<int, bool>, int32_t> texture_of_image_;  // (image, sRGB) -> texture
   std::map<int, tinygltf::Image> decoded_;
   uint32_t material_base_ = 0;
   int default_material_ = -1;

@@ -70,7 +70,7 @@ std::vector<float> read_image_rgb(const std::string& path, int& width, int& heig
 }
 
 TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
-                               const std::vector<unsigned char>& texels) {
+                               const std::vector<unsigned char>& texels, bool srgb) {
   TextureDesc t;
   t.name = name;
   size_t bytes = bits == 16 ? 2 : 1;
@@ -78,13 +78,14 @@ TextureDesc texture_from_srgb8(const std::string& name, int width, int height, i
     throw Error(ErrorCode::InvalidScene, "texture '" + name + "' has inconsistent dimensions");
   t.width = width;
   t.height = height;
+  t.srgb = srgb;
   t.rgb.resize(size_t(width) * height * 3);
   float scale = bits == 16 ? 1 / 65535.0f : 1 / 255.0f;
   for (size_t i = 0; i < size_t(width) * height; ++i)
     for (int c = 0; c < 3; ++c) {
       size_t k = i * components + std::min(c, components - 1);
       float v = bits == 16 ? float(texels[2 * k] | (texels[2 * k + 1] << 8)) : float(texels[k]);
-      t.rgb[i * 3 + c] = srgb_to_linear(v * scale);
+      t.rgb[i * 3 + c] = v * scale;
     }
   return t;
 }

@@ -18,9 +18,10 @@ void write_image(const std::string& path, int width, int height, const float* rg
 // Reads an image as linear RGB floats (8-bit files are decoded from sRGB).
 std::vector<float> read_image_rgb(const std::string& path, int& width, int& height);
 
-// A texture from decoded 8/16-bit texels (tinygltf's output) in sRGB.
+// A texture from decoded 8/16-bit texels (tinygltf's output): colours are
+// sRGB-encoded, data (roughness/metallic, normals) is linear.
 TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
-                               const std::vector<unsigned char>& texels);
+                               const std::vector<unsigned char>& texels, bool srgb = true);
 // A texture from an image file (base colour textures through the C API).
 TextureDesc texture_from_file(const std::string& path);
 

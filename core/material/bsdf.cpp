@@ -152,7 +152,7 @@ float alpha_of(float roughness) { return std::max(1e-4f, roughness * roughness);
 Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
   const Material& m = *sp.material;
   Lobes l;
-  l.roughness = clamp01(m.roughness);
+  l.roughness = clamp01(sp.roughness);
   l.ior = m.ior;
   switch (m.kind) {
     case MaterialKind::Diffuse:
@@ -168,7 +168,7 @@ Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
       l.glass_reflect_tint = l.glass_refract_tint = sp.base_color;
       break;
     case MaterialKind::Principled: {
-      float metallic = clamp01(m.metallic), transmission = clamp01(m.transmission) * (1 - metallic);
+      float metallic = clamp01(sp.metallic), transmission = clamp01(m.transmission) * (1 - metallic);
       l.diffuse = sp.base_color * ((1 - metallic) * (1 - clamp01(m.transmission)));
       l.specular = 1 - transmission;
       float spec = clamp01(m.specular);
@@ -206,10 +206,30 @@ Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
 }
 
 // The local frame of a hit: +z is the shading normal on wo's side.
+// A shading normal (normal maps, interpolated normals) can face away from
+// a view the geometric normal sees, which would leave the surface black
+// there. As Cycles' ensure_valid_reflection does, the normal is bent towards
+// the geometric one until wo's mirror direction clears the surface.
+Vec3 valid_shading_normal(Vec3 ng, Vec3 ns, Vec3 wo) {
+  float threshold = std::min(0.9f * dot(ng, wo), 0.01f);
+  auto reflects_above = [&](Vec3 n) { return dot(ng, n * (2 * dot(n, wo)) - wo) >= threshold; };
+  if (reflects_above(ns)) return ns;
+  float lo = 0, hi = 1;  // blend weight of ng: hi always valid (ng itself)
+  for (int i = 0; i < 12; ++i) {
+    float mid = 0.5f * (lo + hi);
+    if (reflects_above(normalize(ns * (1 - mid) + ng * mid))) hi = mid;
+    else lo = mid;
+  }
+  return normalize(ns * (1 - hi) + ng * hi);
+}
+
 struct LocalFrame {
   Frame frame;
   bool outside;  // wo is on the side the geometric normal points to
-  LocalFrame(const ShadingPoint& sp, Vec3 wo) : outside(dot(wo, sp.ng) > 0) { frame = Frame(outside ? sp.ns : -sp.ns); }
+  LocalFrame(const ShadingPoint& sp, Vec3 wo) : outside(dot(wo, sp.ng) > 0) {
+    Vec3 ng = outside ? sp.ng : -sp.ng, ns = outside ? sp.ns : -sp.ns;
+    frame = Frame(valid_shading_normal(ng, ns, wo));
+  }
 };
 
 // A lobe must not send light through a surface the geometric normal says it
@@ -247,6 +267,15 @@ Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode, float&
 }
 
 }  // namespace
+
+Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo) {
+  float cos_o = std::abs(dot(wo, sp.ns));
+  Lobes l = lobes_of(sp, cos_o);
+  Vec3 r = l.diffuse;
+  if (l.specular > 0) r += l.spec_fresnel(cos_o) * l.specular;  // a microfacet lobe reflects about its Fresnel
+  if (l.dielectric > 0) r += l.glass_reflect_tint * (l.dielectric * fresnel_dielectric(cos_o, l.ior));
+  return r;
+}
 
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode) {
   float pdf;

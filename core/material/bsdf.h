@@ -30,11 +30,24 @@ struct BsdfSample {
   float eta = 1;    // refraction: n on the far side / n on wo's side (1 otherwise)
 };
 
-// The shading context of a hit: frame, base colour after textures, material.
+// The shading context of a hit: frame (ns after any normal map), the
+// material and its parameters after textures.
 struct ShadingPoint {
   const Material* material = nullptr;
   Vec3 base_color;
+  float roughness = 0, metallic = 0;
   Vec3 ng, ns;
+  // The material's own values, without textures.
+  static ShadingPoint of(const Material& m, Vec3 ng, Vec3 ns) {
+    ShadingPoint sp;
+    sp.material = &m;
+    sp.base_color = m.base_color;
+    sp.roughness = m.roughness;
+    sp.metallic = m.metallic;
+    sp.ng = ng;
+    sp.ns = ns;
+    return sp;
+  }
 };
 
 // f(wo, wi) * |cos(ns, wi)| of the non-delta lobes; 0 for delta lobes.
@@ -47,6 +60,12 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
 // lobe. For non-delta samples weight = bsdf_eval / bsdf_pdf. Returns false
 // when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& out);
+
+// About how much of the light arriving from all around the surface leaves
+// towards wo (the lobes' weights times their Fresnel): where a BSDF's shape
+// does not matter, as at the far end of a final-gathering ray, its
+// radiance is reflectance x irradiance / pi. Exact for Lambert.
+Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo);
 
 // Unpolarised Fresnel reflectance of a smooth dielectric; cos_i > 0 on the side
 // the normal points to, eta = n_inside / n_outside.

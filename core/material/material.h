@@ -14,7 +14,9 @@ constexpr float kDeltaRoughness = 0.01f;
 struct Material {
   MaterialKind kind = MaterialKind::Diffuse;
   Vec3 base_color{0.8f};
-  int32_t base_color_texture = -1;
+  int32_t base_color_texture = -1, metallic_roughness_texture = -1, normal_texture = -1;
+  float normal_scale = 1;
+  TextureTransform base_color_transform, metallic_roughness_transform, normal_transform;
   float roughness = 0, metallic = 0, specular = 0.5f, transmission = 0, transmission_roughness = 0;
   float ior = 1.5f;
   Vec3 emission{0.0f};
@@ -54,6 +56,7 @@ struct Material {
 // uv (0,0) is the image's top-left corner, as glTF defines.
 struct Texture {
   int width = 0, height = 0;
+  bool srgb = false;  // texels sRGB-encoded, decoded after filtering
   std::vector<float> rgb;
 
   Vec3 texel(int x, int y) const {
@@ -67,8 +70,13 @@ struct Texture {
     float x0 = std::floor(fx), y0 = std::floor(fy);
     float ax = fx - x0, ay = fy - y0;
     int ix = int(x0), iy = int(y0);
-    return (texel(ix, iy) * (1 - ax) + texel(ix + 1, iy) * ax) * (1 - ay) +
-           (texel(ix, iy + 1) * (1 - ax) + texel(ix + 1, iy + 1) * ax) * ay;
+    Vec3 v = (texel(ix, iy) * (1 - ax) + texel(ix + 1, iy) * ax) * (1 - ay) +
+             (texel(ix, iy + 1) * (1 - ax) + texel(ix + 1, iy + 1) * ax) * ay;
+    if (srgb) v = {decode(v.x), decode(v.y), decode(v.z)};
+    return v;
+  }
+  static float decode(float v) {  // the sRGB transfer function
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
   }
 };
 

@@ -135,15 +135,24 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
                              {"transmission_roughness", m.transmission_roughness}})
         if (!(v >= 0 && v <= 1))
           throw Error(ErrorCode::InvalidScene, what + ": " + name + " = " + std::to_string(v) + " is outside [0, 1]");
-      if (m.base_color_texture >= int32_t(desc.textures.size()))
-        throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(m.base_color_texture) +
-                                                 " but the scene has " + std::to_string(desc.textures.size()));
+      for (int32_t tex : {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture})
+        if (tex >= int32_t(desc.textures.size()))
+          throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(tex) + " but the scene has " +
+                                                   std::to_string(desc.textures.size()));
+      if (!std::isfinite(m.normal_scale))
+        throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite normal scale");
       if (max_component(m.base_color) > 1 && m.kind != MaterialKind::Glass)
         warnings.warn(what + " reflects more than it receives (base colour > 1)");
       Material c;
       c.kind = m.kind;
       c.base_color = m.base_color;
       c.base_color_texture = m.base_color_texture;
+      c.metallic_roughness_texture = m.metallic_roughness_texture;
+      c.normal_texture = m.normal_texture;
+      c.normal_scale = m.normal_scale;
+      c.base_color_transform = m.base_color_transform;
+      c.metallic_roughness_transform = m.metallic_roughness_transform;
+      c.normal_transform = m.normal_transform;
       c.roughness = m.roughness;
       c.metallic = m.metallic;
       c.specular = m.specular;
@@ -160,6 +169,7 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       Texture x;
       x.width = t.width;
       x.height = t.height;
+      x.srgb = t.srgb;
       x.rgb = t.rgb;
       for (float& v : x.rgb)
         if (!finite(v) || v < 0) v = 0;  // NaN texels would poison every path
@@ -446,6 +456,17 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (dot(hit.ns, hit.ng) < 0) hit.ns = -hit.ns;
   Vec2 ta = uvs_[v[0]], tb = uvs_[v[1]], tc = uvs_[v[2]];
   hit.uv = {ta.x * bary0 + tb.x * u + tc.x * w, ta.y * bary0 + tb.y * u + tc.y * w};
+  // The triangle's tangent frame from its uv gradients (what normal maps need).
+  float du1 = tb.x - ta.x, dv1 = tb.y - ta.y, du2 = tc.x - ta.x, dv2 = tc.y - ta.y;
+  float det = du1 * dv2 - dv1 * du2;
+  if (std::abs(det) > 1e-20f) {
+    Vec3 e1 = b - a, e2 = c - a;
+    float inv = 1 / det;
+    hit.dpdu = (e1 * dv2 - e2 * dv1) * inv;
+    hit.dpdv = (e2 * du1 - e1 * du2) * inv;
+  } else {
+    hit.dpdu = hit.dpdv = Vec3(0.0f);
+  }
   hit.material = tri_material_[t];
   hit.light = tri_light_[t];
   hit.is_area_light = false;

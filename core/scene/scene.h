@@ -29,6 +29,7 @@ struct SurfaceHit {
   Vec3 ng;  // unit geometric normal, from the triangle's winding (outside of glass)
   Vec3 ns;  // unit shading normal, in ng's hemisphere
   Vec2 uv;
+  Vec3 dpdu, dpdv;  // how the point moves with the texture coordinates (zero where they do not vary)
   float t = 0;
   uint32_t material = 0;
   int32_t light = -1;  // the light this point emits as (emissive meshes, rect/disk lights)

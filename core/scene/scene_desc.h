@@ -2,6 +2,7 @@
 // in. Nothing here is fast; Scene::commit() validates it and flattens it into
 // the arrays and Embree BVH the renderer reads (see scene/scene.h).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,11 +21,26 @@ namespace lantern {
 // glTF materials are Principled; Lantern's own scenes name the others.
 enum class MaterialKind : uint8_t { Diffuse = 0, Glossy = 1, Glass = 2, Principled = 3 };
 
+// Where a texture is read: glTF's KHR_texture_transform (uv' = T R S uv).
+struct TextureTransform {
+  Vec2 offset{0, 0}, scale{1, 1};
+  float rotation = 0;  // radians, counter-clockwise in uv
+  Vec2 apply(Vec2 uv) const {
+    float c = std::cos(rotation), s = std::sin(rotation);
+    Vec2 q{uv.x * scale.x, uv.y * scale.y};
+    return {c * q.x + s * q.y + offset.x, -s * q.x + c * q.y + offset.y};
+  }
+};
+
 struct MaterialDesc {
   std::string name;
   MaterialKind kind = MaterialKind::Diffuse;
   Vec3 base_color{0.8f, 0.8f, 0.8f};  // albedo, glossy reflectance or glass tint
   int32_t base_color_texture = -1;     // index into SceneDesc::textures, multiplies base_color
+  int32_t metallic_roughness_texture = -1;  // glTF's: G multiplies roughness, B metallic (linear)
+  int32_t normal_texture = -1;         // tangent-space normal map (linear, +Y up: glTF and Blender)
+  float normal_scale = 1;              // scales the map's X and Y
+  TextureTransform base_color_transform, metallic_roughness_transform, normal_transform;
   float roughness = 0;                 // [0, 1]; alpha = roughness^2 (Glossy, Glass, Principled)
   float metallic = 0;                  // Principled: [0, 1]
   float specular = 0.5f;               // Principled: [0, 1], F0 = 0.08 x specular for dielectrics
@@ -39,6 +55,10 @@ struct TextureDesc {
   std::string name;
   int width = 0, height = 0;
   std::vector<float> rgb;  // width * height * 3
+  // Texels still sRGB-encoded: decoded after filtering, as Cycles does for
+  // 8-bit colour images (filtering encoded values keeps edges as dark as
+  // Blender shows them).
+  bool srgb = false;
 };
 
 struct MeshDesc {

@@ -57,8 +57,27 @@ def lantern_material_kind(m):
 
 
 def rebuild_material(mat, m):
-    """Replaces the imported node tree with the exact BSDF Lantern uses."""
+    """Replaces the imported node tree with the exact BSDF Lantern uses. A
+    Principled material with textures keeps the importer's tree (Principled,
+    Image Texture, Normal Map), which is the mapping Lantern follows."""
     pbr = m.get("pbrMetallicRoughness", {})
+    ext = m.get("extensions", {})
+    ior = ext.get("KHR_materials_ior", {}).get("ior", 1.5)
+    if lantern_material_kind(m) == "principled" and ("baseColorTexture" in pbr or "normalTexture" in m):
+        # Keep the importer's texture and normal-map nodes; set the
+        # Principled inputs to the glTF's values (the importer's Specular
+        # differs from the F0 = 0.04 glTF implies).
+        for node in mat.node_tree.nodes:
+            if node.type == "BSDF_PRINCIPLED":
+                node.distribution = "GGX"
+                f0 = ((ior - 1) / (ior + 1)) ** 2 * ext.get("KHR_materials_specular", {}).get("specularFactor", 1.0)
+                print("LANTERN_CYCLES_IMPORTER_SPECULAR", mat.name, node.inputs["Specular"].default_value)
+                node.inputs["Specular"].default_value = min(1.0, f0 / 0.08)
+                if not node.inputs["Roughness"].is_linked:
+                    node.inputs["Roughness"].default_value = pbr.get("roughnessFactor", 1.0)
+                if not node.inputs["Metallic"].is_linked:
+                    node.inputs["Metallic"].default_value = pbr.get("metallicFactor", 1.0)
+        return
     color = list(pbr.get("baseColorFactor", [1, 1, 1, 1]))[:3] + [1.0]
     roughness = pbr.get("roughnessFactor", 1.0)
     ext = m.get("extensions", {})

@@ -16,13 +16,7 @@ using namespace lantern;
 
 namespace {
 
-ShadingPoint point_for(const Material& m) {
-  ShadingPoint sp;
-  sp.material = &m;
-  sp.base_color = m.base_color;
-  sp.ng = sp.ns = Vec3(0, 0, 1);
-  return sp;
-}
+ShadingPoint point_for(const Material& m) { return ShadingPoint::of(m, Vec3(0, 0, 1), Vec3(0, 0, 1)); }
 
 Material make(MaterialKind kind, float roughness, Vec3 color = Vec3(0.8f)) {
   Material m;
