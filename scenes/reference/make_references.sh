@@ -21,3 +21,4 @@ render door-slit 1024
 render indirect-caustic 1024
 render rooms-10x10 1024
 render occluded-lights 1024
+render glossy-interior 1024

@@ -225,4 +225,5 @@ def main():
     print("LANTERN_CYCLES_RENDER_SECONDS %.3f" % (time.time() - t0))
 
 
-main()
+if __name__ == "__main__":
+    main()
