@@ -8,7 +8,7 @@ namespace lantern {
 
 Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
                          Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, bool mis) {
-  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d(), set);
+  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d(), set, glossiness(sp, wo));
   ++counter.shading_points;
   counter.lights_on += uint64_t(set.count);
   Vec3 sum(0.0f);

@@ -47,7 +47,7 @@ LightSampler::LightSampler(const Scene& scene, const LightParams& params, std::u
 
 LightSampler::~LightSampler() = default;
 
-void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set) const {
+void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness) const {
   set.p = p;
   set.n = n;
   set.count = 0;
@@ -56,6 +56,7 @@ void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set) const {
   set.rays_on = 0;
   set.rays_off = params_.shadow_rays;
   set.off_expected = float(params_.shadow_rays);
+  set.glossiness = std::min(1.0f, std::max(0.0f, glossiness));
   if (!params_.uses_photons()) return;
 
   float found_power[LightSet::kCapacity];
@@ -96,7 +97,8 @@ void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set) const {
     for (int j = 0; j < c; ++j) total += found_power[j];
     for (int j = 0; j < c; ++j) {
       float guided = total > 0 ? found_power[j] / total : 1.0f / c;
-      set.pick[j] = (1 - kGuidedUniformShare) * guided + kGuidedUniformShare / c;
+      const float share = std::max(kGuidedUniformShare, std::min(1.0f, glossiness));
+      set.pick[j] = (1 - share) * guided + share / c;
       strat_weight[j] = set.pick[j];
     }
   }
@@ -124,28 +126,41 @@ bool LightSampler::choose(const LightSet& set, int k, float u, uint32_t& light, 
     return expected > 0;
   }
   const Distribution1D& power = scene_.light_power();
-  float pmf = 0;
-  switch (params_.sampler) {
-    case LightStrategy::Uniform:
-      light = uint32_t(std::min<size_t>(n - 1, size_t(u * float(n))));
-      pmf = 1.0f / float(n);
-      break;
-    case LightStrategy::Power:
-      if (power.empty()) return false;
-      light = power.sample(u);
-      pmf = power.pmf(light);
-      break;
-    case LightStrategy::Bvh:
-      if (!bvh_.sample(set.p, set.n, u, light, pmf)) return false;
-      break;
-    case LightStrategy::Photon:
-    case LightStrategy::PhotonGuided:
-      if (power.empty() || !power.sample_excluding(u, set.id, set.count, set.on_mass, light)) return false;
-      pmf = float(power.pmf(light) / (1 - set.on_mass));
-      break;
+  const float g = mixes_uniform() ? set.glossiness : 0;
+  if (g > 0 && u < g) {
+    // The uniform share: any light outside L_on, each equally likely.
+    const size_t off = n - size_t(set.count);
+    if (off == 0) return false;
+    size_t k = std::min(off - 1, size_t(u / g * float(off)));
+    for (int j = 0; j < set.count && set.id[j] <= k; ++j) ++k;  // skip L_on's ids (ascending)
+    light = uint32_t(k);
+  } else {
+    if (g > 0) u = std::min(0.99999994f, (u - g) / (1 - g));
+    switch (params_.sampler) {
+      case LightStrategy::Uniform:
+        light = uint32_t(std::min<size_t>(n - 1, size_t(u * float(n))));
+        break;
+      case LightStrategy::Power:
+        if (power.empty()) return false;
+        light = power.sample(u);
+        break;
+      case LightStrategy::Bvh: {
+        float pmf;
+        if (!bvh_.sample(set.p, set.n, u, light, pmf)) return false;
+        break;
+      }
+      case LightStrategy::Photon:
+      case LightStrategy::PhotonGuided:
+        if (power.empty() || !power.sample_excluding(u, set.id, set.count, set.on_mass, light)) return false;
+        break;
+    }
   }
-  expected = set.off_expected * pmf;
+  expected = expected_rays(set, light);
   return expected > 0;
+}
+
+bool LightSampler::mixes_uniform() const {
+  return params_.sampler == LightStrategy::Power || params_.uses_photons();
 }
 
 float LightSampler::expected_rays(const LightSet& set, uint32_t light) const {
@@ -157,14 +172,17 @@ float LightSampler::expected_rays(const LightSet& set, uint32_t light) const {
   }
   const float off = set.off_expected;
   if (off == 0) return 0;
+  float pmf = 0;
   switch (params_.sampler) {
-    case LightStrategy::Uniform: return off / float(scene_.lights().size());
-    case LightStrategy::Power: return off * scene_.light_power().pmf(light);
-    case LightStrategy::Bvh: return off * bvh_.pmf(set.p, set.n, light);
+    case LightStrategy::Uniform: pmf = 1.0f / float(scene_.lights().size()); break;
+    case LightStrategy::Power: pmf = scene_.light_power().pmf(light); break;
+    case LightStrategy::Bvh: pmf = bvh_.pmf(set.p, set.n, light); break;
     case LightStrategy::Photon:
-    case LightStrategy::PhotonGuided: return float(off * scene_.light_power().pmf(light) / (1 - set.on_mass));
+    case LightStrategy::PhotonGuided: pmf = float(scene_.light_power().pmf(light) / (1 - set.on_mass)); break;
   }
-  return 0;
+  const float g = mixes_uniform() ? set.glossiness : 0;
+  if (g > 0) pmf = (1 - g) * pmf + g / float(scene_.lights().size() - size_t(set.count));
+  return off * pmf;
 }
 
 size_t LightSampler::bytes() const { return bvh_.bytes() + (ids_ ? ids_->bytes() : 0); }

@@ -43,6 +43,7 @@ struct LightSet {
   int rays_on = 0, rays_off = 0;  // rays traced at this point
   float off_expected = 0;      // rays L_off gets on average (S_off may be a fraction)
   bool stratified = false;
+  float glossiness = 0;        // this point's; > 0 mixes a uniform share into the L_off rays
   int total_rays() const { return rays_on + rays_off; }
 };
 
@@ -53,8 +54,16 @@ class LightSampler {
   ~LightSampler();
 
   // Fills `set` for the shading point p with normal n (facing the viewer);
-  // u decides whether a fractional S_off traces its ray here.
-  void plan(Vec3 p, Vec3 n, float u, LightSet& set) const;
+  // u decides whether a fractional S_off traces its ray here. `glossiness`
+  // (bsdf.h, 0 for Lambert) raises photon-guided's uniform share within
+  // L_on, and mixes the same share of uniform choice into the power-sampled
+  // rays (power, photon and photon-guided): where a narrow lobe decides
+  // what a light gives, power and the photons' power say little, and a dim
+  // point light the lobe faces must not be picked too rarely (BSDF
+  // sampling cannot find it). Lambert points (0) are unaffected.
+  void plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness = 0) const;
+  // Whether glossiness mixes uniform choice into the L_off rays.
+  bool mixes_uniform() const;
   // The light of the plan's k-th ray (u uniform in [0,1)) and its m_i; false
   // when this ray has no light to go to.
   bool choose(const LightSet& set, int k, float u, uint32_t& light, float& expected) const;

@@ -268,6 +268,12 @@ Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode, float&
 
 }  // namespace
 
+float glossiness(const ShadingPoint& sp, Vec3 wo) {
+  if (sp.material->kind == MaterialKind::Diffuse) return 0;
+  Lobes l = lobes_of(sp, std::abs(dot(wo, sp.ns)));
+  return (l.p_specular + l.p_dielectric) * (1 - l.roughness);
+}
+
 Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo) {
   float cos_o = std::abs(dot(wo, sp.ns));
   Lobes l = lobes_of(sp, cos_o);

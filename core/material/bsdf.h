@@ -61,6 +61,11 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
 // when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& out);
 
+// How much a narrow lobe dominates at this point, in [0, 1]: the chance
+// bsdf_sample picks a specular or dielectric lobe, times how smooth it is
+// (1 - roughness). 0 for Lambert; light selection reads it (light_sampler.h).
+float glossiness(const ShadingPoint& sp, Vec3 wo);
+
 // About how much of the light arriving from all around the surface leaves
 // towards wo (the lobes' weights times their Fresnel): where a BSDF's shape
 // does not matter, as at the far end of a final-gathering ray, its

@@ -57,8 +57,14 @@ struct Moments {
 
 // Luminance of the reflected direct light towards wo at `hit`, averaged over
 // n independent estimates of `lights` (no MIS: the full light-sampling estimate).
-Moments estimate(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, Vec3 wo, int n, uint32_t seed) {
-  ShadingPoint sp = shading_point(scene, hit);
+// `material` replaces the surface's own when given (glossy points).
+ShadingPoint shading(const Scene& scene, const SurfaceHit& hit, const Material* material) {
+  return material ? ShadingPoint::of(*material, hit.ng, hit.ns) : shading_point(scene, hit);
+}
+
+Moments estimate(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, Vec3 wo, int n, uint32_t seed,
+                 const Material* material = nullptr) {
+  ShadingPoint sp = shading(scene, hit, material);
   double s = 0, s2 = 0;
   for (int i = 0; i < n; ++i) {
     Sampler sampler(seed, uint32_t(i), 7, 0);
@@ -75,8 +81,8 @@ Moments estimate(const Scene& scene, const LightSampler& lights, const SurfaceHi
 }
 
 // The brute-force answer: every light, m samples each, summed.
-Moments brute_force(const Scene& scene, const SurfaceHit& hit, Vec3 wo, int m) {
-  ShadingPoint sp = shading_point(scene, hit);
+Moments brute_force(const Scene& scene, const SurfaceHit& hit, Vec3 wo, int m, const Material* material = nullptr) {
+  ShadingPoint sp = shading(scene, hit, material);
   Moments total;
   for (uint32_t li = 0; li < scene.lights().size(); ++li) {
     double s = 0, s2 = 0;
@@ -141,6 +147,40 @@ TEST(LightSampler, EveryStrategyMatchesTheBruteForceSumOverAllLights) {
                            : p.uses_photons()                                      ? 0.15
                                                                                    : 0.5;
       EXPECT_LT(bound, tight * truth.mean) << strategy_name(c.strategy) << " S=" << c.rays << " S_off=" << c.offset;
+    }
+  }
+}
+
+// At glossy points (a rough metal floor here) a uniform share enters the
+// light choice (LightSampler::plan's glossiness); the estimate must stay
+// the brute-force sum. materials.gltf: a bright panel (two triangle lights)
+// and a point light 50 times dimmer, so a uniform pick weighed by power
+// would be far off.
+TEST(LightSampler, GlossyPointsMixUniformChoiceAndStayUnbiased) {
+  Fixture fx("materials.gltf");
+  const Scene& scene = *fx.scene;
+  Material metal;
+  metal.kind = MaterialKind::Principled;
+  metal.metallic = 1;
+  metal.roughness = 0.35f;
+  metal.base_color = Vec3(0.9f);
+  const Vec3 wo = normalize(Vec3(0.3f, 1.0f, 0.2f));
+  const float points[][2] = {{-2.5f, 1.0f}, {0.5f, 1.5f}, {2.0f, 0.9f}, {3.5f, -0.5f}};
+  for (const auto& pt : points) {
+    SurfaceHit hit = fx.floor_at(pt[0], pt[1], 2.5f);
+    ASSERT_GT(glossiness(ShadingPoint::of(metal, hit.ng, hit.ns), wo), 0.5f);
+    Moments truth = brute_force(scene, hit, wo, 4000, &metal);
+    ASSERT_GT(truth.mean, 0);
+    for (LightStrategy strategy : {LightStrategy::Power, LightStrategy::Photon, LightStrategy::PhotonGuided}) {
+      LightParams p;
+      p.sampler = strategy;
+      p.shadow_rays = 2;
+      auto lights = fx.sampler(p);
+      Moments est = estimate(scene, *lights, hit, wo, 20000, 5, &metal);
+      std::printf("[ glossy   ] (%4.1f, %4.1f) %s: %.5f +- %.5f, brute force %.5f +- %.5f\n", pt[0], pt[1],
+                  strategy_name(strategy), est.mean, std::sqrt(est.var), truth.mean, std::sqrt(truth.var));
+      EXPECT_NEAR(est.mean, truth.mean, 4.5 * std::sqrt(est.var + truth.var))
+          << strategy_name(strategy) << " at (" << pt[0] << ", " << pt[1] << ")";
     }
   }
 }
