@@ -196,9 +196,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     ltnSetDeviceErrorFunction(d, [](void*, LTNError, const char*) {}, nullptr);
     return d;
   }();
-  static const char* const kMaterialKinds[] = {"diffuse", "mirror", "glass", "bogus", ""};
+  static const char* const kMaterialKinds[] = {"diffuse", "mirror", "glossy", "glass", "principled", "bogus", ""};
   static const char* const kMaterialParams[] = {"base_color", "ior", "emission", "emission_strength",
-                                                "base_color_texture", "nope"};
+                                                "base_color_texture", "roughness", "metallic", "specular",
+                                                "transmission", "transmission_roughness", "nope"};
   static const char* const kLightKinds[] = {"point", "spot", "rect", "disk", "sun", "area"};
   static const char* const kLightParams[] = {"color", "strength", "position", "direction", "up", "radius",
                                              "size_x", "size_y", "spot_size", "spot_blend", "angle", "nope"};
