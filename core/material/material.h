@@ -66,6 +66,10 @@ struct Texture {
     return {t[0], t[1], t[2]};
   }
   Vec3 lookup(Vec2 uv) const {
+    // Repeat first: huge or non-finite coordinates (a fuzzer's uv of NaN)
+    // must not reach the integer conversion below.
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = {0, 0};
+    uv = {uv.x - std::floor(uv.x), uv.y - std::floor(uv.y)};
     float fx = uv.x * width - 0.5f, fy = uv.y * height - 0.5f;
     float x0 = std::floor(fx), y0 = std::floor(fy);
     float ax = fx - x0, ay = fy - y0;
