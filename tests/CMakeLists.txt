@@ -44,6 +44,12 @@ add_test(NAME gltf_corpus_smoke
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/corpus_smoke_test.py $<TARGET_FILE:lantern_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples ${CMAKE_BINARY_DIR}/corpus_smoke)
 set_tests_properties(gltf_corpus_smoke PROPERTIES TIMEOUT 900)
+# ... and seven of them against Cycles through Blender's own glTF importer (issue 8).
+add_test(NAME gltf_corpus_cycles
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cycles/corpus_crosscheck.py
+                 --lantern $<TARGET_FILE:lantern_cli> --corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples
+                 --work ${CMAKE_BINARY_DIR}/corpus_cycles)
+set_tests_properties(gltf_corpus_cycles PROPERTIES TIMEOUT 900)
 
 # The Blender add-on, installed from the built zip into a fresh user scripts
 # folder, in headless Blender: against Cycles, cancel, warnings, bad setups.

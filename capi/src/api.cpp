@@ -677,7 +677,7 @@ LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
     auto* m = committed_part<MaterialImpl>(material, Kind::Material);
     MaterialDesc d = m->desc;
     if (m->texture) {
-      d.base_color_texture = int32_t(s->desc.textures.size());
+      d.base_color_texture.texture = int32_t(s->desc.textures.size());
       s->desc.textures.push_back(*m->texture);
     }
     s->desc.materials.push_back(d);

@@ -58,14 +58,15 @@ void Integrator::statistics(IntegratorStats& out) const {
 ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
   const Material& m = scene.material(hit.material);
   ShadingPoint sp = ShadingPoint::of(m, hit.ng, hit.ns);
-  if (m.base_color_texture >= 0)
-    sp.base_color *= scene.texture(uint32_t(m.base_color_texture)).lookup(m.base_color_transform.apply(hit.uv));
-  if (m.metallic_roughness_texture >= 0) {  // glTF: roughness in G, metallic in B
-    Vec3 t = scene.texture(uint32_t(m.metallic_roughness_texture)).lookup(m.metallic_roughness_transform.apply(hit.uv));
+  if (m.base_color_texture.valid()) sp.base_color *= scene.texture_value(m.base_color_texture, hit.uv, hit.uv1);
+  if (m.metallic_roughness_texture.valid()) {  // glTF: roughness in G, metallic in B
+    Vec3 t = scene.texture_value(m.metallic_roughness_texture, hit.uv, hit.uv1);
     sp.roughness = std::min(1.0f, std::max(0.0f, sp.roughness * t.y));
     sp.metallic = std::min(1.0f, std::max(0.0f, sp.metallic * t.z));
   }
-  if (m.normal_texture >= 0 && length(hit.dpdu) > 0) {
+  if (m.transmission_texture.valid())
+    sp.transmission = std::min(1.0f, std::max(0.0f, sp.transmission * scene.texture_value(m.transmission_texture, hit.uv, hit.uv1).x));
+  if (m.normal_texture.valid() && length(hit.dpdu) > 0) {
     // Tangent space as glTF defines it (and Blender's MikkTSpace, per
     // triangle here): X along increasing u, Y towards decreasing glTF v
     // (the image's up), Z the interpolated normal.
@@ -74,7 +75,7 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
       t = normalize(t);
       Vec3 b = cross(hit.ns, t);
       if (dot(b, hit.dpdv) > 0) b = -b;
-      Vec3 c = scene.texture(uint32_t(m.normal_texture)).lookup(m.normal_transform.apply(hit.uv));
+      Vec3 c = scene.texture_value(m.normal_texture, hit.uv, hit.uv1);
       Vec3 n = t * ((2 * c.x - 1) * m.normal_scale) + b * ((2 * c.y - 1) * m.normal_scale) + hit.ns * (2 * c.z - 1);
       if (length(n) > 0) {
         n = normalize(n);

@@ -41,7 +41,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     // Emission at the hit, MIS-weighted against the light sample taken at the previous vertex.
     if (hit.light >= 0) {
       const Light& light = scene.lights()[hit.light];
-      Vec3 Le = surface_light_radiance(light, hit.ng, ray.d);
+      Vec3 Le = surface_light_radiance(scene, light, hit, ray.d);
       if (!is_black(Le)) {
         float w = after_delta ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
         L += beta * Le * w;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <set>
+#include <tuple>
 
 #include "io/image_io.h"
 #include "render/memory_budget.h"
@@ -281,6 +282,20 @@ class Loader {
       std::vector<float> T = read_floats(uv->second, 2, "TEXCOORD_0");
       if (T.size() / 2 == d.positions.size())
         for (size_t i = 0; i + 1 < T.size(); i += 2) d.uvs.push_back({T[i], T[i + 1]});
+      else warn_once("ignoring TEXCOORD_0 accessors whose count differs from POSITION");
+    }
+    auto uv1 = prim.attributes.find("TEXCOORD_1");
+    if (uv1 != prim.attributes.end()) {
+      std::vector<float> T = read_floats(uv1->second, 2, "TEXCOORD_1");
+      if (T.size() / 2 == d.positions.size())
+        for (size_t i = 0; i + 1 < T.size(); i += 2) d.uvs1.push_back({T[i], T[i + 1]});
+      else warn_once("ignoring TEXCOORD_1 accessors whose count differs from POSITION");
+    }
+    for (const auto& [name, accessor_index] : prim.attributes) {
+      (void)accessor_index;
+      if (name.rfind("TEXCOORD_", 0) == 0 && name != "TEXCOORD_0" && name != "TEXCOORD_1")
+        warn_once("ignoring " + name + " (Lantern keeps TEXCOORD_0 and TEXCOORD_1)");
+      else if (name.rfind("COLOR_", 0) == 0) warn_once("ignoring vertex colours (" + name + ")");
     }
     std::vector<uint32_t> idx;
     if (prim.indices >= 0) idx = read_indices(prim.indices);
@@ -312,11 +327,14 @@ class Loader {
 
   uint32_t default_material() {
     if (default_material_ < 0) {
-      // glTF's default material is a rough (roughness 1) white metal; until
-      // rough metals exist, a light grey diffuse is the closest look.
+      // glTF's default material (the specification, "Default Material"):
+      // base colour 1, metallic 1, roughness 1.
       MaterialDesc m;
       m.name = "glTF default";
-      m.base_color = Vec3(0.8f);
+      m.kind = MaterialKind::Principled;
+      m.base_color = Vec3(1.0f);
+      m.metallic = 1;
+      m.roughness = 1;
       default_material_ = int(scene_.materials.size());
       scene_.materials.push_back(m);
     }
@@ -343,6 +361,13 @@ class Loader {
     const auto& pbr = g.pbrMetallicRoughness;
     if (pbr.baseColorFactor.size() >= 3) m.base_color = {float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2])};
     auto unit = [](double v) { return float(std::isfinite(v) ? std::min(1.0, std::max(0.0, v)) : 0.0); };
+    if (g.alphaMode == "MASK" || g.alphaMode == "BLEND") {
+      m.alpha_mode = g.alphaMode == "MASK" ? AlphaMode::Mask : AlphaMode::Blend;
+      m.alpha = pbr.baseColorFactor.size() == 4 ? unit(pbr.baseColorFactor[3]) : 1.0f;
+      m.alpha_cutoff = unit(g.alphaCutoff);
+    } else if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) {
+      warn_once("material '" + g.name + "': unknown alphaMode '" + g.alphaMode + "': rendering it opaque");
+    }
     m.kind = MaterialKind::Principled;
     m.roughness = unit(pbr.roughnessFactor);
     m.metallic = unit(pbr.metallicFactor);
@@ -360,26 +385,38 @@ class Loader {
       else if (bsdf == "glass") m.kind = MaterialKind::Glass;
       else if (bsdf != "principled") warn_once("material '" + g.name + "': unknown extras.lantern_bsdf '" + bsdf + "': using Principled");
     }
-    if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture, true, m.base_color_transform);
-    if (pbr.metallicRoughnessTexture.index >= 0)
-      m.metallic_roughness_texture = texture(pbr.metallicRoughnessTexture, false, m.metallic_roughness_transform);
+    if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture, true);
+    if (pbr.metallicRoughnessTexture.index >= 0) m.metallic_roughness_texture = texture(pbr.metallicRoughnessTexture, false);
     if (g.normalTexture.index >= 0) {
-      m.normal_texture = texture(g.normalTexture, false, m.normal_transform);
+      m.normal_texture = texture(g.normalTexture, false);
       m.normal_scale = float(g.normalTexture.scale);
+    }
+    if (g.emissiveTexture.index >= 0) m.emission_texture = texture(g.emissiveTexture, true);
+    auto tx = g.extensions.find("KHR_materials_transmission");
+    if (tx != g.extensions.end() && tx->second.Has("transmissionTexture")) {
+      const tinygltf::Value& t = tx->second.Get("transmissionTexture");
+      tinygltf::TextureInfo info;
+      info.index = t.Has("index") ? t.Get("index").GetNumberAsInt() : -1;
+      info.texCoord = t.Has("texCoord") ? t.Get("texCoord").GetNumberAsInt() : 0;
+      if (t.Has("extensions") && t.Get("extensions").Has("KHR_texture_transform"))
+        info.extensions["KHR_texture_transform"] = t.Get("extensions").Get("KHR_texture_transform");
+      if (info.index >= 0) m.transmission_texture = texture(info, false);
     }
     if (g.emissiveFactor.size() == 3) {
       float s = float(ext_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0));
       m.emission = Vec3(float(g.emissiveFactor[0]), float(g.emissiveFactor[1]), float(g.emissiveFactor[2])) * s;
     }
-    if (g.emissiveTexture.index >= 0) warn_once("emissive textures are not supported yet: using emissiveFactor alone");
     if (g.occlusionTexture.index >= 0) warn_once("occlusionTexture is ignored (a path tracer computes occlusion)");
     return m;
   }
 
   // A material's texture reference: its image (sRGB colour or linear data)
-  // and KHR_texture_transform. Lantern reads TEXCOORD_0 only.
+  // with its sampler, the uv set it reads (TEXCOORD_0 or _1) and
+  // KHR_texture_transform (whose texCoord overrides the uv set).
   template <class Info>
-  int32_t texture(const Info& info, bool srgb, TextureTransform& transform) {
+  TextureRef texture(const Info& info, bool srgb) {
+    TextureRef ref;
+    TextureTransform& transform = ref.transform;
     auto ext = info.extensions.find("KHR_texture_transform");
     int texcoord = info.texCoord;
     if (ext != info.extensions.end()) {
@@ -394,15 +431,21 @@ class Loader {
       if (!std::isfinite(transform.offset.x + transform.offset.y + transform.scale.x + transform.scale.y + transform.rotation))
         throw Error(ErrorCode::InvalidScene, "KHR_texture_transform of texture " + std::to_string(info.index) + " is not finite");
     }
-    if (texcoord != 0) warn_once("textures on TEXCOORD_" + std::to_string(texcoord) + " are read with TEXCOORD_0 (Lantern keeps one uv set)");
-    return texture(info.index, srgb);
+    if (texcoord < 0 || texcoord > 1) {
+      warn_once("textures on TEXCOORD_" + std::to_string(texcoord) + " are read with TEXCOORD_0 (Lantern keeps TEXCOORD_0 and TEXCOORD_1)");
+      texcoord = 0;
+    }
+    ref.uv_set = uint8_t(texcoord);
+    ref.texture = texture(info.index, srgb);
+    return ref;
   }
 
   int32_t texture(int tex, bool srgb) {
     if (tex < 0 || size_t(tex) >= m_.textures.size())
       throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " does not exist");
-    int src = m_.textures[tex].source;
-    auto cached = texture_of_image_.find({src, srgb});
+    int src = m_.textures[tex].source, sampler = m_.textures[tex].sampler;
+    auto key = std::make_tuple(src, sampler, srgb);
+    auto cached = texture_of_image_.find(key);
     if (cached != texture_of_image_.end()) return cached->second;
     const tinygltf::Image* image = src >= 0 && size_t(src) < m_.images.size() ? &decoded(src) : nullptr;
     if (!image || image->image.empty()) {
@@ -411,10 +454,26 @@ class Loader {
     }
     const tinygltf::Image& im = *image;
     TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image, srgb);
+    if (sampler >= 0 && size_t(sampler) < m_.samplers.size()) {
+      const tinygltf::Sampler& s = m_.samplers[sampler];
+      t.wrap_u = wrap_mode(s.wrapS);
+      t.wrap_v = wrap_mode(s.wrapT);
+      t.nearest = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+      if (s.minFilter >= 0 && s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR)
+        warn_once("mipmapped minification filters are read as plain filtering (Lantern keeps no mipmaps)");
+    } else if (sampler >= 0) {
+      throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " names sampler " + std::to_string(sampler) + ", which does not exist");
+    }
     int32_t id = int32_t(scene_.textures.size());
     scene_.textures.push_back(std::move(t));
-    texture_of_image_[{src, srgb}] = id;
+    texture_of_image_[key] = id;
     return id;
+  }
+
+  static TextureWrap wrap_mode(int gl) {
+    if (gl == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return TextureWrap::Clamp;
+    if (gl == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return TextureWrap::Mirror;
+    return TextureWrap::Repeat;
   }
 
   // Images in bufferViews are decoded here, from a checked byte range (see
@@ -501,7 +560,7 @@ class Loader {
   const Warnings& warnings_;
   SceneDesc& scene_;
   std::set<std::string> warned_;
-  std::map<std::pair<int, bool>, int32_t> texture_of_image_;  // (image, sRGB) -> texture
+  std::map<std::tuple<int, int, bool>, int32_t> texture_of_image_;  // (image, sampler, sRGB) -> texture
   std::map<int, tinygltf::Image> decoded_;
   uint32_t material_base_ = 0;
   int default_material_ = -1;

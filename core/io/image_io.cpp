@@ -83,10 +83,19 @@ TextureDesc texture_from_srgb8(const std::string& name, int width, int height, i
   float scale = bits == 16 ? 1 / 65535.0f : 1 / 255.0f;
   for (size_t i = 0; i < size_t(width) * height; ++i)
     for (int c = 0; c < 3; ++c) {
-      size_t k = i * components + std::min(c, components - 1);
+      size_t k = i * components + (components <= 2 ? 0 : std::min(c, components - 1));  // grey(+alpha): grey in all three
       float v = bits == 16 ? float(texels[2 * k] | (texels[2 * k + 1] << 8)) : float(texels[k]);
       t.rgb[i * 3 + c] = v * scale;
     }
+  if (components == 2 || components == 4) {  // grey + alpha, RGBA: alpha is linear coverage
+    t.alpha.resize(size_t(width) * height);
+    for (size_t i = 0; i < t.alpha.size(); ++i) {
+      size_t k = i * components + components - 1;
+      float v = bits == 16 ? float(texels[2 * k] | (texels[2 * k + 1] << 8)) : float(texels[k]);
+      t.alpha[i] = v * scale;
+    }
+    if (std::all_of(t.alpha.begin(), t.alpha.end(), [](float a) { return a >= 1; })) t.alpha.clear();  // opaque after all
+  }
   return t;
 }
 

@@ -81,9 +81,15 @@ Light make_light(const LightDesc& d, float scene_radius) {
   return l;
 }
 
-Vec3 surface_light_radiance(const Light& l, Vec3 n, Vec3 d) {
-  if (l.kind == LightKind::Mesh) return l.emission;  // both sides, as Cycles
-  return dot(n, d) < 0 ? l.emission : Vec3(0.0f);    // rect/disk: front side only
+namespace {
+// Which sides emit: a mesh both, as Cycles; rect/disk lights the front only.
+Vec3 one_sided(const Light& l, Vec3 n, Vec3 d, Vec3 Le) {
+  return l.kind == LightKind::Mesh || dot(n, d) < 0 ? Le : Vec3(0.0f);
+}
+}  // namespace
+
+Vec3 surface_light_radiance(const Scene& scene, const Light& l, const SurfaceHit& hit, Vec3 d) {
+  return one_sided(l, hit.ng, d, scene.emitted(l, hit));
 }
 
 float surface_light_pdf(const Light& l, Vec3 p, Vec3 pl, Vec3 nl) {
@@ -150,22 +156,22 @@ bool sample_light(const Scene& scene, const Light& l, Vec3 p, Vec2 u, LightSampl
       if (dist2 <= 0) return false;
       s.dist = std::sqrt(dist2);
       s.wi = dl / s.dist;
-      s.Li = surface_light_radiance(l, l.normal, s.wi);
+      s.Li = one_sided(l, l.normal, s.wi, l.emission);
       if (is_black(s.Li)) return false;
       s.pdf = surface_light_pdf(l, p, pl, l.normal);
       s.delta = false;
       return s.pdf > 0;
     }
     case LightKind::Mesh: {
-      Vec3 nl;
-      Vec3 pl = scene.sample_mesh_light(l, u, nl);
+      Vec3 nl, Le;
+      Vec3 pl = scene.sample_mesh_light(l, u, nl, Le);
       Vec3 dl = pl - p;
       float dist2 = dot(dl, dl);
       if (dist2 <= 0) return false;
       s.dist = std::sqrt(dist2);
       s.wi = dl / s.dist;
       s.pdf = surface_light_pdf(l, p, pl, nl);
-      s.Li = l.emission;
+      s.Li = Le;
       s.delta = false;
       return s.pdf > 0;
     }
@@ -221,13 +227,13 @@ bool sample_emission(const Scene& scene, const Light& l, Vec2 u_pos, Vec2 u_dir,
       return true;
     }
     case LightKind::Mesh: {
-      Vec3 n;
+      Vec3 n, Le;
       // u_pos.x picks the triangle and, rescaled, the point; u_dir.x the side.
-      e.origin = scene.sample_mesh_light(l, u_pos, n);
+      e.origin = scene.sample_mesh_light(l, u_pos, n, Le);
       float side = u_dir.x < 0.5f ? 1.0f : -1.0f;
       Vec2 ud{u_dir.x < 0.5f ? 2 * u_dir.x : 2 * u_dir.x - 1, u_dir.y};
       e.dir = Frame(n * side).to_world(cosine_hemisphere(ud));
-      e.power = l.emission * (2 * kPi * l.area);  // both sides: pdf of the direction halves
+      e.power = Le * (2 * kPi * l.area);  // both sides: pdf of the direction halves
       return true;
     }
     case LightKind::Sun: {

@@ -10,6 +10,7 @@
 namespace lantern {
 
 class Scene;
+struct SurfaceHit;
 
 struct Light {
   LightKind kind = LightKind::Point;
@@ -24,6 +25,7 @@ struct Light {
   Vec3 sun_irradiance;
   uint32_t tri_begin = 0, tri_count = 0;  // mesh lights: range in the scene's light triangles
   uint32_t mesh_index = 0;                // mesh lights: which area distribution
+  uint32_t material = 0;                  // mesh lights: the emissive material (its texture)
   float power = 0;        // scalar emitted power, for power-proportional selection
   // Where and which way it emits, for the light BVH (not set for suns):
   // bounds of the emitter; emission directions lie within acos(cos_theta_o)
@@ -54,8 +56,9 @@ bool sample_light(const Scene& scene, const Light& l, Vec3 p, Vec2 u, LightSampl
 // `pl` (normal nl) on surface light l as seen from p: used for MIS on hits.
 float surface_light_pdf(const Light& l, Vec3 p, Vec3 pl, Vec3 nl);
 
-// Radiance of a surface light seen from direction -d at a point with normal n.
-Vec3 surface_light_radiance(const Light& l, Vec3 n, Vec3 d);
+// Radiance of a surface light seen along direction d at `hit` (the light's
+// point, normal hit.ng).
+Vec3 surface_light_radiance(const Scene& scene, const Light& l, const SurfaceHit& hit, Vec3 d);
 
 // Sun radiance arriving along escaped direction d, with its solid-angle pdf.
 Vec3 sun_radiance(const Light& l, Vec3 d, float& pdf);

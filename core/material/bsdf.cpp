@@ -108,7 +108,7 @@ struct RoughDielectric {
     denom *= denom;
     pdf = (1 - F) * g.pdf_visible(wo, h) * std::abs(dot(wi, h)) / denom;
     float ft = (1 - F) * g.D(h) * g.G2(wo, wi) * std::abs(dot(wi, h) * dot(wo, h) / (wo.z * denom));
-    if (mode == Transport::Radiance) ft /= eta * eta;
+    if (mode == Transport::Importance) ft /= eta * eta;  // see Transport
     return refract_tint * ft;
   }
 
@@ -168,8 +168,8 @@ Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
       l.glass_reflect_tint = l.glass_refract_tint = sp.base_color;
       break;
     case MaterialKind::Principled: {
-      float metallic = clamp01(sp.metallic), transmission = clamp01(m.transmission) * (1 - metallic);
-      l.diffuse = sp.base_color * ((1 - metallic) * (1 - clamp01(m.transmission)));
+      float metallic = clamp01(sp.metallic), transmission = clamp01(sp.transmission) * (1 - metallic);
+      l.diffuse = sp.base_color * ((1 - metallic) * (1 - clamp01(sp.transmission)));
       l.specular = 1 - transmission;
       float spec = clamp01(m.specular);
       // Cycles: ior = 2 / (1 - sqrt(0.08 specular)) - 1, F0 = lerp(0.08 specular, base, metallic).
@@ -340,7 +340,7 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mo
       s.wi = f.frame.to_world(li);
       if (reflects(sp, wo, s.wi)) return false;  // the shading normal bent it back
       s.weight = l.glass_refract_tint * (l.dielectric / l.p_dielectric);
-      if (mode == Transport::Radiance) s.weight *= 1 / (eta * eta);
+      if (mode == Transport::Importance) s.weight *= 1 / (eta * eta);  // see Transport
       s.transmitted = true;
       s.eta = eta;
       return true;

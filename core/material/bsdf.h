@@ -17,8 +17,14 @@ namespace lantern {
 
 struct SurfaceHit;
 
-// How radiance-carrying (camera) and importance-carrying (photon) paths differ:
-// refraction scales radiance by 1/eta^2 but not importance (Veach 1997, 5.2).
+// How radiance-carrying (camera) and importance-carrying (photon) paths differ
+// at a refraction (Veach 1997, 5.2). Lantern keeps Cycles' convention, in
+// which a camera path's radiance is not scaled by 1/eta^2 at a refraction
+// (Cycles' refraction closures leave it out): a single-sheet glass shade then
+// shows the lamp behind it as Blender does, instead of 2.25 x darker. Photons
+// carry the adjoint, so they take the 1/eta^2 (eta: the side they enter over
+// the side they leave). Through any closed object the factors cancel, and
+// both conventions agree.
 enum class Transport : uint8_t { Radiance, Importance };
 
 struct BsdfSample {
@@ -35,7 +41,7 @@ struct BsdfSample {
 struct ShadingPoint {
   const Material* material = nullptr;
   Vec3 base_color;
-  float roughness = 0, metallic = 0;
+  float roughness = 0, metallic = 0, transmission = 0;
   Vec3 ng, ns;
   // The material's own values, without textures.
   static ShadingPoint of(const Material& m, Vec3 ng, Vec3 ns) {
@@ -44,6 +50,7 @@ struct ShadingPoint {
     sp.base_color = m.base_color;
     sp.roughness = m.roughness;
     sp.metallic = m.metallic;
+    sp.transmission = m.transmission;
     sp.ng = ng;
     sp.ns = ns;
     return sp;

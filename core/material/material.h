@@ -14,9 +14,10 @@ constexpr float kDeltaRoughness = 0.01f;
 struct Material {
   MaterialKind kind = MaterialKind::Diffuse;
   Vec3 base_color{0.8f};
-  int32_t base_color_texture = -1, metallic_roughness_texture = -1, normal_texture = -1;
+  TextureRef base_color_texture, metallic_roughness_texture, normal_texture, emission_texture, transmission_texture;
   float normal_scale = 1;
-  TextureTransform base_color_transform, metallic_roughness_transform, normal_transform;
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha = 1, alpha_cutoff = 0.5f;
   float roughness = 0, metallic = 0, specular = 0.5f, transmission = 0, transmission_roughness = 0;
   float ior = 1.5f;
   Vec3 emission{0.0f};
@@ -28,6 +29,8 @@ struct Material {
       case MaterialKind::Glossy:
       case MaterialKind::Glass: return roughness < kDeltaRoughness;
       case MaterialKind::Principled:
+        // A texture can lower metallic or transmission and bring in a diffuse lobe.
+        if (metallic_roughness_texture.valid() || transmission_texture.valid()) return false;
         return roughness < kDeltaRoughness && (metallic >= 1 || transmission >= 1) &&
                (transmission_roughness < kDeltaRoughness || metallic >= 1);
     }
@@ -52,35 +55,69 @@ struct Material {
   }
 };
 
-// Bilinearly filtered, repeating RGB texture; texel rows run top to bottom and
-// uv (0,0) is the image's top-left corner, as glTF defines.
+// An RGB(A) texture, bilinear or nearest, with glTF's wrap modes; texel rows
+// run top to bottom and uv (0,0) is the image's top-left corner, as glTF
+// defines.
 struct Texture {
   int width = 0, height = 0;
   bool srgb = false;  // texels sRGB-encoded, decoded after filtering
+  bool nearest = false;
+  TextureWrap wrap_u = TextureWrap::Repeat, wrap_v = TextureWrap::Repeat;
   std::vector<float> rgb;
+  std::vector<float> alpha;  // empty: opaque
 
-  Vec3 texel(int x, int y) const {
-    x = ((x % width) + width) % width;
-    y = ((y % height) + height) % height;
-    const float* t = &rgb[(size_t(y) * width + x) * 3];
-    return {t[0], t[1], t[2]};
-  }
   Vec3 lookup(Vec2 uv) const {
-    // Repeat first: huge or non-finite coordinates (a fuzzer's uv of NaN)
-    // must not reach the integer conversion below.
-    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = {0, 0};
-    uv = {uv.x - std::floor(uv.x), uv.y - std::floor(uv.y)};
-    float fx = uv.x * width - 0.5f, fy = uv.y * height - 0.5f;
-    float x0 = std::floor(fx), y0 = std::floor(fy);
-    float ax = fx - x0, ay = fy - y0;
-    int ix = int(x0), iy = int(y0);
-    Vec3 v = (texel(ix, iy) * (1 - ax) + texel(ix + 1, iy) * ax) * (1 - ay) +
-             (texel(ix, iy + 1) * (1 - ax) + texel(ix + 1, iy + 1) * ax) * ay;
+    Vec3 v = filter<3>(rgb.data(), uv);
     if (srgb) v = {decode(v.x), decode(v.y), decode(v.z)};
     return v;
   }
+  float alpha_lookup(Vec2 uv) const { return alpha.empty() ? 1.0f : filter<1>(alpha.data(), uv).x; }
+
   static float decode(float v) {  // the sRGB transfer function
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  }
+
+ private:
+  // Texel index along an axis of size n under a wrap mode.
+  static int wrap(int i, int n, TextureWrap mode) {
+    switch (mode) {
+      case TextureWrap::Clamp: return std::min(std::max(i, 0), n - 1);
+      case TextureWrap::Mirror: {
+        int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+        return m < n ? m : 2 * n - 1 - m;
+      }
+      case TextureWrap::Repeat: break;
+    }
+    return ((i % n) + n) % n;
+  }
+  // Brings a coordinate into one period first: huge or non-finite uv (a
+  // fuzzer's NaN) must not reach the integer conversions below.
+  static float reduce(float x, TextureWrap mode) {
+    if (!std::isfinite(x)) return 0;
+    switch (mode) {
+      case TextureWrap::Clamp: return std::min(std::max(x, 0.0f), 1.0f);
+      case TextureWrap::Mirror: return x - 2 * std::floor(0.5f * x);
+      case TextureWrap::Repeat: break;
+    }
+    return x - std::floor(x);
+  }
+  template <int C>
+  Vec3 texel(const float* data, int x, int y) const {
+    const float* t = &data[(size_t(wrap(y, height, wrap_v)) * width + wrap(x, width, wrap_u)) * C];
+    if constexpr (C == 3) return {t[0], t[1], t[2]};
+    else return {t[0], 0, 0};
+  }
+  template <int C>
+  Vec3 filter(const float* data, Vec2 uv) const {
+    float fx = reduce(uv.x, wrap_u) * width, fy = reduce(uv.y, wrap_v) * height;
+    if (nearest) return texel<C>(data, int(std::floor(fx)), int(std::floor(fy)));
+    fx -= 0.5f;
+    fy -= 0.5f;
+    float x0 = std::floor(fx), y0 = std::floor(fy);
+    float ax = fx - x0, ay = fy - y0;
+    int ix = int(x0), iy = int(y0);
+    return (texel<C>(data, ix, iy) * (1 - ax) + texel<C>(data, ix + 1, iy) * ax) * (1 - ay) +
+           (texel<C>(data, ix, iy + 1) * (1 - ax) + texel<C>(data, ix + 1, iy + 1) * ax) * ay;
   }
 };
 

@@ -1,6 +1,8 @@
 #include "scene/scene.h"
 
+#include <algorithm>
 #include <cstring>
+#include <initializer_list>
 #include <map>
 #include <limits>
 #include <sstream>
@@ -40,7 +42,67 @@ bool embree_accepts(Vec3 o, Vec3 d, float tmax) {
          max_component(vmax(d, -d)) < kEmbreeLarge && tmax >= 0;
 }
 
+// A vertex attribute at barycentrics (u, w) of the triangle with vertices v.
+Vec2 interpolate(const std::vector<Vec2>& attr, const uint32_t* v, float u, float w) {
+  Vec2 a = attr[v[0]], b = attr[v[1]], c = attr[v[2]];
+  float b0 = 1 - u - w;
+  return {a.x * b0 + b.x * u + c.x * w, a.y * b0 + b.y * u + c.y * w};
+}
+
+// A uniform number in [0, 1) fixed by the ray and the triangle: the same ray
+// decides the same way every time (deterministic renders), different rays
+// independently. (A 32-bit finaliser, as in MurmurHash3.)
+float hash_unit(std::initializer_list<uint32_t> words) {
+  uint32_t h = 0x9e3779b9u;
+  for (uint32_t w : words) {
+    h ^= w + 0x7f4a7c15u + (h << 6) + (h >> 2);
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    h ^= h >> 16;
+  }
+  return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+uint32_t bits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+
 }  // namespace
+
+// glTF alphaMode as an Embree filter on the triangles: a hit on a cut-out
+// (MASK below alphaCutoff) is not a hit, and a BLEND surface stops a ray with
+// probability alpha (stochastic transparency). Shadow rays, photons and
+// camera rays all see the same coverage, so light and shadow agree.
+struct AlphaCoverage {
+  static void filter(const RTCFilterFunctionNArguments* args) {
+    const Scene* s = static_cast<const Scene*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (!args->valid[i]) continue;
+      uint32_t prim = RTCHitN_primID(args->hit, args->N, i);
+      const Material& m = s->materials_[s->tri_material_[prim]];
+      if (m.alpha_mode == AlphaMode::Opaque) continue;
+      float u = RTCHitN_u(args->hit, args->N, i), w = RTCHitN_v(args->hit, args->N, i);
+      float alpha = m.alpha;
+      if (m.base_color_texture.valid()) {
+        const uint32_t* v = &s->triangles_[3 * prim];
+        const TextureRef& ref = m.base_color_texture;
+        Vec2 uv = interpolate(ref.uv_set ? s->uvs1_ : s->uvs_, v, u, w);
+        alpha *= s->textures_[uint32_t(ref.texture)].alpha_lookup(ref.transform.apply(uv));
+      }
+      float threshold = m.alpha_mode == AlphaMode::Mask
+                            ? m.alpha_cutoff
+                            : hash_unit({prim, bits(RTCRayN_org_x(args->ray, args->N, i)), bits(RTCRayN_org_y(args->ray, args->N, i)),
+                                         bits(RTCRayN_org_z(args->ray, args->N, i)), bits(RTCRayN_dir_x(args->ray, args->N, i)),
+                                         bits(RTCRayN_dir_y(args->ray, args->N, i)), bits(RTCRayN_dir_z(args->ray, args->N, i))});
+      bool covered = m.alpha_mode == AlphaMode::Mask ? alpha >= threshold : threshold < alpha;
+      if (!covered) args->valid[i] = 0;
+    }
+  }
+};
 
 // Rect and disk lights are Embree user geometry: exact shapes that rays can
 // hit (so mirrors and glass show them, and MIS can weigh BSDF samples).
@@ -135,12 +197,20 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
                              {"transmission_roughness", m.transmission_roughness}})
         if (!(v >= 0 && v <= 1))
           throw Error(ErrorCode::InvalidScene, what + ": " + name + " = " + std::to_string(v) + " is outside [0, 1]");
-      for (int32_t tex : {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture})
-        if (tex >= int32_t(desc.textures.size()))
-          throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(tex) + " but the scene has " +
+      for (const TextureRef* tex : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.emission_texture,
+                                   &m.transmission_texture}) {
+        if (tex->texture >= int32_t(desc.textures.size()))
+          throw Error(ErrorCode::InvalidScene, what + " names texture " + std::to_string(tex->texture) + " but the scene has " +
                                                    std::to_string(desc.textures.size()));
+        if (tex->uv_set > 1)
+          throw Error(ErrorCode::InvalidScene, what + " reads a texture through uv set " + std::to_string(tex->uv_set) +
+                                                   "; Lantern keeps two (TEXCOORD_0 and TEXCOORD_1)");
+      }
       if (!std::isfinite(m.normal_scale))
         throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite normal scale");
+      if (!(m.alpha >= 0 && m.alpha <= 1) || !(m.alpha_cutoff >= 0 && m.alpha_cutoff <= 1))
+        throw Error(ErrorCode::InvalidScene, what + ": alpha and alpha cutoff must be in [0, 1]");
+      if (int(m.alpha_mode) > int(AlphaMode::Blend)) throw Error(ErrorCode::InvalidScene, what + " has an unknown alpha mode");
       if (max_component(m.base_color) > 1 && m.kind != MaterialKind::Glass)
         warnings.warn(what + " reflects more than it receives (base colour > 1)");
       Material c;
@@ -149,10 +219,12 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       c.base_color_texture = m.base_color_texture;
       c.metallic_roughness_texture = m.metallic_roughness_texture;
       c.normal_texture = m.normal_texture;
+      c.emission_texture = m.emission_texture;
+      c.transmission_texture = m.transmission_texture;
       c.normal_scale = m.normal_scale;
-      c.base_color_transform = m.base_color_transform;
-      c.metallic_roughness_transform = m.metallic_roughness_transform;
-      c.normal_transform = m.normal_transform;
+      c.alpha_mode = m.alpha_mode;
+      c.alpha = m.alpha;
+      c.alpha_cutoff = m.alpha_cutoff;
       c.roughness = m.roughness;
       c.metallic = m.metallic;
       c.specular = m.specular;
@@ -164,15 +236,23 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
     }
     if (materials_.empty()) materials_.push_back(Material{});  // the default grey diffuse
     for (const TextureDesc& t : desc.textures) {
-      if (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3)
+      if (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3 ||
+          (!t.alpha.empty() && t.alpha.size() != size_t(t.width) * t.height))
         throw Error(ErrorCode::InvalidScene, "texture '" + t.name + "' has inconsistent size");
+      if (int(t.wrap_u) > int(TextureWrap::Mirror) || int(t.wrap_v) > int(TextureWrap::Mirror))
+        throw Error(ErrorCode::InvalidScene, "texture '" + t.name + "' has an unknown wrap mode");
       Texture x;
       x.width = t.width;
       x.height = t.height;
       x.srgb = t.srgb;
+      x.nearest = t.nearest;
+      x.wrap_u = t.wrap_u;
+      x.wrap_v = t.wrap_v;
       x.rgb = t.rgb;
+      x.alpha = t.alpha;
       for (float& v : x.rgb)
         if (!finite(v) || v < 0) v = 0;  // NaN texels would poison every path
+      for (float& v : x.alpha) v = finite(v) ? std::min(std::max(v, 0.0f), 1.0f) : 1.0f;
       textures_.push_back(std::move(x));
     }
     flatten_meshes(desc, warnings);
@@ -213,6 +293,9 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
     if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
       throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.uvs.size()) + " UVs for " +
                                                std::to_string(m.positions.size()) + " positions");
+    if (!m.uvs1.empty() && m.uvs1.size() != m.positions.size())
+      throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.uvs1.size()) + " second-set UVs for " +
+                                               std::to_string(m.positions.size()) + " positions");
     size_t tri_count = m.indices.size() / 3;
     if (!m.materials.empty() && m.materials.size() != tri_count)
       throw Error(ErrorCode::InvalidScene, what + ": " + std::to_string(m.materials.size()) +
@@ -243,6 +326,7 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
       }
       normals_.push_back(n);
       uvs_.push_back(m.uvs.empty() ? Vec2{} : m.uvs[i]);
+      uvs1_.push_back(m.uvs1.empty() ? uvs_.back() : m.uvs1[i]);
     }
     size_t skipped = 0;
     for (size_t t = 0; t < tri_count; ++t) {
@@ -296,6 +380,7 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       Light l;
       l.kind = LightKind::Mesh;
       l.emission = materials_[mat].emission;
+      l.material = mat;
       l.tri_begin = uint32_t(light_tri_geometry_.size());
       l.tri_count = uint32_t(tris.size());
       l.mesh_index = uint32_t(mesh_light_area_.size());
@@ -307,10 +392,11 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
         areas.push_back(area);
         total += area;
         tri_light_[t] = int32_t(lights_.size());
-        light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a))});
+        light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a)), t});
       }
       l.area = float(total);
-      l.power = float(2 * kPi * total * luminance(l.emission));  // emits from both sides
+      // Power only steers light selection: a texture counts by its mean.
+      l.power = float(2 * kPi * total * luminance(l.emission * mean_texture_value(materials_[mat].emission_texture)));  // both sides
       // Bounds and emission cone for the light BVH: a flat lamp emits around
       // its normal on both sides; anything curved, in every direction.
       l.bounds_min = Vec3(1e30f);
@@ -377,6 +463,13 @@ void Scene::build_bvh() {
                                positions_.size() - 1);
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(), 0,
                                3 * sizeof(uint32_t), tri_material_.size());
+    bool any_alpha = std::any_of(materials_.begin(), materials_.end(),
+                                 [](const Material& m) { return m.alpha_mode != AlphaMode::Opaque; });
+    if (any_alpha) {  // opaque scenes pay nothing for the filter
+      rtcSetGeometryUserData(g, this);
+      rtcSetGeometryIntersectFilterFunction(g, AlphaCoverage::filter);
+      rtcSetGeometryOccludedFilterFunction(g, AlphaCoverage::filter);
+    }
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(rtc_scene_, g, 0);
     rtcReleaseGeometry(g);
@@ -397,11 +490,11 @@ void Scene::build_bvh() {
   if (e != RTC_ERROR_NONE)
     throw Error(e == RTC_ERROR_OUT_OF_MEMORY ? ErrorCode::OutOfMemory : ErrorCode::Unknown,
                 "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
-  stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + uvs_.capacity() * sizeof(Vec2) +
+  stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + (uvs_.capacity() + uvs1_.capacity()) * sizeof(Vec2) +
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
                  light_tri_geometry_.capacity() * sizeof(LightTriangle) +
                  lights_.capacity() * sizeof(Light);
-  for (const Texture& t : textures_) stats_.bytes += t.rgb.capacity() * sizeof(float);
+  for (const Texture& t : textures_) stats_.bytes += (t.rgb.capacity() + t.alpha.capacity()) * sizeof(float);
   for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();
 }
 
@@ -440,7 +533,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
     hit.light = int32_t(li);
     hit.is_area_light = true;
     hit.material = 0;
-    hit.uv = {};
+    hit.uv = hit.uv1 = {};
     return true;
   }
   uint32_t t = rh.hit.primID;
@@ -456,6 +549,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (dot(hit.ns, hit.ng) < 0) hit.ns = -hit.ns;
   Vec2 ta = uvs_[v[0]], tb = uvs_[v[1]], tc = uvs_[v[2]];
   hit.uv = {ta.x * bary0 + tb.x * u + tc.x * w, ta.y * bary0 + tb.y * u + tc.y * w};
+  hit.uv1 = interpolate(uvs1_, v, u, w);
   // The triangle's tangent frame from its uv gradients (what normal maps need).
   float du1 = tb.x - ta.x, dv1 = tb.y - ta.y, du2 = tc.x - ta.x, dv2 = tc.y - ta.y;
   float det = du1 * dv2 - dv1 * du2;
@@ -494,13 +588,39 @@ bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
   return r.tfar < 0;
 }
 
-Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const {
+Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const {
   float ux = u.x;
   uint32_t k = mesh_light_area_[l.mesh_index].sample(ux);
   const LightTriangle& t = light_tri_geometry_[l.tri_begin + k];
   Vec2 bc = uniform_triangle({ux, u.y});
   n = t.n;
+  Le = l.emission;
+  const Material& m = materials_[l.material];
+  if (m.emission_texture.valid()) {
+    const uint32_t* v = &triangles_[3 * t.tri];
+    Le *= texture_value(m.emission_texture, interpolate(uvs_, v, bc.x, bc.y), interpolate(uvs1_, v, bc.x, bc.y));
+  }
   return t.a + t.e1 * bc.x + t.e2 * bc.y;
+}
+
+Vec3 Scene::emitted(const Light& l, const SurfaceHit& hit) const {
+  if (l.kind != LightKind::Mesh) return l.emission;
+  const Material& m = materials_[l.material];
+  return m.emission_texture.valid() ? l.emission * texture_value(m.emission_texture, hit.uv, hit.uv1) : l.emission;
+}
+
+Vec3 Scene::texture_value(const TextureRef& ref, Vec2 uv0, Vec2 uv1) const {
+  return textures_[uint32_t(ref.texture)].lookup(ref.transform.apply(ref.uv_set ? uv1 : uv0));
+}
+
+Vec3 Scene::mean_texture_value(const TextureRef& ref) const {
+  if (!ref.valid()) return Vec3(1.0f);
+  const Texture& t = textures_[uint32_t(ref.texture)];
+  Vec3 sum(0.0f);
+  for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
+    sum += t.srgb ? Vec3(Texture::decode(t.rgb[i]), Texture::decode(t.rgb[i + 1]), Texture::decode(t.rgb[i + 2]))
+                  : Vec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]);
+  return sum / float(std::max<size_t>(1, t.rgb.size() / 3));
 }
 
 }  // namespace lantern

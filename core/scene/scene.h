@@ -28,7 +28,7 @@ struct SurfaceHit {
   Vec3 p;
   Vec3 ng;  // unit geometric normal, from the triangle's winding (outside of glass)
   Vec3 ns;  // unit shading normal, in ng's hemisphere
-  Vec2 uv;
+  Vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1 (uv where the mesh has no second set)
   Vec3 dpdu, dpdv;  // how the point moves with the texture coordinates (zero where they do not vary)
   float t = 0;
   uint32_t material = 0;
@@ -76,8 +76,14 @@ class Scene {
   float bounding_radius() const { return bound_radius_; }
   Vec3 bounding_center() const { return bound_center_; }
 
-  // Mesh lights: uniform point on the light's triangles (area-proportional).
-  Vec3 sample_mesh_light(const Light& l, Vec2 u, Vec3& n) const;
+  // Mesh lights: uniform point on the light's triangles (area-proportional),
+  // its normal and the radiance it emits (emission texture applied).
+  Vec3 sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const;
+  // Radiance a surface light emits at `hit` (a mesh light's texture applied);
+  // surface_light_radiance adds which sides emit.
+  Vec3 emitted(const Light& l, const SurfaceHit& hit) const;
+  // A material texture's value at a point with uv sets uv0 and uv1.
+  Vec3 texture_value(const TextureRef& ref, Vec2 uv0, Vec2 uv1) const;
   const std::vector<Vec3>& positions() const { return positions_; }
   // Benchmarks only: every ray traced from now on is appended to `log` (set
   // null to stop). Not thread-safe: record with one thread.
@@ -88,18 +94,20 @@ class Scene {
   void flatten_meshes(const SceneDesc& desc, const Warnings& warnings);
   void build_lights(const SceneDesc& desc, const Warnings& warnings);
   void build_bvh();
+  Vec3 mean_texture_value(const TextureRef& ref) const;  // (1,1,1) without a texture
 
   RTCDevice device_;
   RTCScene rtc_scene_ = nullptr;
 
   std::vector<Vec3> positions_;  // world space (+1 padding element for Embree)
   std::vector<Vec3> normals_;    // world space, per vertex; empty entries are (0,0,0)
-  std::vector<Vec2> uvs_;
+  std::vector<Vec2> uvs_, uvs1_;  // uvs1_ repeats uvs_ where a mesh has no second set
   std::vector<uint32_t> triangles_;  // 3 per triangle
   std::vector<uint32_t> tri_material_;
   std::vector<int32_t> tri_light_;
   struct LightTriangle {
     Vec3 a, e1, e2, n;  // corner, edges, unit normal: what sampling a point needs
+    uint32_t tri;       // the scene triangle (its uvs, for emission textures)
   };
   std::vector<LightTriangle> light_tri_geometry_;  // mesh lights' triangles, grouped per light (Light::tri_begin)
   std::vector<Distribution1D> mesh_light_area_;  // per mesh light, over its triangles
@@ -119,6 +127,7 @@ class Scene {
   float bound_radius_ = 1;
   Vec3 bound_center_;
   friend struct AreaLightGeometry;
+  friend struct AlphaCoverage;
 };
 
 }  // namespace lantern

@@ -32,15 +32,33 @@ struct TextureTransform {
   }
 };
 
+// A material's texture: which texture, read through which uv set (glTF's
+// TEXCOORD_n, n = 0 or 1) and KHR_texture_transform.
+struct TextureRef {
+  int32_t texture = -1;  // index into SceneDesc::textures; -1: none
+  uint8_t uv_set = 0;
+  TextureTransform transform;
+  bool valid() const { return texture >= 0; }
+};
+
+// glTF's alphaMode: opaque, a cutout at alpha_cutoff, or a see-through
+// surface, rendered as stochastic transparency (a ray passes with
+// probability 1 - alpha, so the average over rays is the blend).
+enum class AlphaMode : uint8_t { Opaque = 0, Mask = 1, Blend = 2 };
+
 struct MaterialDesc {
   std::string name;
   MaterialKind kind = MaterialKind::Diffuse;
   Vec3 base_color{0.8f, 0.8f, 0.8f};  // albedo, glossy reflectance or glass tint
-  int32_t base_color_texture = -1;     // index into SceneDesc::textures, multiplies base_color
-  int32_t metallic_roughness_texture = -1;  // glTF's: G multiplies roughness, B metallic (linear)
-  int32_t normal_texture = -1;         // tangent-space normal map (linear, +Y up: glTF and Blender)
+  TextureRef base_color_texture;       // multiplies base_color; its alpha multiplies `alpha`
+  TextureRef metallic_roughness_texture;  // glTF's: G multiplies roughness, B metallic (linear)
+  TextureRef normal_texture;           // tangent-space normal map (linear, +Y up: glTF and Blender)
   float normal_scale = 1;              // scales the map's X and Y
-  TextureTransform base_color_transform, metallic_roughness_transform, normal_transform;
+  TextureRef emission_texture;         // multiplies emission (sRGB colour)
+  TextureRef transmission_texture;     // R multiplies transmission (KHR_materials_transmission, linear)
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha = 1;                     // coverage, times the base colour texture's alpha
+  float alpha_cutoff = 0.5f;           // Mask: covered where alpha >= alpha_cutoff
   float roughness = 0;                 // [0, 1]; alpha = roughness^2 (Glossy, Glass, Principled)
   float metallic = 0;                  // Principled: [0, 1]
   float specular = 0.5f;               // Principled: [0, 1], F0 = 0.08 x specular for dielectrics
@@ -50,11 +68,17 @@ struct MaterialDesc {
   Vec3 emission{0, 0, 0};              // emitted radiance (W/m^2/sr), both sides, as Cycles
 };
 
+// How uv outside [0, 1] reads a texture (glTF sampler wrapS / wrapT).
+enum class TextureWrap : uint8_t { Repeat = 0, Clamp = 1, Mirror = 2 };
+
 // A texture's texels, already decoded to linear RGB floats, rows top to bottom.
 struct TextureDesc {
   std::string name;
   int width = 0, height = 0;
-  std::vector<float> rgb;  // width * height * 3
+  std::vector<float> rgb;    // width * height * 3
+  std::vector<float> alpha;  // width * height, or empty: opaque
+  TextureWrap wrap_u = TextureWrap::Repeat, wrap_v = TextureWrap::Repeat;
+  bool nearest = false;      // glTF magFilter NEAREST: no bilinear filtering
   // Texels still sRGB-encoded: decoded after filtering, as Cycles does for
   // 8-bit colour images (filtering encoded values keeps edges as dark as
   // Blender shows them).
@@ -65,7 +89,8 @@ struct MeshDesc {
   std::string name;
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;     // empty or one per position
-  std::vector<Vec2> uvs;         // empty or one per position
+  std::vector<Vec2> uvs;         // empty or one per position (TEXCOORD_0)
+  std::vector<Vec2> uvs1;        // empty or one per position (TEXCOORD_1)
   std::vector<uint32_t> indices; // three per triangle
   std::vector<uint32_t> materials;  // empty (all use material 0 of the mesh) or one per triangle
   uint32_t material = 0;            // used when `materials` is empty

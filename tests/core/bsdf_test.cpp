@@ -21,9 +21,9 @@ TEST(Fresnel, NormalIncidenceAndTotalInternalReflection) {
   EXPECT_LT(fresnel_dielectric(-std::cos(0.7f), eta), 1.0f);
 }
 
-// Glass neither creates nor destroys energy: the expected importance weight
-// of a sample is the tint, whatever the incident angle (importance transport
-// has no 1/eta^2 factor).
+// Glass neither creates nor destroys energy: the expected radiance weight of
+// a sample is the tint, whatever the incident angle (camera paths take no
+// 1/eta^2 factor in Lantern's convention, see Transport).
 TEST(Glass, ExpectedWeightIsTheTint) {
   Material glass;
   glass.kind = MaterialKind::Glass;
@@ -40,7 +40,7 @@ TEST(Glass, ExpectedWeightIsTheTint) {
       const int n = 20000;
       for (int i = 0; i < n; ++i) {
         BsdfSample s;
-        ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Importance, s));
+        ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s));
         ASSERT_NEAR(length(s.wi), 1.0f, 1e-4);
         sum += s.weight.x;
         reflected += !s.transmitted;
@@ -65,7 +65,13 @@ TEST(Glass, RefractionObeysSnell) {
   float sin_i = std::sqrt(1 - wo.z * wo.z), sin_t = std::sqrt(1 - s.wi.z * s.wi.z);
   EXPECT_NEAR(sin_i, 1.5f * sin_t, 1e-5);
   EXPECT_LT(s.wi.z, 0);
-  EXPECT_NEAR(s.weight.x, 1 / 2.25f, 1e-6);  // radiance compresses entering glass
+  EXPECT_NEAR(s.weight.x, 1, 1e-6);  // Cycles' convention: camera paths keep their radiance (see Transport)
+  // Photons carry the adjoint: entering glass they take 1/eta^2, leaving it eta^2.
+  ASSERT_TRUE(bsdf_sample(sp, wo, {0.5f, 0.5f}, 0.999f, Transport::Importance, s));
+  EXPECT_NEAR(s.weight.x, 1 / 2.25f, 1e-6);
+  ASSERT_TRUE(bsdf_sample(sp, s.wi, {0.5f, 0.5f}, 0.999f, Transport::Importance, s));  // from inside, back out
+  ASSERT_TRUE(s.transmitted);
+  EXPECT_NEAR(s.weight.x, 2.25f, 1e-5);
 }
 
 TEST(Diffuse, SamplingMatchesEvaluation) {

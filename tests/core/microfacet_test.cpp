@@ -286,8 +286,8 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     previous_loss = loss;
     if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1), Transport::Radiance), 0.5);
   }
-  // A rough dielectric (white glass): reflection + refraction, importance
-  // transport (no 1/eta^2), from both sides. From inside, microfacets that
+  // A rough dielectric (white glass): reflection + refraction, radiance
+  // transport (no 1/eta^2 in Lantern's convention, see Transport), from both sides. From inside, microfacets that
   // would refract beyond the critical angle lose their light (22% at
   // roughness 0.6), as in Cycles' single-scattering glass.
   for (float r : {0.1f, 0.3f, 0.6f})
@@ -299,13 +299,13 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
       const int n = 200000;
       for (int i = 0; i < n; ++i) {
         BsdfSample s;
-        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Importance, s) ? s.weight.x : 0;
+        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) ? s.weight.x : 0;
         sum += w;
         sum2 += w * w;
       }
       double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
       // The quadrature resolves lobes from roughness 0.3 up; at 0.1 almost nothing is lost.
-      double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo, Transport::Importance) : 1.0;
+      double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo, Transport::Radiance) : 1.0;
       std::printf("glass roughness %.1f side %+.0f: albedo %.4f by quadrature, %.4f +- %.4f sampled\n", r, side, expected,
                   mean, se);
       EXPECT_LE(mean, 1.0 + 4 * se);

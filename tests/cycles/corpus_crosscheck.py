@@ -18,14 +18,16 @@ import numpy as np
 import OpenImageIO as oiio
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MODELS = {  # model: file inside the corpus, whether to add a sun
-    "Box": ("Box/glTF-Binary/Box.glb", True),
-    "BoxTextured": ("BoxTextured/glTF-Binary/BoxTextured.glb", True),
-    "EmissiveStrengthTest": ("EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb", True),
-    "MetalRoughSpheresNoTextures": ("MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", True),
-    "TransmissionRoughnessTest": ("TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", True),
-    "LightsPunctualLamp": ("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", False),
-    "TextureTransformTest": ("TextureTransformTest/glTF/TextureTransformTest.gltf", True),
+MODELS = {  # model: file inside the corpus, whether to add a sun, samples per pixel
+    "Box": ("Box/glTF-Binary/Box.glb", True, 256),
+    "BoxTextured": ("BoxTextured/glTF-Binary/BoxTextured.glb", True, 256),
+    "EmissiveStrengthTest": ("EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb", True, 256),
+    "MetalRoughSpheresNoTextures": ("MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", True, 256),
+    # The sun's caustics through the smooth spheres are rare, bright paths
+    # in both renderers: at 256 samples they alone move the blue mean 6%.
+    "TransmissionRoughnessTest": ("TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", True, 1024),
+    "LightsPunctualLamp": ("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", False, 256),
+    "TextureTransformTest": ("TextureTransformTest/glTF/TextureTransformTest.gltf", True, 256),
 }
 SUN = {"type": "directional", "intensity": 2000.0, "color": [1, 1, 1]}
 SUN_ROTATION = [-0.3826834, 0.0, 0.0, 0.9238795]  # 45 degrees down from looking along -Z
@@ -86,18 +88,19 @@ def main():
     ap.add_argument("--models", nargs="+", default=list(MODELS))
     ap.add_argument("--width", type=int, default=96)
     ap.add_argument("--height", type=int, default=72)
-    ap.add_argument("--spp", type=int, default=256)
+    ap.add_argument("--spp", type=int, default=0, help="samples per pixel (default: each model's own)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     passed = failed = 0
     for name in args.models:
-        rel, sun = MODELS[name]
+        rel, sun, spp = MODELS[name]
+        spp = args.spp or spp
         model = prepared(os.path.join(args.corpus, rel), args.work, sun)
         lo, co = os.path.join(args.work, name + ".lantern.exr"), os.path.join(args.work, name + ".cycles.exr")
         run([args.lantern, "render", model, "-o", lo, "--width", str(args.width), "--height", str(args.height),
-             "--spp", str(args.spp), "--integrator", "path", "-q"])
+             "--spp", str(spp), "--integrator", "path", "-q"])
         run(["blender", "-b", "--factory-startup", "--python", os.path.join(HERE, "render_imported.py"), "--", model, co,
-             "--width", str(args.width), "--height", str(args.height), "--samples", str(args.spp)])
+             "--width", str(args.width), "--height", str(args.height), "--samples", str(spp)])
         L, C = read(lo), read(co)
         for c, ch in enumerate("RGB"):
             ml, mc = L[:, :, c].mean(), C[:, :, c].mean()
