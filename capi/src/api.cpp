@@ -755,6 +755,20 @@ LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo
   });
 }
 
+LTN_API int ltnGetSceneExtension(LTNScene scene, int index, LTNExtensionInfo* info) {
+  int found = 0;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (index < 0 || size_t(index) >= s->desc.gltf_extensions.size()) return;
+    const std::string& name = s->desc.gltf_extensions[size_t(index)];
+    info->name = name.c_str();
+    info->honoured = gltf_extension_supported(name) ? 1 : 0;
+    found = 1;
+  });
+  return found;
+}
+
 LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info) {
   return guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);

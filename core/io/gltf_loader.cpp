@@ -34,8 +34,11 @@ class Loader {
     for (const std::string& e : m_.extensionsRequired)
       if (!kSupportedExtensions.count(e))
         throw Error(ErrorCode::UnsupportedFeature, "the file requires extension " + e + ", which Lantern does not support");
-    for (const std::string& e : m_.extensionsUsed)
+    for (const std::string& e : m_.extensionsUsed) {
       if (!kSupportedExtensions.count(e)) warn_once("ignoring extension " + e);
+      if (std::find(scene_.gltf_extensions.begin(), scene_.gltf_extensions.end(), e) == scene_.gltf_extensions.end())
+        scene_.gltf_extensions.push_back(e);
+    }
     if (!m_.animations.empty()) warn_once("ignoring animations: rendering the rest pose");
     if (!m_.skins.empty()) warn_once("ignoring skins: meshes are rendered unskinned");
     material_base_ = uint32_t(scene_.materials.size());
@@ -296,6 +299,7 @@ class Loader {
       if (name.rfind("TEXCOORD_", 0) == 0 && name != "TEXCOORD_0" && name != "TEXCOORD_1")
         warn_once("ignoring " + name + " (Lantern keeps TEXCOORD_0 and TEXCOORD_1)");
       else if (name.rfind("COLOR_", 0) == 0) warn_once("ignoring vertex colours (" + name + ")");
+      else if (name == "TANGENT") warn_once("ignoring TANGENT: normal maps use tangents generated from the uv layout, as Blender's importer does");
     }
     std::vector<uint32_t> idx;
     if (prim.indices >= 0) idx = read_indices(prim.indices);
@@ -634,6 +638,8 @@ void load_gltf_memory(const unsigned char* data, size_t size, const std::string&
                                              unsigned(std::min<size_t>(size, UINT32_MAX)), base_dir);
   load_parsed(ok, "<memory>", model, err, warn, options, warnings, scene);
 }
+
+bool gltf_extension_supported(const std::string& name) { return kSupportedExtensions.count(name) > 0; }
 
 CameraDesc default_camera(const SceneDesc& scene) {
   Vec3 lo(1e30f), hi(-1e30f);

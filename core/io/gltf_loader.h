@@ -24,6 +24,9 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
 void load_gltf_memory(const unsigned char* data, size_t size, const std::string& base_dir, const GltfLoadOptions& options,
                       const Warnings& warnings, SceneDesc& scene);
 
+// Whether Lantern honours a glTF extension (the others are named in a warning).
+bool gltf_extension_supported(const std::string& name);
+
 // A camera that frames the scene's bounds, for files without one.
 CameraDesc default_camera(const SceneDesc& scene);
 

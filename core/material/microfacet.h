@@ -20,7 +20,10 @@ struct Ggx {
   float D(Vec3 h) const {
     if (h.z <= 0) return 0;
     float a2 = alpha * alpha;
-    float d = h.z * h.z * (a2 - 1) + 1;
+    // cos^2 (a2 - 1) + 1 written as sin^2 + cos^2 a2 (h is unit): the usual
+    // form cancels to 0 in float near the normal once a2 < 6e-8 (roughness
+    // just above kDeltaRoughness), and D became infinite.
+    float d = (h.x * h.x + h.y * h.y) + h.z * h.z * a2;
     return a2 / (kPi * d * d);
   }
   // Smith's Lambda(w), the same on both sides of the surface.

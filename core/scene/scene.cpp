@@ -281,6 +281,8 @@ Scene::~Scene() {
 void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
   Vec3 lo(1e30f), hi(-1e30f);
   stats_.meshes = desc.meshes.size();
+  std::string skipped_in, bad_normals_in;  // the first mesh with each problem
+  size_t meshes_skipping = 0, meshes_bad_normals = 0, total_bad_normals = 0;
   for (size_t mi = 0; mi < desc.meshes.size(); ++mi) {
     const MeshDesc& m = desc.meshes[mi];
     std::string what = mesh_label(m, mi);
@@ -352,11 +354,22 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
       tri_material_.push_back(mat);
       tri_light_.push_back(-1);
     }
-    if (skipped) warnings.warn(what + ": skipped " + std::to_string(skipped) + " zero-area triangle(s)");
-    if (bad_normals)
-      warnings.warn(what + ": " + std::to_string(bad_normals) + " normal(s) are NaN, infinite or zero: using the geometric normal there");
+    // Counted over the scene and named once (a file of 98 spheres must not warn 98 times).
+    if (skipped && skipped_in.empty()) skipped_in = what;
+    if (bad_normals && bad_normals_in.empty()) bad_normals_in = what;
+    meshes_skipping += skipped > 0;
+    meshes_bad_normals += bad_normals > 0;
+    total_bad_normals += bad_normals;
     stats_.skipped_triangles += skipped;
   }
+  auto where = [](size_t meshes, const std::string& first) {
+    return meshes > 1 ? " in " + std::to_string(meshes) + " meshes (the first: " + first + ")" : " in " + first;
+  };
+  if (stats_.skipped_triangles)
+    warnings.warn("skipped " + std::to_string(stats_.skipped_triangles) + " zero-area triangle(s)" + where(meshes_skipping, skipped_in));
+  if (total_bad_normals)
+    warnings.warn(std::to_string(total_bad_normals) + " normal(s) are NaN, infinite or zero" + where(meshes_bad_normals, bad_normals_in) +
+                  ": using the geometric normal there");
   mesh_tri_begin_.push_back(tri_material_.size());
   stats_.triangles = tri_material_.size();
   stats_.materials = materials_.size();

@@ -137,6 +137,7 @@ struct SceneDesc {
   CameraDesc camera;
   bool has_camera = false;
   Vec3 world_color{0, 0, 0};  // constant radiance of the background
+  std::vector<std::string> gltf_extensions;  // what the glTF files loaded into it use (for `lantern info`)
 };
 
 }  // namespace lantern

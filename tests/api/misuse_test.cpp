@@ -239,7 +239,8 @@ TEST(BadScene, NaNPositionsIndexOutOfRangeAndZeroAreaTriangles) {
     ltnCommit(m);
     ltnSceneAttachMesh(s, m);
     EXPECT_EQ(ltnCommit(s), LTN_ERROR_NONE);
-    EXPECT_TRUE(log.contains("2 normal(s) are NaN, infinite or zero: using the geometric normal"));
+    EXPECT_TRUE(log.contains("2 normal(s) are NaN, infinite or zero in mesh 0"));
+    EXPECT_TRUE(log.contains("using the geometric normal there"));
     ltnRelease(m);
     ltnRelease(s);
   }

@@ -234,6 +234,30 @@ TEST(Microfacet, FiniteAndNonNegativeAtGrazingAngles) {
   }
 }
 
+// Roughness just above kDeltaRoughness (alpha ~ 1e-4, as a roughness texture
+// gives TransmissionTest.glb) is a lobe, not a delta: D must stay finite
+// where cos^2 (alpha^2 - 1) + 1 cancels to 0 in float, and so must every
+// sample's weight and density (they were NaN and infinite).
+TEST(Microfacet, NearlySmoothLobesStayFinite) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (float r : {1.00001f * kDeltaRoughness, 0.0105f, 0.012f}) {
+    EXPECT_TRUE(std::isfinite(Ggx{r * r}.D(Vec3(0, 0, 1)))) << r;
+    for (MaterialKind kind : {MaterialKind::Glossy, MaterialKind::Glass, MaterialKind::Principled}) {
+      Material m = make(kind, r, Vec3(1.0f));
+      if (kind == MaterialKind::Principled) m.transmission = 0.5f;
+      ShadingPoint sp = point_for(m);
+      for (int i = 0; i < 20000; ++i) {
+        Vec3 wo = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
+        BsdfSample s;
+        if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s)) continue;
+        ASSERT_TRUE(is_finite(s.weight) && std::isfinite(s.pdf)) << int(kind) << " roughness " << r << " sample " << i;
+        ASSERT_TRUE(is_finite(bsdf_eval(sp, wo, s.wi))) << int(kind) << " roughness " << r;
+      }
+    }
+  }
+}
+
 // Directional albedo by quadrature of bsdf_eval over the sphere: the
 // expected energy, computed without the sampling code.
 double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo, Transport mode) {

@@ -300,6 +300,12 @@ int run_info(const std::string& path, const std::string& camera) {
   std::printf("bounds      (%g, %g, %g) .. (%g, %g, %g)\n", i.bounds_min[0], i.bounds_min[1], i.bounds_min[2], i.bounds_max[0],
               i.bounds_max[1], i.bounds_max[2]);
   std::printf("memory      %s\n", human_bytes(double(i.bytes)).c_str());
+  LTNExtensionInfo ext;
+  std::string honoured, ignored;
+  for (int k = 0; ltnGetSceneExtension(scene, k, &ext); ++k)
+    (ext.honoured ? honoured : ignored) += std::string(" ") + ext.name;
+  std::printf("extensions  honoured:%s\n", honoured.empty() ? " none" : honoured.c_str());
+  std::printf("            ignored:%s\n", ignored.empty() ? " none" : ignored.c_str());
   ltnRelease(scene);
   ltnRelease(device);
   return 0;

@@ -170,6 +170,15 @@ typedef struct LTNSceneInfo {
 /* Information about a committed scene. */
 LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info);
 
+typedef struct LTNExtensionInfo {
+  const char* name; /* e.g. "KHR_materials_transmission"; valid while the scene lives and loads nothing more */
+  int honoured;     /* 1: Lantern renders what it describes; 0: ignored (the load warned) */
+} LTNExtensionInfo;
+/* The glTF extensions that the files loaded into `scene` use (extensionsUsed),
+ * index 0, 1, ...: returns 1 and fills `info`, or 0 past the last (or on an
+ * error, which ltnGetError reports). */
+LTN_API int ltnGetSceneExtension(LTNScene scene, int index, LTNExtensionInfo* info);
+
 /* ---- rendering ----------------------------------------------------------- */
 
 /* Renderers. Parameters (see ltnGetParameterInfo): integrator, width, height,

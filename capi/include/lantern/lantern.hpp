@@ -86,6 +86,14 @@ class Scene : public Object {
     check(ltnGetSceneInfo(h_, &i));
     return i;
   }
+  // The glTF extensions the loaded files use, with whether Lantern honours each.
+  std::vector<LTNExtensionInfo> extensions() const {
+    std::vector<LTNExtensionInfo> out;
+    LTNExtensionInfo e;
+    for (int k = 0; ltnGetSceneExtension(h_, k, &e); ++k) out.push_back(e);
+    check();
+    return out;
+  }
 
  private:
   int attached(int index) {
