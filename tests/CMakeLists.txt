@@ -44,6 +44,11 @@ add_test(NAME gltf_corpus_smoke
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/corpus_smoke_test.py $<TARGET_FILE:lantern_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples ${CMAKE_BINARY_DIR}/corpus_smoke)
 set_tests_properties(gltf_corpus_smoke PROPERTIES TIMEOUT 900)
+# Node transforms: the arrows of OrientationTest land where quaternions and matrices put them.
+add_test(NAME gltf_orientation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/orientation_test.py $<TARGET_FILE:lantern_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-samples/OrientationTest/glTF-Binary/OrientationTest.glb
+                 ${CMAKE_BINARY_DIR}/orientation)
 # ... and seven of them against Cycles through Blender's own glTF importer (issue 8).
 add_test(NAME gltf_corpus_cycles
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cycles/corpus_crosscheck.py
