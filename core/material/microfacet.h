@@ -1,10 +1,12 @@
 // The GGX (Trowbridge-Reitz) microfacet distribution, isotropic, in a local
 // frame whose +z is the macro normal on the side the light or view comes
-// from. alpha = roughness^2 (Blender's convention). Masking-shadowing is the
-// height-correlated Smith form G2 = 1 / (1 + L(wo) + L(wi)) (Heitz 2014,
-// "Understanding the Masking-Shadowing Function", eq. 99); normals are
-// sampled from the distribution of visible normals (Heitz 2018, "Sampling
-// the GGX Distribution of Visible Normals").
+// from. alpha = roughness^2 (Blender's convention). Masking-shadowing is
+// the separable Smith form G2 = G1(wo) G1(wi) that Cycles 3.4 uses (Heitz
+// 2014, "Understanding the Masking-Shadowing Function", eq. 98; the
+// height-correlated 1 / (1 + L(wo) + L(wi)) of eq. 99 is up to 7% brighter
+// on a roughness-1 metal, which MultiUVTest.glb showed against Cycles);
+// normals are sampled from the distribution of visible normals (Heitz 2018,
+// "Sampling the GGX Distribution of Visible Normals").
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -35,7 +37,7 @@ struct Ggx {
     return 0.5f * (std::sqrt(1 + alpha * alpha * tan2) - 1);
   }
   float G1(Vec3 w) const { return 1 / (1 + lambda(w)); }
-  float G2(Vec3 wo, Vec3 wi) const { return 1 / (1 + lambda(wo) + lambda(wi)); }
+  float G2(Vec3 wo, Vec3 wi) const { return G1(wo) * G1(wi); }
 
   // Density of the visible normal h seen from wo (wo.z > 0): G1(wo) max(0, wo.h) D(h) / wo.z.
   float pdf_visible(Vec3 wo, Vec3 h) const {

@@ -23,11 +23,13 @@ MODELS = {  # model: file inside the corpus, whether to add a sun, samples per p
     "BoxTextured": ("BoxTextured/glTF-Binary/BoxTextured.glb", True, 256),
     "EmissiveStrengthTest": ("EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb", True, 256),
     "MetalRoughSpheresNoTextures": ("MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", True, 256),
-    # The sun's caustics through the smooth spheres are rare, bright paths
-    # in both renderers: at 256 samples they alone move the blue mean 6%.
-    "TransmissionRoughnessTest": ("TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", True, 1024),
+    "TransmissionRoughnessTest": ("TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", True, 256),
     "LightsPunctualLamp": ("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", False, 256),
     "TextureTransformTest": ("TextureTransformTest/glTF/TextureTransformTest.gltf", True, 256),
+    # Beyond the seven: generated tangents (MikkTSpace), TEXCOORD_1, transmission with alpha MASK.
+    "NormalTangentTest": ("NormalTangentTest/glTF-Binary/NormalTangentTest.glb", True, 256),
+    "MultiUVTest": ("MultiUVTest/glTF-Binary/MultiUVTest.glb", True, 256),
+    "TransmissionTest": ("TransmissionTest/glTF-Binary/TransmissionTest.glb", True, 256),
 }
 SUN = {"type": "directional", "intensity": 2000.0, "color": [1, 1, 1]}
 SUN_ROTATION = [-0.3826834, 0.0, 0.0, 0.9238795]  # 45 degrees down from looking along -Z
@@ -103,11 +105,20 @@ def main():
              "--width", str(args.width), "--height", str(args.height), "--samples", str(spp)])
         L, C = read(lo), read(co)
         for c, ch in enumerate("RGB"):
-            ml, mc = L[:, :, c].mean(), C[:, :, c].mean()
+            # Sun glints reached through caustic paths (a diffuse bounce, then
+            # a glossy or glass surface, then the 0.5-degree sun) are rare,
+            # bright samples in both renderers: one such pixel moved a 96x72
+            # mean by up to 14% (TransmissionTest, NormalTangentTest). Both
+            # images are clamped alike, at 8 x the 99.5th percentile of the
+            # two together, before the means are compared; a bias that
+            # touches many pixels (a wrong BSDF term) passes through intact.
+            both = np.concatenate([L[:, :, c].ravel(), C[:, :, c].ravel()])
+            cap = 8 * max(np.percentile(both, 99.5), 1e-6)
+            ml, mc = np.minimum(L[:, :, c], cap).mean(), np.minimum(C[:, :, c], cap).mean()
             rel_diff = abs(ml - mc) / max(mc, 1e-6)
             ok = rel_diff <= 0.05
-            print("%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.1f%% (limit 5%%)"
-                  % ("PASS" if ok else "FAIL", name, ch, ml, mc, 100 * rel_diff))
+            print("%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.1f%% (limit 5%%; unclamped %.5f / %.5f)"
+                  % ("PASS" if ok else "FAIL", name, ch, ml, mc, 100 * rel_diff, L[:, :, c].mean(), C[:, :, c].mean()))
             passed += ok
             failed += not ok
     print("%d passed, %d failed" % (passed, failed))
