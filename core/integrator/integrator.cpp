@@ -66,11 +66,13 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
   }
   if (m.transmission_texture.valid())
     sp.transmission = std::min(1.0f, std::max(0.0f, sp.transmission * scene.texture_value(m.transmission_texture, hit.uv, hit.uv1).x));
-  if (m.normal_texture.valid() && length(hit.dpdu) > 0) {
-    // Tangent space as glTF defines it (and Blender's MikkTSpace, per
-    // triangle here): X along increasing u, Y towards decreasing glTF v
-    // (the image's up), Z the interpolated normal.
-    Vec3 t = hit.dpdu - hit.ns * dot(hit.ns, hit.dpdu);
+  Vec3 tangent = length(hit.tangent) > 0 ? hit.tangent : hit.dpdu;
+  if (m.normal_texture.valid() && length(tangent) > 0) {
+    // Tangent space as glTF defines it (and Blender's MikkTSpace): X the
+    // interpolated vertex tangent (Scene::build_tangents), along increasing
+    // u; Y towards decreasing glTF v (the image's up), its sign per
+    // triangle; Z the interpolated normal.
+    Vec3 t = tangent - hit.ns * dot(hit.ns, tangent);
     if (length(t) > 0) {
       t = normalize(t);
       Vec3 b = cross(hit.ns, t);

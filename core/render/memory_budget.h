@@ -36,7 +36,8 @@ void check_scene_allocation(double bytes, const std::string& what, const std::st
 
 // Planning figures for a scene's own arrays and Embree's BVH, measured with
 // bench/scale.py (10M triangles: about 170 bytes per triangle) and rounded.
-constexpr double kSceneBytesPerTriangle = 160, kSceneBytesPerVertex = 32;
+// Per vertex: position, normal, two uv sets, and a tangent where normal maps need one.
+constexpr double kSceneBytesPerTriangle = 160, kSceneBytesPerVertex = 52;
 
 size_t physical_memory_bytes();
 

@@ -256,6 +256,7 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       textures_.push_back(std::move(x));
     }
     flatten_meshes(desc, warnings);
+    build_tangents();
     build_lights(desc, warnings);
     camera_desc_ = desc.camera;
     if (!within_world(camera_desc_.to_world.point(Vec3(0.0f))))
@@ -381,6 +382,54 @@ void Scene::flatten_meshes(const SceneDesc& desc, const Warnings& warnings) {
   positions_.push_back(Vec3(0.0f));  // Embree reads 16 bytes at the last vertex
 }
 
+namespace {
+// A triangle's dp/du and dp/dv in one uv set (false: degenerate uv).
+bool uv_gradients(Vec3 a, Vec3 b, Vec3 c, Vec2 ta, Vec2 tb, Vec2 tc, Vec3& dpdu, Vec3& dpdv) {
+  float du1 = tb.x - ta.x, dv1 = tb.y - ta.y, du2 = tc.x - ta.x, dv2 = tc.y - ta.y;
+  float det = du1 * dv2 - dv1 * du2;
+  if (!(std::abs(det) > 1e-20f)) return false;
+  Vec3 e1 = b - a, e2 = c - a;
+  float inv = 1 / det;
+  dpdu = (e1 * dv2 - e2 * dv1) * inv;
+  dpdv = (e2 * du1 - e1 * du2) * inv;
+  return is_finite(dpdu) && is_finite(dpdv);
+}
+}  // namespace
+
+// Per-vertex tangents for normal maps, built the way MikkTSpace (Blender's,
+// and glTF's convention for files without TANGENT) builds them: each
+// triangle's dp/du, made orthogonal to the vertex normal, summed over the
+// triangles at a vertex weighted by their corner angle, then normalised.
+// Interpolated across a triangle they shade curved meshes without facets.
+// (MikkTSpace also splits vertices where uv mirroring flips the bitangent;
+// glTF files already split vertices at uv seams, and the sign is taken per
+// triangle at the hit.)
+void Scene::build_tangents() {
+  bool any = std::any_of(materials_.begin(), materials_.end(), [](const Material& m) { return m.normal_texture.valid(); });
+  if (!any) return;
+  tangents_.assign(positions_.size(), Vec3(0.0f));
+  for (size_t t = 0; t < tri_material_.size(); ++t) {
+    const Material& m = materials_[tri_material_[t]];
+    if (!m.normal_texture.valid()) continue;
+    const std::vector<Vec2>& uv = m.normal_texture.uv_set ? uvs1_ : uvs_;
+    const uint32_t* v = &triangles_[3 * t];
+    Vec3 p[3] = {positions_[v[0]], positions_[v[1]], positions_[v[2]]};
+    Vec3 dpdu, dpdv;
+    if (!uv_gradients(p[0], p[1], p[2], uv[v[0]], uv[v[1]], uv[v[2]], dpdu, dpdv)) continue;
+    Vec3 ng = normalize(cross(p[1] - p[0], p[2] - p[0]));
+    for (int k = 0; k < 3; ++k) {
+      Vec3 n = length(normals_[v[k]]) > 0 ? normals_[v[k]] : ng;
+      Vec3 tk = dpdu - n * dot(n, dpdu);
+      float len = length(tk);
+      if (!(len > 0)) continue;
+      Vec3 e1 = normalize(p[(k + 1) % 3] - p[k]), e2 = normalize(p[(k + 2) % 3] - p[k]);
+      float angle = std::acos(std::min(1.0f, std::max(-1.0f, dot(e1, e2))));
+      tangents_[v[k]] += tk * (angle / len);
+    }
+  }
+  for (Vec3& t : tangents_) t = length(t) > 0 ? normalize(t) : Vec3(0.0f);
+}
+
 void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
   // Mesh lights: one light per (mesh, emissive material), i.e. per emissive
   // glTF primitive, each with its own id (Keller-Wald 3 stores it on photons).
@@ -503,7 +552,7 @@ void Scene::build_bvh() {
   if (e != RTC_ERROR_NONE)
     throw Error(e == RTC_ERROR_OUT_OF_MEMORY ? ErrorCode::OutOfMemory : ErrorCode::Unknown,
                 "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
-  stats_.bytes = positions_.capacity() * sizeof(Vec3) * 2 + (uvs_.capacity() + uvs1_.capacity()) * sizeof(Vec2) +
+  stats_.bytes = (positions_.capacity() * 2 + tangents_.capacity()) * sizeof(Vec3) + (uvs_.capacity() + uvs1_.capacity()) * sizeof(Vec2) +
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
                  light_tri_geometry_.capacity() * sizeof(LightTriangle) +
                  lights_.capacity() * sizeof(Light);
@@ -547,6 +596,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
     hit.is_area_light = true;
     hit.material = 0;
     hit.uv = hit.uv1 = {};
+    hit.dpdu = hit.dpdv = hit.tangent = Vec3(0.0f);
     return true;
   }
   uint32_t t = rh.hit.primID;
@@ -563,18 +613,13 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   Vec2 ta = uvs_[v[0]], tb = uvs_[v[1]], tc = uvs_[v[2]];
   hit.uv = {ta.x * bary0 + tb.x * u + tc.x * w, ta.y * bary0 + tb.y * u + tc.y * w};
   hit.uv1 = interpolate(uvs1_, v, u, w);
-  // The triangle's tangent frame from its uv gradients (what normal maps need).
-  float du1 = tb.x - ta.x, dv1 = tb.y - ta.y, du2 = tc.x - ta.x, dv2 = tc.y - ta.y;
-  float det = du1 * dv2 - dv1 * du2;
-  if (std::abs(det) > 1e-20f) {
-    Vec3 e1 = b - a, e2 = c - a;
-    float inv = 1 / det;
-    hit.dpdu = (e1 * dv2 - e2 * dv1) * inv;
-    hit.dpdv = (e2 * du1 - e1 * du2) * inv;
-  } else {
-    hit.dpdu = hit.dpdv = Vec3(0.0f);
-  }
   hit.material = tri_material_[t];
+  // The tangent frame normal maps need: the triangle's uv gradients in the
+  // map's uv set (the bitangent's sign) and the interpolated vertex tangent.
+  const TextureRef& normal_map = materials_[hit.material].normal_texture;
+  const std::vector<Vec2>& nuv = normal_map.uv_set ? uvs1_ : uvs_;
+  if (!uv_gradients(a, b, c, nuv[v[0]], nuv[v[1]], nuv[v[2]], hit.dpdu, hit.dpdv)) hit.dpdu = hit.dpdv = Vec3(0.0f);
+  hit.tangent = tangents_.empty() ? Vec3(0.0f) : tangents_[v[0]] * bary0 + tangents_[v[1]] * u + tangents_[v[2]] * w;
   hit.light = tri_light_[t];
   hit.is_area_light = false;
   return true;

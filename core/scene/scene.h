@@ -29,7 +29,8 @@ struct SurfaceHit {
   Vec3 ng;  // unit geometric normal, from the triangle's winding (outside of glass)
   Vec3 ns;  // unit shading normal, in ng's hemisphere
   Vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1 (uv where the mesh has no second set)
-  Vec3 dpdu, dpdv;  // how the point moves with the texture coordinates (zero where they do not vary)
+  Vec3 dpdu, dpdv;  // how the point moves with the normal map's uv set (zero where it does not vary)
+  Vec3 tangent;     // normal maps' tangent, interpolated from the vertices (zero: none built; use dpdu)
   float t = 0;
   uint32_t material = 0;
   int32_t light = -1;  // the light this point emits as (emissive meshes, rect/disk lights)
@@ -94,6 +95,7 @@ class Scene {
   void flatten_meshes(const SceneDesc& desc, const Warnings& warnings);
   void build_lights(const SceneDesc& desc, const Warnings& warnings);
   void build_bvh();
+  void build_tangents();
   Vec3 mean_texture_value(const TextureRef& ref) const;  // (1,1,1) without a texture
 
   RTCDevice device_;
@@ -102,6 +104,7 @@ class Scene {
   std::vector<Vec3> positions_;  // world space (+1 padding element for Embree)
   std::vector<Vec3> normals_;    // world space, per vertex; empty entries are (0,0,0)
   std::vector<Vec2> uvs_, uvs1_;  // uvs1_ repeats uvs_ where a mesh has no second set
+  std::vector<Vec3> tangents_;    // per vertex, only when some material has a normal map
   std::vector<uint32_t> triangles_;  // 3 per triangle
   std::vector<uint32_t> tri_material_;
   std::vector<int32_t> tri_light_;
