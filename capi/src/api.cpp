@@ -231,6 +231,9 @@ struct ParamStore {
 };
 
 const std::vector<PSpec> kMaterialParams = {{"base_color", PType::Float3}, {"base_color_texture", PType::String},
+                                            {"normal_texture", PType::String}, {"normal_strength", PType::Float},
+                                            {"emission_texture", PType::String}, {"alpha", PType::Float},
+                                            {"alpha_mode", PType::String}, {"alpha_cutoff", PType::Float},
                                             {"ior", PType::Float}, {"emission", PType::Float3},
                                             {"emission_strength", PType::Float}, {"roughness", PType::Float},
                                             {"metallic", PType::Float}, {"specular", PType::Float},
@@ -280,26 +283,45 @@ struct MaterialImpl : ConfigurableImpl {
       throw Error(ErrorCode::InvalidArgument, "glass IOR must be > 0 (got " + std::to_string(m.ior) + ")");
     if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
       throw Error(ErrorCode::InvalidArgument, "material colours and emission must not be negative");
-    if (const PValue* t = params.get("base_color_texture")) {
-      texture = nullptr;
-      if (!t->s.empty()) {
-        try {
-          texture = std::make_shared<TextureDesc>(texture_from_file(t->s));
-        } catch (const Error& e) {
-          // A missing or broken image must not stop the render: magenta shows where it is.
-          device->warnings.warn(std::string(e.what()) + ": using magenta instead");
-          TextureDesc magenta;
-          magenta.name = t->s + " (missing)";
-          magenta.width = magenta.height = 1;
-          magenta.rgb = {1.0f, 0.0f, 1.0f};
-          texture = std::make_shared<TextureDesc>(std::move(magenta));
-        }
+    m.normal_scale = params.f("normal_strength", m.normal_scale);
+    m.alpha = params.f("alpha", m.alpha);
+    m.alpha_cutoff = params.f("alpha_cutoff", m.alpha_cutoff);
+    if (!std::isfinite(m.normal_scale)) throw Error(ErrorCode::InvalidArgument, "material normal_strength must be finite");
+    if (!(m.alpha >= 0 && m.alpha <= 1) || !(m.alpha_cutoff >= 0 && m.alpha_cutoff <= 1))
+      throw Error(ErrorCode::InvalidArgument, "material alpha and alpha_cutoff must be in [0, 1]");
+    if (const PValue* a = params.get("alpha_mode")) {
+      if (a->s == "opaque") m.alpha_mode = AlphaMode::Opaque;
+      else if (a->s == "mask") m.alpha_mode = AlphaMode::Mask;
+      else if (a->s == "blend") m.alpha_mode = AlphaMode::Blend;
+      else throw Error(ErrorCode::InvalidArgument, "material alpha_mode must be opaque, mask or blend (got '" + a->s + "')");
+    }
+    // Image textures by path, each read once here. Colour images are
+    // sRGB-decoded, normal maps are data.
+    for (auto [slot, color] : {std::pair<const char*, bool>{"base_color_texture", true}, {"emission_texture", true},
+                               {"normal_texture", false}}) {
+      const PValue* t = params.get(slot);
+      if (!t) continue;
+      textures.erase(slot);
+      if (t->s.empty()) continue;
+      try {
+        textures[slot] = std::make_shared<TextureDesc>(texture_from_file(t->s, color));
+      } catch (const Error& e) {
+        if (e.code() == ErrorCode::OutOfMemory) throw;
+        // A missing or broken image must not stop the render: magenta shows
+        // where a colour is missing; a missing normal map leaves the surface flat.
+        device->warnings.warn(std::string(e.what()) + (color ? ": using magenta instead" : ": ignoring the normal map"));
+        if (!color) continue;
+        TextureDesc magenta;
+        magenta.name = t->s + " (missing)";
+        magenta.width = magenta.height = 1;
+        magenta.rgb = {1.0f, 0.0f, 1.0f};
+        textures[slot] = std::make_shared<TextureDesc>(std::move(magenta));
       }
     }
     desc = m;
   }
   MaterialDesc desc;
-  std::shared_ptr<TextureDesc> texture;
+  std::map<std::string, std::shared_ptr<const TextureDesc>> textures;  // slot name -> image
 };
 
 struct MeshImpl : ConfigurableImpl {
@@ -676,9 +698,12 @@ LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
     auto* m = committed_part<MaterialImpl>(material, Kind::Material);
     MaterialDesc d = m->desc;
-    if (m->texture) {
-      d.base_color_texture.texture = int32_t(s->desc.textures.size());
-      s->desc.textures.push_back(*m->texture);
+    for (auto [slot, ref] : {std::pair<const char*, TextureRef*>{"base_color_texture", &d.base_color_texture},
+                             {"emission_texture", &d.emission_texture}, {"normal_texture", &d.normal_texture}}) {
+      auto it = m->textures.find(slot);
+      if (it == m->textures.end()) continue;
+      ref->texture = int32_t(s->desc.textures.size());
+      s->desc.textures.push_back(*it->second);
     }
     s->desc.materials.push_back(d);
     s->committed = false;

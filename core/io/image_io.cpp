@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/memory_budget.h"
 #include "util/error.h"
 
 namespace lantern {
@@ -49,24 +50,36 @@ void write_image(const std::string& path, int width, int height, const float* rg
   if (!out->close() || !ok) throw Error(ErrorCode::Io, "cannot write '" + path + "': " + (err.empty() ? out->geterror() : err));
 }
 
-std::vector<float> read_image_rgb(const std::string& path, int& width, int& height) {
+// An image file as a texture: RGB, plus alpha where the file has it (grey +
+// alpha or RGBA). Colour images stored in 8 or 16 bits are sRGB-encoded and
+// decoded here; data images (normal maps) and float files are read as they are.
+TextureDesc texture_from_file(const std::string& path, bool color) {
   auto in = OIIO_NS::ImageInput::open(path);
   if (!in) throw Error(ErrorCode::Io, "cannot read image '" + path + "': " + OIIO_NS::geterror());
   const OIIO_NS::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
+  TextureDesc t;
+  t.name = path;
+  t.width = spec.width;
+  t.height = spec.height;
   int nc = spec.nchannels;
-  std::vector<float> all(size_t(width) * height * nc);
+  check_scene_allocation(double(t.width) * t.height * (nc + 4) * 4, "image '" + path + "'", "the image");
+  std::vector<float> all(size_t(t.width) * t.height * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO_NS::TypeDesc::FLOAT, all.data()))
     throw Error(ErrorCode::Io, "cannot read image '" + path + "': " + in->geterror());
-  bool srgb = spec.format.basetype == OIIO_NS::TypeDesc::UINT8 || spec.format.basetype == OIIO_NS::TypeDesc::UINT16;
-  std::vector<float> rgb(size_t(width) * height * 3);
-  for (size_t i = 0; i < size_t(width) * height; ++i)
+  bool encoded = color && (spec.format.basetype == OIIO_NS::TypeDesc::UINT8 || spec.format.basetype == OIIO_NS::TypeDesc::UINT16);
+  size_t n = size_t(t.width) * t.height;
+  t.rgb.resize(n * 3);
+  for (size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) {
-      float v = all[i * nc + std::min(c, nc - 1)];
-      rgb[i * 3 + c] = srgb ? srgb_to_linear(v) : v;
+      float v = all[i * nc + (nc <= 2 ? 0 : std::min(c, nc - 1))];
+      t.rgb[i * 3 + c] = encoded ? srgb_to_linear(v) : v;
     }
-  return rgb;
+  if (nc == 2 || nc == 4) {
+    t.alpha.resize(n);
+    for (size_t i = 0; i < n; ++i) t.alpha[i] = all[i * nc + nc - 1];
+    if (std::all_of(t.alpha.begin(), t.alpha.end(), [](float a) { return a >= 1; })) t.alpha.clear();
+  }
+  return t;
 }
 
 TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
@@ -99,11 +112,6 @@ TextureDesc texture_from_srgb8(const std::string& name, int width, int height, i
   return t;
 }
 
-TextureDesc texture_from_file(const std::string& path) {
-  TextureDesc t;
-  t.name = path;
-  t.rgb = read_image_rgb(path, t.width, t.height);
-  return t;
-}
+
 
 }  // namespace lantern

@@ -15,15 +15,14 @@ namespace lantern {
 void write_image(const std::string& path, int width, int height, const float* rgba,
                  const std::vector<std::pair<std::string, std::string>>& metadata);
 
-// Reads an image as linear RGB floats (8-bit files are decoded from sRGB).
-std::vector<float> read_image_rgb(const std::string& path, int& width, int& height);
-
 // A texture from decoded 8/16-bit texels (tinygltf's output): colours are
 // sRGB-encoded, data (roughness/metallic, normals) is linear.
 TextureDesc texture_from_srgb8(const std::string& name, int width, int height, int components, int bits,
                                const std::vector<unsigned char>& texels, bool srgb = true);
-// A texture from an image file (base colour textures through the C API).
-TextureDesc texture_from_file(const std::string& path);
+// A texture from an image file (the C API's textures): `color` images in 8
+// or 16 bits are decoded from sRGB; data (normal maps) is read as stored.
+// Alpha is kept where the file has it.
+TextureDesc texture_from_file(const std::string& path, bool color = true);
 
 float srgb_to_linear(float v);
 

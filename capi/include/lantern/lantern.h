@@ -102,10 +102,18 @@ LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* 
 /* Materials: Blender's BSDFs. kind "diffuse" (Lambert), "glossy" (GGX, no
  * Fresnel; "mirror" is glossy at roughness 0), "glass" (a dielectric, smooth
  * or GGX-rough) or "principled" (Blender 3.4's Principled BSDF). Parameters:
- *   base_color (float3, 0.8), base_color_texture (string: image path),
- *   roughness (float in [0, 1]; 0, principled 0.5; alpha = roughness^2),
- *   metallic, specular (0.5), transmission, transmission_roughness (principled, [0, 1]),
- *   ior (float, 1.5: glass, principled transmission), emission (float3, 0), emission_strength (float, 1). */
+ *   base_color (float3, 0.8), base_color_texture (string: image path; sRGB
+ *   colour, its alpha channel the coverage), roughness (float in [0, 1]; 0,
+ *   principled 0.5; alpha = roughness^2), metallic, specular (0.5),
+ *   transmission, transmission_roughness (principled, [0, 1]), ior (float,
+ *   1.5: glass, principled transmission), emission (float3, 0),
+ *   emission_strength (float, 1), emission_texture (string: image path,
+ *   multiplies emission), normal_texture (string: tangent-space normal map,
+ *   +Y up, read as data), normal_strength (float, 1: scales the map's X and Y),
+ *   alpha (float in [0, 1], 1), alpha_mode ("opaque", "mask": covered where
+ *   alpha >= alpha_cutoff (0.5), "blend": a ray passes with probability
+ *   1 - alpha). Textures read the mesh's UV buffer; a missing image warns
+ *   (colour: magenta; normal map: none). */
 LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind);
 
 typedef enum LTNBufferType {

@@ -1,0 +1,122 @@
+// Material textures through the C API (emission_texture, normal_texture,
+// alpha and alpha_mode), each against an answer known in closed form. The
+// images are written here as PFM (float: read as stored, no sRGB decoding).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "test_scenes.h"
+
+using namespace test;
+
+namespace {
+
+// A constant RGB image of w x h texels as a little-endian PFM file.
+std::string constant_pfm(const std::string& name, float r, float g, float b, int w = 2, int h = 2) {
+  std::string path = std::string(::testing::TempDir()) + "/" + name + ".pfm";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fprintf(f, "PF\n%d %d\n-1.0\n", w, h);
+  for (int i = 0; i < w * h; ++i) {
+    float px[3] = {r, g, b};
+    std::fwrite(px, sizeof(float), 3, f);
+  }
+  std::fclose(f);
+  return path;
+}
+
+// A unit quad in the plane z = `z`, facing +z, uv (0,0)..(1,1) with u along +x.
+Object textured_quad(const Device& d, float z, float half, int material) {
+  std::vector<float> p = {-half, -half, z, half, -half, z, half, half, z, -half, half, z};
+  std::vector<float> uv = {0, 1, 1, 1, 1, 0, 0, 0};
+  std::vector<uint32_t> idx = {0, 1, 2, 0, 2, 3};
+  Object m = new_mesh(d);
+  check(ltnSetMeshBuffer(m.get(), LTN_BUFFER_POSITION, p.data(), 4));
+  check(ltnSetMeshBuffer(m.get(), LTN_BUFFER_UV, uv.data(), 4));
+  check(ltnSetMeshBuffer(m.get(), LTN_BUFFER_INDEX, idx.data(), 2));
+  m.set("material", material);
+  m.commit();
+  return m;
+}
+
+// Mean of the image's red channel, seen straight down the -z axis from z = 3.
+double mean_red(const Device& d, Scene& s, int spp) {
+  const float eye[3] = {0, 0, 3}, at[3] = {0, 0, 0};
+  s.set_camera(look_at(d, eye, at, 0.3f, 0));
+  s.commit();
+  Renderer r = renderer(d, 24, 24, spp);
+  r.render(s);
+  return stats(r.framebuffer()).mean[0];
+}
+
+TEST(MaterialTextures, EmissionTextureMultipliesEmission) {
+  Device d;
+  Scene s(d);
+  Object m = new_material(d, "diffuse");
+  m.set("base_color", 0.0f, 0.0f, 0.0f).set("emission", 2.0f, 2.0f, 2.0f);
+  m.set("emission_texture", constant_pfm("emission", 0.25f, 0.5f, 1.0f).c_str()).commit();
+  s.attach_mesh(textured_quad(d, 0, 2, s.attach_material(m)));
+  EXPECT_NEAR(mean_red(d, s, 4), 2 * 0.25, 1e-4);  // the camera sees only the quad
+}
+
+// A constant tangent-space normal tilted 30 degrees towards +u, under a sun
+// straight above: the diffuse radiance is rho / pi x E x cos 30.
+TEST(MaterialTextures, NormalMapTiltsTheShadingNormal) {
+  Device d;
+  Scene s(d);
+  const float rho = 0.8f, E = 2, tilt = float(M_PI) / 6;
+  Object m = new_material(d, "diffuse");
+  float nx = std::sin(tilt), nz = std::cos(tilt);
+  m.set("base_color", rho, rho, rho)
+      .set("normal_texture", constant_pfm("normal", 0.5f * (nx + 1), 0.5f, 0.5f * (nz + 1)).c_str())
+      .commit();
+  s.attach_mesh(textured_quad(d, 0, 2, s.attach_material(m)));
+  Object sun = new_light(d, "sun");
+  sun.set("direction", 0, 0, -1).set("strength", E).set("angle", 0.0f).commit();
+  s.attach_light(sun);
+  double expected = rho / M_PI * E * std::cos(tilt);
+  double flat = rho / M_PI * E;
+  double got = mean_red(d, s, 4);
+  std::printf("normal map: %.5f (expected %.5f, unmapped %.5f)\n", got, expected, flat);
+  EXPECT_NEAR(got, expected, 1e-3 * expected);
+}
+
+// A black quad of coverage alpha in front of an emitter of radiance 1.
+double through_coverage(float alpha, const char* mode, int spp) {
+  Device d;
+  Scene s(d);
+  int back = diffuse(d, s, 0.0f, 1.0f);
+  Object m = new_material(d, "diffuse");
+  m.set("base_color", 0.0f, 0.0f, 0.0f).set("alpha", alpha).set("alpha_mode", mode).commit();
+  s.attach_mesh(textured_quad(d, 0, 2, back));
+  s.attach_mesh(textured_quad(d, 1, 2, s.attach_material(m)));
+  return mean_red(d, s, spp);
+}
+
+TEST(MaterialTextures, AlphaMaskCutsOutAndBlendIsStochasticCoverage) {
+  EXPECT_NEAR(through_coverage(0.3f, "mask", 2), 1.0, 1e-6);  // below the 0.5 cutoff: not there
+  EXPECT_NEAR(through_coverage(0.6f, "mask", 2), 0.0, 1e-6);  // above it: opaque and black
+  EXPECT_NEAR(through_coverage(0.3f, "opaque", 2), 0.0, 1e-6);
+  // Blend: each camera ray passes with probability 0.7, independently: over
+  // 24 x 24 pixels x 64 samples the mean's standard deviation is
+  // sqrt(0.7 x 0.3 / 36864) = 0.0024; the bound is 5 of them.
+  double blend = through_coverage(0.3f, "blend", 64);
+  std::printf("alpha blend 0.3: %.5f passes (expected 0.7)\n", blend);
+  EXPECT_NEAR(blend, 0.7, 5 * 0.0024);
+}
+
+TEST(MaterialTextures, BadTextureParametersAreRefused) {
+  Device d;
+  Object m = new_material(d, "principled");
+  m.set("alpha_mode", "sometimes");
+  EXPECT_EQ(ltnCommit(m.get()), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("alpha_mode"), std::string::npos);
+  Object a = new_material(d, "principled");
+  a.set("alpha", 1.5f);
+  EXPECT_EQ(ltnCommit(a.get()), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("alpha"), std::string::npos);
+}
+
+}  // namespace
