@@ -133,10 +133,60 @@ class Exporter:
         return value
 
     def uses_texture(self, mat):
-        """Whether the material's colour comes from an image texture (its mesh then needs UVs)."""
+        """Whether the material reads an image texture (its mesh then needs UVs)."""
         if mat not in self._texture_use:
-            self._texture_use[mat] = "base_color_texture" in self.translate_material(mat)[1]
+            self._texture_use[mat] = any(k.endswith("_texture") for k in self.translate_material(mat)[1])
         return self._texture_use[mat]
+
+    @staticmethod
+    def _image_into(node, name, output=None):
+        """The Image Texture node linked straight into input `name` (from its
+        `output` socket, when given), or None."""
+        sock = node.inputs.get(name)
+        if sock is None or not sock.is_linked:
+            return None
+        link = sock.links[0]
+        src = link.from_node
+        if src.type != "TEX_IMAGE" or src.image is None or (output and link.from_socket.name != output):
+            return None
+        return src
+
+    def _principled_maps(self, node, params, mat):
+        """Principled's Normal (through a tangent-space Normal Map node),
+        Emission and Alpha inputs: image textures where Lantern reads them,
+        values otherwise. Returns the names of the inputs it handled."""
+        handled = {"Normal", "Alpha"}
+        if node.inputs["Normal"].is_linked:
+            nm = node.inputs["Normal"].links[0].from_node
+            img = self._image_into(nm, "Color") if nm.type == "NORMAL_MAP" else None
+            path = self._texture_path(img.image, mat) if img is not None and nm.space == "TANGENT" else None
+            if path:
+                params["normal_texture"] = path
+                params["normal_strength"] = float(nm.inputs["Strength"].default_value)
+            else:
+                self.warn("material '%s': its Normal input is not a tangent-space Normal Map of an image; ignored" % mat.name)
+        img = self._image_into(node, "Emission", "Color")
+        if img is not None:
+            path = self._texture_path(img.image, mat)
+            strength = self._input(node, "Emission Strength", mat)
+            if path and strength > 0:
+                params["emission_texture"] = path
+                params["emission"] = (1.0, 1.0, 1.0)
+                params["emission_strength"] = strength
+            handled.add("Emission")
+        alpha_sock = node.inputs["Alpha"]
+        if alpha_sock.is_linked:
+            base = self._image_into(node, "Base Color")
+            img = self._image_into(node, "Alpha", "Alpha")
+            if img is not None and base is not None and img.image == base.image and "base_color_texture" in params:
+                params["alpha_mode"] = "blend"  # Cycles treats alpha stochastically, whatever the blend mode
+            else:
+                self.warn("material '%s': Alpha is driven by something other than the base colour image's alpha; "
+                          "rendered opaque" % mat.name)
+        elif alpha_sock.default_value < 1:
+            params["alpha"] = max(0.0, float(alpha_sock.default_value))
+            params["alpha_mode"] = "blend"
+        return handled
 
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
@@ -160,11 +210,13 @@ class Exporter:
                               ("Transmission", "transmission"), ("Transmission Roughness", "transmission_roughness")):
                 params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
             params["ior"] = self._input(node, "IOR", mat)
-            emission = self._input(node, "Emission", mat)
-            strength = self._input(node, "Emission Strength", mat)
-            if max(emission) > 0 and strength > 0:
-                params["emission"] = emission
-                params["emission_strength"] = strength
+            handled = self._principled_maps(node, params, mat)
+            if "Emission" not in handled:
+                emission = self._input(node, "Emission", mat)
+                strength = self._input(node, "Emission Strength", mat)
+                if max(emission) > 0 and strength > 0:
+                    params["emission"] = emission
+                    params["emission_strength"] = strength
             ignored = [name for name in ("Subsurface", "Specular Tint", "Anisotropic", "Sheen", "Clearcoat")
                        if self._input(node, name, mat) > 0]
             if ignored:

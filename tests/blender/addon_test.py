@@ -264,13 +264,54 @@ def test_material_kinds():
     img.file_format = "PNG"
     img.save()
 
+    # A checker whose blue squares are see-through (alpha 0) and a normal
+    # map of stripes tilting the normal 25 degrees either way along u.
+    cut_path = os.path.join(args.work, "checker_alpha.png")
+    px[..., 3] = np.where((cell[:, None] == 1) & (cell[None, :] == 1), 0.0, 1.0)
+    cut = bpy.data.images.new("checker_alpha", 256, 256, alpha=True)
+    cut.pixels[:] = px.reshape(-1)
+    cut.filepath_raw = cut_path
+    cut.file_format = "PNG"
+    cut.save()
+    normal_path = os.path.join(args.work, "stripes_normal.png")
+    stripes = np.zeros((256, 256, 4), np.float32)
+    tilt = np.where((np.arange(256) // 16) % 2 == 0, 0.42, -0.42)[None, :]  # sin 25 degrees, by column (u)
+    stripes[..., 0] = 0.5 * (tilt + 1)
+    stripes[..., 1] = 0.5
+    stripes[..., 2] = 0.5 * (np.sqrt(1 - tilt ** 2) + 1)
+    stripes[..., 3] = 1
+    nimg = bpy.data.images.new("stripes", 256, 256)
+    nimg.pixels[:] = stripes.reshape(-1)
+    nimg.filepath_raw = normal_path
+    nimg.file_format = "PNG"
+    nimg.save()
+
+    def image_node(m, path, data=False):
+        tex = m.node_tree.nodes.new("ShaderNodeTexImage")
+        tex.image = bpy.data.images.load(path)
+        if data:
+            tex.image.colorspace_settings.name = "Non-Color"
+        tex.interpolation = "Linear"  # bilinear, as Lantern filters
+        return tex
+
     def textured():
         m = material("textured", "principled", (1, 1, 1), Roughness=0.5)
-        nt = m.node_tree
-        tex = nt.nodes.new("ShaderNodeTexImage")
-        tex.image = bpy.data.images.load(tex_path)
-        tex.interpolation = "Linear"  # bilinear, as Lantern filters
-        nt.links.new(tex.outputs["Color"], nt.nodes["Principled BSDF"].inputs["Base Color"])
+        tex = image_node(m, tex_path)
+        m.node_tree.links.new(tex.outputs["Color"], m.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
+        return m
+
+    def mapped():  # a normal map, an emission texture and alpha cut-outs, as artists wire them
+        m = material("mapped", "principled", (1, 1, 1), Roughness=0.5)
+        nt, bsdf = m.node_tree, m.node_tree.nodes["Principled BSDF"]
+        base = image_node(m, cut_path)
+        nt.links.new(base.outputs["Color"], bsdf.inputs["Base Color"])
+        nt.links.new(base.outputs["Alpha"], bsdf.inputs["Alpha"])
+        glow = image_node(m, tex_path)
+        nt.links.new(glow.outputs["Color"], bsdf.inputs["Emission"])
+        bsdf.inputs["Emission Strength"].default_value = 0.5
+        nmap = nt.nodes.new("ShaderNodeNormalMap")
+        nt.links.new(image_node(m, normal_path, data=True).outputs["Color"], nmap.inputs["Color"])
+        nt.links.new(nmap.outputs["Normal"], bsdf.inputs["Normal"])
         return m
 
     # Principled's diffuse is Burley's, not Lambert's: at Roughness 0.5 (Blender's
@@ -278,6 +319,7 @@ def test_material_kinds():
     cases = {
         "principled_diffuse": lambda: material("p", "principled", (0.2, 0.7, 0.3), Roughness=0.5),
         "principled_texture": textured,
+        "principled_maps": mapped,
         "principled_metallic": lambda: material("m", "principled", (0.9, 0.9, 0.9), Metallic=1.0),
         "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45),
         "diffuse": lambda: material("d", "diffuse", (0.7, 0.3, 0.2)),
