@@ -448,6 +448,8 @@ class Loader {
     if (tex < 0 || size_t(tex) >= m_.textures.size())
       throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " does not exist");
     int src = m_.textures[tex].source, sampler = m_.textures[tex].sampler;
+    if (sampler >= 0 && size_t(sampler) >= m_.samplers.size())
+      throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " names sampler " + std::to_string(sampler) + ", which does not exist");
     auto key = std::make_tuple(src, sampler, srgb);
     auto cached = texture_of_image_.find(key);
     if (cached != texture_of_image_.end()) return cached->second;
@@ -458,15 +460,13 @@ class Loader {
     }
     const tinygltf::Image& im = *image;
     TextureDesc t = texture_from_srgb8(im.name.empty() ? im.uri : im.name, im.width, im.height, im.component, im.bits, im.image, srgb);
-    if (sampler >= 0 && size_t(sampler) < m_.samplers.size()) {
+    if (sampler >= 0) {
       const tinygltf::Sampler& s = m_.samplers[sampler];
       t.wrap_u = wrap_mode(s.wrapS);
       t.wrap_v = wrap_mode(s.wrapT);
       t.nearest = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
       if (s.minFilter >= 0 && s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR)
         warn_once("mipmapped minification filters are read as plain filtering (Lantern keeps no mipmaps)");
-    } else if (sampler >= 0) {
-      throw Error(ErrorCode::InvalidScene, "texture " + std::to_string(tex) + " names sampler " + std::to_string(sampler) + ", which does not exist");
     }
     int32_t id = int32_t(scene_.textures.size());
     scene_.textures.push_back(std::move(t));

@@ -460,6 +460,11 @@ TEST(BadGLTF, WrongAccessorTypesStridesAndCounts) {
   std::string nodata = variant("{\"bufferView\":0,\"componentType\":5126,\"count\":3", "{\"componentType\":5126,\"count\":100000000000");
   EXPECT_EQ(load(write_file("nodata.gltf", nodata), msg), LTN_ERROR_OUT_OF_MEMORY);
   EXPECT_NE(msg.find("without a bufferView"), std::string::npos) << msg;
+  // a texture naming a sampler that does not exist
+  std::string sampler = variant("\"asset\"", "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
+                                              "\"textures\":[{\"sampler\":5}],\"asset\"");
+  EXPECT_EQ(load(write_file("sampler.gltf", sampler), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("names sampler 5, which does not exist"), std::string::npos) << msg;
 }
 
 // Scene sizes count against memory: buffers and scenes that could not fit
