@@ -25,6 +25,8 @@ bin="$root/build/bin"
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --name equal_time
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-glass indirect-caustic door-slit --budgets 2 4 8 16 \
   --integrators path photon --name equal_time_photon_scenes
+# issue 7: glossy and rough materials
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes glossy-interior --budgets 4 8 16 --integrators photon path --name equal_time_glossy
 {
   echo "# Stored photons in the regions the camera sees or gathers from"
   echo
