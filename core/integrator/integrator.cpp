@@ -88,12 +88,12 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
   return sp;
 }
 
-bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Transport mode, Vec3& weight, Ray& ray) {
+bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Vec3& weight, Ray& ray) {
   Vec2 u = sampler.next_2d();
   // Delta lobes leave u free for the lobe choice; rough ones need their own number.
   float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
   BsdfSample bs;
-  if (!bsdf_sample(sp, -ray.d, u, uc, mode, bs)) return false;
+  if (!bsdf_sample(sp, -ray.d, u, uc, bs)) return false;
   weight *= bs.weight;
   if (is_black(weight)) return false;
   ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};

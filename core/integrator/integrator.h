@@ -88,7 +88,6 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit);
 // `weight` by it and moves `ray` on. False when the path is absorbed (or its
 // weight became black). Camera paths, importons and photons all pass through
 // mirrors and glass this way.
-enum class Transport : uint8_t;
-bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Transport mode, Vec3& weight, Ray& ray);
+bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Vec3& weight, Ray& ray);
 
 }  // namespace lantern

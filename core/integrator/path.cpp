@@ -27,10 +27,6 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
   // its BSDF ray hits uses the light choice that vertex made (it is read
   // before the next vertex plans anew).
   LightSet set;
-  // Radiance compresses by 1/eta^2 entering glass and expands leaving it;
-  // roulette must not see that (pbrt-v4's etaScale), or paths inside glass die
-  // young and the survivors come out as fireflies.
-  float eta_scale = 1;
   for (int depth = 0;; ++depth) {
     SurfaceHit hit;
     ++counter.rays;
@@ -56,10 +52,9 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     Vec2 u_dir = sampler.next_2d();
     Vec2 u_lobe_rr = sampler.next_2d();
     BsdfSample bs;
-    if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, Transport::Radiance, bs)) break;
+    if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, bs)) break;
     beta *= bs.weight;
     if (is_black(beta)) break;  // a black surface ends the path: nothing more can arrive
-    eta_scale *= bs.eta * bs.eta;
     after_delta = bs.delta;
     prev_pdf = bs.pdf;
     prev_p = hit.p;
@@ -68,7 +63,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     ray.tmax = 1e30f;
 
     if (depth + 1 >= rr_depth_) {
-      float q = std::min(0.95f, max_component(beta) * eta_scale);
+      float q = std::min(0.95f, max_component(beta));
       if (u_lobe_rr.y >= q) break;
       beta *= 1 / q;
     }

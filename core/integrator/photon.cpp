@@ -111,14 +111,14 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     if (hit.is_area_light) break;
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
-    if (!sp.material->holds_photons(glossy_threshold_)) {
+    if (!holds_photons(sp, glossy_threshold_)) {
       // Specular, or glossy too smooth to hold photons: traced on, as a path
       // tracer does, with light sampling where the lobe is not a delta.
       if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, true);
       Vec2 u = sampler.next_2d();
       float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
       BsdfSample bs;
-      if (!bsdf_sample(sp, wo, u, uc, Transport::Radiance, bs)) break;
+      if (!bsdf_sample(sp, wo, u, uc, bs)) break;
       beta *= bs.weight;
       if (is_black(beta)) break;
       after_delta = bs.delta;
@@ -144,7 +144,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       Vec2 u = sampler.next_2d();
       float uc = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
       BsdfSample bs;
-      if (!bsdf_sample(sp, wo, u, uc, Transport::Radiance, bs)) continue;
+      if (!bsdf_sample(sp, wo, u, uc, bs)) continue;
       Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
       SurfaceHit gh;
       ++counter.rays;
@@ -155,7 +155,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       if (bs.delta && gh.light >= 0) gathered += bs.weight * surface_light_radiance(scene, scene.lights()[gh.light], gh, bs.wi);
       if (gh.is_area_light) continue;
       ShadingPoint gsp = shading_point(scene, gh);
-      if (!gsp.material->holds_photons(glossy_threshold_)) continue;
+      if (!holds_photons(gsp, glossy_threshold_)) continue;
       // Christensen's precomputed irradiance where a site agrees, the maps
       // otherwise. At the far end of a gathering ray the BSDF's shape hardly
       // matters: any surface there reflects reflectance x E / pi (exact for

@@ -90,7 +90,7 @@ struct RoughDielectric {
 
   float fresnel(Vec3 wo) const { return fresnel_dielectric(wo.z, eta); }
 
-  Vec3 eval(Vec3 wo, Vec3 wi, Transport mode, float& pdf) const {
+  Vec3 eval(Vec3 wo, Vec3 wi, float& pdf) const {
     pdf = 0;
     if (wo.z <= 0 || wi.z == 0) return Vec3(0.0f);
     float F = fresnel(wo);
@@ -108,11 +108,10 @@ struct RoughDielectric {
     denom *= denom;
     pdf = (1 - F) * g.pdf_visible(wo, h) * std::abs(dot(wi, h)) / denom;
     float ft = (1 - F) * g.D(h) * g.G2(wo, wi) * std::abs(dot(wi, h) * dot(wo, h) / (wo.z * denom));
-    if (mode == Transport::Importance) ft /= eta * eta;  // see Transport
     return refract_tint * ft;
   }
 
-  bool sample(Vec3 wo, Vec2 u, float uc, Transport mode, Vec3& wi, Vec3& value, float& pdf, bool& transmitted) const {
+  bool sample(Vec3 wo, Vec2 u, float uc, Vec3& wi, Vec3& value, float& pdf, bool& transmitted) const {
     Vec3 h = g.sample_visible(wo, u);
     if (uc < fresnel(wo)) {
       wi = reflect_z(wo, h);
@@ -123,7 +122,7 @@ struct RoughDielectric {
       transmitted = true;
       if (wi.z >= 0) return false;
     }
-    value = eval(wo, wi, mode, pdf);
+    value = eval(wo, wi, pdf);
     return pdf > 0;
   }
 };
@@ -238,8 +237,8 @@ bool reflects(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) 
 
 float dielectric_eta(const LocalFrame& f, float ior) { return f.outside ? ior : 1 / ior; }
 
-// f cos and pdf of the non-delta lobes (mode matters for refraction only).
-Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode, float& pdf) {
+// f cos and pdf of the non-delta lobes.
+Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
   pdf = 0;
   LocalFrame f(sp, wo);
   Vec3 lo = f.frame.to_local(wo), li = f.frame.to_local(wi);
@@ -260,7 +259,7 @@ Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode, float&
   if (l.dielectric > 0 && !l.glass_delta && (li.z > 0) == same) {
     RoughDielectric d{l.glass, dielectric_eta(f, l.ior), l.glass_reflect_tint, l.glass_refract_tint};
     float p;
-    value += d.eval(lo, li, mode, p) * l.dielectric;
+    value += d.eval(lo, li, p) * l.dielectric;
     pdf += l.p_dielectric * p;
   }
   return value;
@@ -283,25 +282,24 @@ Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo) {
   return r;
 }
 
-Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode) {
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   float pdf;
-  return eval_lobes(sp, wo, wi, mode, pdf);
+  return eval_lobes(sp, wo, wi, pdf);
 }
 
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   float pdf;
-  eval_lobes(sp, wo, wi, Transport::Radiance, pdf);
+  eval_lobes(sp, wo, wi, pdf);
   return pdf;
 }
 
-bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& s) {
+bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
   LocalFrame f(sp, wo);
   Vec3 lo = f.frame.to_local(wo);
   if (lo.z <= 0) return false;
   Lobes l = lobes_of(sp, lo.z);
   s.delta = false;
   s.transmitted = false;
-  s.eta = 1;
   // Pick a lobe with uc, then reuse uc's remainder within it.
   if (uc < l.p_diffuse) {
     Vec3 li = cosine_hemisphere(u);
@@ -340,26 +338,23 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mo
       s.wi = f.frame.to_world(li);
       if (reflects(sp, wo, s.wi)) return false;  // the shading normal bent it back
       s.weight = l.glass_refract_tint * (l.dielectric / l.p_dielectric);
-      if (mode == Transport::Importance) s.weight *= 1 / (eta * eta);  // see Transport
       s.transmitted = true;
-      s.eta = eta;
       return true;
     }
     RoughDielectric d{l.glass, eta, l.glass_reflect_tint, l.glass_refract_tint};
     Vec3 li, value;
     float p;
     bool transmitted;
-    if (!d.sample(lo, u, ut, mode, li, value, p, transmitted)) return false;
+    if (!d.sample(lo, u, ut, li, value, p, transmitted)) return false;
     s.wi = f.frame.to_world(li);
     if (reflects(sp, wo, s.wi) == transmitted) return false;
     s.transmitted = transmitted;
-    s.eta = transmitted ? eta : 1;
   } else {
     return false;
   }
   // A non-delta direction: weigh it by every non-delta lobe (the mixture's
   // density), so that sampling agrees with bsdf_eval and bsdf_pdf.
-  Vec3 value = eval_lobes(sp, wo, s.wi, mode, s.pdf);
+  Vec3 value = eval_lobes(sp, wo, s.wi, s.pdf);
   if (!(s.pdf > 0)) return false;
   s.weight = value / s.pdf;
   return true;

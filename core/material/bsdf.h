@@ -17,15 +17,13 @@ namespace lantern {
 
 struct SurfaceHit;
 
-// How radiance-carrying (camera) and importance-carrying (photon) paths differ
-// at a refraction (Veach 1997, 5.2). Lantern keeps Cycles' convention, in
-// which a camera path's radiance is not scaled by 1/eta^2 at a refraction
-// (Cycles' refraction closures leave it out): a single-sheet glass shade then
-// shows the lamp behind it as Blender does, instead of 2.25 x darker. Photons
-// carry the adjoint, so they take the 1/eta^2 (eta: the side they enter over
-// the side they leave). Through any closed object the factors cancel, and
-// both conventions agree.
-enum class Transport : uint8_t { Radiance, Importance };
+// Refraction keeps Cycles' convention: radiance is not scaled by 1/eta^2 at
+// a refraction (Cycles' refraction closures leave it out), so the BSDF is the
+// same for camera paths and for photons (the adjoint of a symmetric BSDF is
+// itself; Veach 1997, 5.2, has the physical 1/eta^2 on camera paths only). A
+// single-sheet glass shade then shows the lamp behind it, and lights the room
+// through it, as Blender does, instead of 2.25x darker; through any closed
+// object the factors cancel and both conventions agree.
 
 struct BsdfSample {
   Vec3 wi;
@@ -33,7 +31,6 @@ struct BsdfSample {
   float pdf = 0;    // solid angle; meaningless for delta lobes
   bool delta = false;
   bool transmitted = false;
-  float eta = 1;    // refraction: n on the far side / n on wo's side (1 otherwise)
 };
 
 // The shading context of a hit: frame (ns after any normal map), the
@@ -58,15 +55,19 @@ struct ShadingPoint {
 };
 
 // f(wo, wi) * |cos(ns, wi)| of the non-delta lobes; 0 for delta lobes.
-// `mode` matters for refraction only (radiance compresses by 1/eta^2).
-Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, Transport mode = Transport::Radiance);
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
+// Whether photons are stored at this point (Material::holds_photons with the
+// point's textured roughness, metallic and transmission).
+inline bool holds_photons(const ShadingPoint& sp, float glossy_threshold) {
+  return Material::holds_photons(sp.material->kind, sp.roughness, sp.metallic, sp.transmission, glossy_threshold);
+}
 // The density bsdf_sample draws non-delta directions with (solid angle):
 // the lobes' densities weighted by the probability of picking each.
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
 // Samples wi given wo (both pointing away from the surface). `uc` picks the
 // lobe. For non-delta samples weight = bsdf_eval / bsdf_pdf. Returns false
 // when the path is absorbed.
-bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Transport mode, BsdfSample& out);
+bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& out);
 
 // How much a narrow lobe dominates at this point, in [0, 1]: the chance
 // bsdf_sample picks a specular or dielectric lobe, times how smooth it is

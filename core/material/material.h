@@ -42,11 +42,17 @@ struct Material {
   // through them survive (they are caustic paths).
   // Transmissive surfaces never hold photons: an estimate counts photons on
   // the viewer's side only, and the light they pass is what matters.
+  // Textures change roughness, metallic and transmission point by point, so
+  // the integrators ask per point, with a ShadingPoint's values
+  // (holds_photons in bsdf.h); this is the untextured material's answer.
   bool holds_photons(float glossy_threshold) const {
+    return holds_photons(kind, roughness, metallic, transmission, glossy_threshold);
+  }
+  static bool holds_photons(MaterialKind kind, float roughness, float metallic, float transmission, float glossy_threshold) {
     switch (kind) {
       case MaterialKind::Diffuse: return true;
       case MaterialKind::Glass: return false;
-      case MaterialKind::Glossy: return roughness >= glossy_threshold && !is_delta();
+      case MaterialKind::Glossy: return roughness >= glossy_threshold && roughness >= kDeltaRoughness;
       case MaterialKind::Principled:
         if (transmission > 0 && metallic < 1) return false;
         return metallic < 1 || roughness >= glossy_threshold;  // a diffuse base holds them

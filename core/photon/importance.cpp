@@ -16,8 +16,8 @@ bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, Sur
   for (int depth = 0; depth < max_depth; ++depth) {
     if (!scene.intersect(ray, hit) || hit.is_area_light) return false;
     ShadingPoint sp = shading_point(scene, hit);
-    if (sp.material->holds_photons(glossy_threshold)) return true;
-    if (!follow_specular(hit, sp, sampler, Transport::Importance, weight, ray)) return false;
+    if (holds_photons(sp, glossy_threshold)) return true;
+    if (!follow_specular(hit, sp, sampler, weight, ray)) return false;
   }
   return false;
 }

@@ -65,7 +65,7 @@ class ImportanceMap {
 // specular chain's throughput.
 struct SurfaceHit;
 class Sampler;
-// "Diffuse" is what holds photons (Material::holds_photons(glossy_threshold)).
+// "Diffuse" is what holds photons (holds_photons(point, glossy_threshold), bsdf.h).
 bool first_diffuse_hit(const Scene& scene, Vec3 o, Vec3 d, Sampler& sampler, SurfaceHit& hit, Vec3& weight, int max_depth,
                        float glossy_threshold);
 

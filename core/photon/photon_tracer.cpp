@@ -68,7 +68,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           }
           break;
         }
-        if (sp.material->holds_photons(s.glossy_threshold)) {
+        if (holds_photons(sp, s.glossy_threshold)) {
           // Keller-Wald 2.3: classify by the last scattering event. L S+ D and
           // L D S+ D (indirect caustics) are caustic photons; the rest global.
           const bool caustic = after_specular;
@@ -102,7 +102,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           float u_rr = sampler.next_1d();
           float u_lobe = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
           BsdfSample bs;
-          if (!bsdf_sample(sp, wo, u_dir2, u_lobe, Transport::Importance, bs)) break;
+          if (!bsdf_sample(sp, wo, u_dir2, u_lobe, bs)) break;
           float survive = std::min(1.0f, max_component(bs.weight));
           if (u_rr >= survive) break;
           phi *= bs.weight / survive;
@@ -111,7 +111,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         } else {
           // Specular, or glossy below photon.glossy_threshold: passed on, and
           // what it lights next is a caustic (L S+ D with S glossy too).
-          if (!follow_specular(hit, sp, sampler, Transport::Importance, phi, ray)) break;
+          if (!follow_specular(hit, sp, sampler, phi, ray)) break;
           after_specular = true;
         }
       }

@@ -23,7 +23,7 @@ TEST(Fresnel, NormalIncidenceAndTotalInternalReflection) {
 
 // Glass neither creates nor destroys energy: the expected radiance weight of
 // a sample is the tint, whatever the incident angle (camera paths take no
-// 1/eta^2 factor in Lantern's convention, see Transport).
+// 1/eta^2 factor in Lantern's convention, see bsdf.h).
 TEST(Glass, ExpectedWeightIsTheTint) {
   Material glass;
   glass.kind = MaterialKind::Glass;
@@ -40,7 +40,7 @@ TEST(Glass, ExpectedWeightIsTheTint) {
       const int n = 20000;
       for (int i = 0; i < n; ++i) {
         BsdfSample s;
-        ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s));
+        ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s));
         ASSERT_NEAR(length(s.wi), 1.0f, 1e-4);
         sum += s.weight.x;
         reflected += !s.transmitted;
@@ -60,18 +60,15 @@ TEST(Glass, RefractionObeysSnell) {
   ShadingPoint sp = point_for(glass);
   Vec3 wo = normalize(Vec3(0.5f, 0, 1));
   BsdfSample s;
-  ASSERT_TRUE(bsdf_sample(sp, wo, {0.5f, 0.5f}, 0.999f, Transport::Radiance, s));
+  ASSERT_TRUE(bsdf_sample(sp, wo, {0.5f, 0.5f}, 0.999f, s));
   ASSERT_TRUE(s.transmitted);
   float sin_i = std::sqrt(1 - wo.z * wo.z), sin_t = std::sqrt(1 - s.wi.z * s.wi.z);
   EXPECT_NEAR(sin_i, 1.5f * sin_t, 1e-5);
   EXPECT_LT(s.wi.z, 0);
-  EXPECT_NEAR(s.weight.x, 1, 1e-6);  // Cycles' convention: camera paths keep their radiance (see Transport)
-  // Photons carry the adjoint: entering glass they take 1/eta^2, leaving it eta^2.
-  ASSERT_TRUE(bsdf_sample(sp, wo, {0.5f, 0.5f}, 0.999f, Transport::Importance, s));
-  EXPECT_NEAR(s.weight.x, 1 / 2.25f, 1e-6);
-  ASSERT_TRUE(bsdf_sample(sp, s.wi, {0.5f, 0.5f}, 0.999f, Transport::Importance, s));  // from inside, back out
+  EXPECT_NEAR(s.weight.x, 1, 1e-6);  // Cycles' convention: no 1/eta^2 (bsdf.h)
+  ASSERT_TRUE(bsdf_sample(sp, s.wi, {0.5f, 0.5f}, 0.999f, s));  // from inside, back out: no eta^2 either
   ASSERT_TRUE(s.transmitted);
-  EXPECT_NEAR(s.weight.x, 2.25f, 1e-5);
+  EXPECT_NEAR(s.weight.x, 1, 1e-6);
 }
 
 TEST(Diffuse, SamplingMatchesEvaluation) {
@@ -83,7 +80,7 @@ TEST(Diffuse, SamplingMatchesEvaluation) {
   std::uniform_real_distribution<float> U(0, 1);
   for (int i = 0; i < 1000; ++i) {
     BsdfSample s;
-    ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s));
+    ASSERT_TRUE(bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s));
     Vec3 f = bsdf_eval(sp, wo, s.wi);
     float pdf = bsdf_pdf(sp, wo, s.wi);
     ASSERT_GT(pdf, 0);

@@ -81,7 +81,7 @@ struct ChiSquare {
     std::uniform_real_distribution<float> U(0, 1);
     for (int i = 0; i < samples; ++i) {
       BsdfSample s;
-      if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) || s.delta) continue;
+      if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) || s.delta) continue;
       float theta = std::acos(std::min(1.0f, std::max(-1.0f, s.wi.z)));
       float phi = std::atan2(s.wi.y, s.wi.x);
       if (phi < 0) phi += 2 * kPi;
@@ -207,8 +207,8 @@ TEST(Microfacet, Reciprocity) {
       // split, which Lantern matches, weighs them by F(n.wo), which is not
       // reciprocal (RoughDielectric in bsdf.cpp).
       if (c.m.kind == MaterialKind::Glass || c.m.transmission > 0) continue;
-      Vec3 a = bsdf_eval(sp, wo, wi, Transport::Importance) / std::abs(wi.z);
-      Vec3 b = bsdf_eval(sp, wi, wo, Transport::Radiance) / std::abs(wo.z);
+      Vec3 a = bsdf_eval(sp, wo, wi) / std::abs(wi.z);
+      Vec3 b = bsdf_eval(sp, wi, wo) / std::abs(wo.z);
       ASSERT_NEAR(a.x, b.x, 1e-3f * std::max(1.0f, std::abs(b.x))) << c.name << " " << c.m.roughness;
     }
   }
@@ -226,7 +226,7 @@ TEST(Microfacet, FiniteAndNonNegativeAtGrazingAngles) {
         ASSERT_GE(min_component(f), 0.0f) << c.name;
         ASSERT_GE(pdf, 0.0f) << c.name;
         BsdfSample s;
-        if (bsdf_sample(sp, wo, {0.3f, 0.7f}, 0.5f, Transport::Radiance, s)) {
+        if (bsdf_sample(sp, wo, {0.3f, 0.7f}, 0.5f, s)) {
           ASSERT_TRUE(std::isfinite(s.weight.x) && std::isfinite(s.wi.x)) << c.name;
           ASSERT_GE(min_component(s.weight), 0.0f) << c.name;
         }
@@ -250,7 +250,7 @@ TEST(Microfacet, NearlySmoothLobesStayFinite) {
       for (int i = 0; i < 20000; ++i) {
         Vec3 wo = direction(std::acos(U(rng) * 2 - 1), 2 * kPi * U(rng));
         BsdfSample s;
-        if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s)) continue;
+        if (!bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s)) continue;
         ASSERT_TRUE(is_finite(s.weight) && std::isfinite(s.pdf)) << int(kind) << " roughness " << r << " sample " << i;
         ASSERT_TRUE(is_finite(bsdf_eval(sp, wo, s.wi))) << int(kind) << " roughness " << r;
       }
@@ -260,13 +260,13 @@ TEST(Microfacet, NearlySmoothLobesStayFinite) {
 
 // Directional albedo by quadrature of bsdf_eval over the sphere: the
 // expected energy, computed without the sampling code.
-double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo, Transport mode) {
+double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo) {
   const int nt = 1200, np = 240;
   double sum = 0;
   for (int i = 0; i < nt; ++i)
     for (int j = 0; j < np; ++j) {
       double th = (i + 0.5) * kPi / nt, ph = (j + 0.5) * 2 * kPi / np;
-      sum += bsdf_eval(sp, wo, direction(float(th), float(ph)), mode).x * std::sin(th);
+      sum += bsdf_eval(sp, wo, direction(float(th), float(ph))).x * std::sin(th);
     }
   return sum * (kPi / nt) * (2 * kPi / np);
 }
@@ -290,12 +290,12 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     m.base_color = Vec3(1.0f);  // F0 = 1: a perfect conductor
     ShadingPoint sp = point_for(m);
     Vec3 wo = direction(0.5f, 0);
-    double expected = albedo_by_quadrature(sp, wo, Transport::Radiance);
+    double expected = albedo_by_quadrature(sp, wo);
     double sum = 0, sum2 = 0;
     const int n = 200000;
     for (int i = 0; i < n; ++i) {
       BsdfSample s;
-      double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) ? s.weight.x : 0;
+      double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) ? s.weight.x : 0;
       sum += w;
       sum2 += w * w;
     }
@@ -308,10 +308,10 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     EXPECT_GE(loss, 0.0);
     EXPECT_LT(loss, r < 0.5f ? 0.03 : 0.7);
     previous_loss = loss;
-    if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1), Transport::Radiance), 0.5);
+    if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1)), 0.5);
   }
   // A rough dielectric (white glass): reflection + refraction, radiance
-  // transport (no 1/eta^2 in Lantern's convention, see Transport), from both sides. From inside, microfacets that
+  // transport (no 1/eta^2 in Lantern's convention, see bsdf.h), from both sides. From inside, microfacets that
   // would refract beyond the critical angle lose their light (22% at
   // roughness 0.6), as in Cycles' single-scattering glass.
   for (float r : {0.1f, 0.3f, 0.6f})
@@ -323,13 +323,13 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
       const int n = 200000;
       for (int i = 0; i < n; ++i) {
         BsdfSample s;
-        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), Transport::Radiance, s) ? s.weight.x : 0;
+        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) ? s.weight.x : 0;
         sum += w;
         sum2 += w * w;
       }
       double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
       // The quadrature resolves lobes from roughness 0.3 up; at 0.1 almost nothing is lost.
-      double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo, Transport::Radiance) : 1.0;
+      double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo) : 1.0;
       std::printf("glass roughness %.1f side %+.0f: albedo %.4f by quadrature, %.4f +- %.4f sampled\n", r, side, expected,
                   mean, se);
       EXPECT_LE(mean, 1.0 + 4 * se);

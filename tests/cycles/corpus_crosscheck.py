@@ -31,6 +31,10 @@ MODELS = {  # model: file inside the corpus, whether to add a sun, samples per p
     "MultiUVTest": ("MultiUVTest/glTF-Binary/MultiUVTest.glb", True, 256),
     "TransmissionTest": ("TransmissionTest/glTF-Binary/TransmissionTest.glb", True, 256),
 }
+# Also rendered with the photon integrator: textured transmission (single
+# glass sheets), cut-outs and rough metals must hold photons where, and only
+# where, the point's textured values say so.
+PHOTON_TOO = {"LightsPunctualLamp", "TransmissionTest", "MetalRoughSpheresNoTextures"}
 SUN = {"type": "directional", "intensity": 2000.0, "color": [1, 1, 1]}
 SUN_ROTATION = [-0.3826834, 0.0, 0.0, 0.9238795]  # 45 degrees down from looking along -Z
 
@@ -98,29 +102,34 @@ def main():
         rel, sun, spp = MODELS[name]
         spp = args.spp or spp
         model = prepared(os.path.join(args.corpus, rel), args.work, sun)
-        lo, co = os.path.join(args.work, name + ".lantern.exr"), os.path.join(args.work, name + ".cycles.exr")
-        run([args.lantern, "render", model, "-o", lo, "--width", str(args.width), "--height", str(args.height),
-             "--spp", str(spp), "--integrator", "path", "-q"])
+        co = os.path.join(args.work, name + ".cycles.exr")
         run(["blender", "-b", "--factory-startup", "--python", os.path.join(HERE, "render_imported.py"), "--", model, co,
              "--width", str(args.width), "--height", str(args.height), "--samples", str(spp)])
-        L, C = read(lo), read(co)
-        for c, ch in enumerate("RGB"):
-            # Sun glints reached through caustic paths (a diffuse bounce, then
-            # a glossy or glass surface, then the 0.5-degree sun) are rare,
-            # bright samples in both renderers: one such pixel moved a 96x72
-            # mean by up to 14% (TransmissionTest, NormalTangentTest). Both
-            # images are clamped alike, at 8 x the 99.5th percentile of the
-            # two together, before the means are compared; a bias that
-            # touches many pixels (a wrong BSDF term) passes through intact.
-            both = np.concatenate([L[:, :, c].ravel(), C[:, :, c].ravel()])
-            cap = 8 * max(np.percentile(both, 99.5), 1e-6)
-            ml, mc = np.minimum(L[:, :, c], cap).mean(), np.minimum(C[:, :, c], cap).mean()
-            rel_diff = abs(ml - mc) / max(mc, 1e-6)
-            ok = rel_diff <= 0.05
-            print("%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.1f%% (limit 5%%; unclamped %.5f / %.5f)"
-                  % ("PASS" if ok else "FAIL", name, ch, ml, mc, 100 * rel_diff, L[:, :, c].mean(), C[:, :, c].mean()))
-            passed += ok
-            failed += not ok
+        C = read(co)
+        for integrator in ["path"] + (["photon"] if name in PHOTON_TOO else []):
+            lo = os.path.join(args.work, "%s.lantern.%s.exr" % (name, integrator))
+            run([args.lantern, "render", model, "-o", lo, "--width", str(args.width), "--height", str(args.height),
+                 "--spp", str(spp), "--integrator", integrator, "-q"])
+            L = read(lo)
+            label = name if integrator == "path" else name + " photon"
+            for c, ch in enumerate("RGB"):
+                # Sun glints reached through caustic paths (a diffuse bounce,
+                # then a glossy or glass surface, then the 0.5-degree sun) are
+                # rare, bright samples in both renderers: one such pixel moved
+                # a 96x72 mean by up to 14% (TransmissionTest,
+                # NormalTangentTest). Both images are clamped alike, at 8 x the
+                # 99.5th percentile of the two together, before the means are
+                # compared; a bias that touches many pixels (a wrong BSDF
+                # term) passes through intact.
+                both = np.concatenate([L[:, :, c].ravel(), C[:, :, c].ravel()])
+                cap = 8 * max(np.percentile(both, 99.5), 1e-6)
+                ml, mc = np.minimum(L[:, :, c], cap).mean(), np.minimum(C[:, :, c], cap).mean()
+                rel_diff = abs(ml - mc) / max(mc, 1e-6)
+                ok = rel_diff <= 0.05
+                print("%s %s mean %s: Lantern %.5f, Cycles %.5f, difference %.1f%% (limit 5%%; unclamped %.5f / %.5f)"
+                      % ("PASS" if ok else "FAIL", label, ch, ml, mc, 100 * rel_diff, L[:, :, c].mean(), C[:, :, c].mean()))
+                passed += ok
+                failed += not ok
     print("%d passed, %d failed" % (passed, failed))
     return 0 if failed == 0 else 1
 
