@@ -31,8 +31,13 @@ uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
   Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
   int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
   uint64_t side = uint64_t(axis * 2 + (n[axis] < 0));
-  // clamped: a float beyond int64's range would be undefined to convert
-  auto key = [](float v) { return uint64_t(int64_t(std::floor(std::min(std::max(v, -1e15f), 1e15f))) & 0x1fffff); };
+  // Clamped, NaN to 0: a float beyond int64's range, or NaN (0 / 0 when a
+  // user's query radius underflows the cell to 0; found by fuzz_capi), would
+  // be undefined to convert.
+  auto key = [](float v) {
+    v = v == v ? std::min(std::max(v, -1e15f), 1e15f) : 0.0f;
+    return uint64_t(int64_t(std::floor(v)) & 0x1fffff);
+  };
   return (key(q.x) | key(q.y) << 21 | key(q.z) << 42) * 6 + side;  // wraps: a rare collision only shares a set
 }
 
@@ -77,7 +82,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
     }
   }
   // One site per cell a third of the radius wide: as dense as a shading point needs.
-  cell_ = radius_ < 1e29f ? radius_ / 3 : 1e29f;
+  cell_ = radius_ < 1e29f ? std::max(radius_ / 3, 1e-30f) : 1e29f;  // a denormal radius must not make the cell 0
   const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_);
   // Precompute the sets at the sites, in parallel, then pack them in key order.
   capacity = std::min(capacity, LightSet::kCapacity);  // gather's per-light arrays
