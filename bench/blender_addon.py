@@ -5,9 +5,12 @@
 
 1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart), flat and auto-smooth;
 2. time from F12 (bpy.ops.render.render) to the first pixels in the Render Result;
-3. Blender-side overhead against the CLI on the same scene: scenes/cornell-glass.gltf
+3. Blender-side overhead against the CLI on the same scene: scenes/glossy-interior.gltf
    imported into Blender and rendered by Lantern there, against `lantern render`
-   of the same file, same size and samples; wall times, best of 3.
+   of the same file, same size and samples; wall times, best of 3. (Its
+   materials are all Principled, which Blender's importer brings in as they
+   are; cornell-glass's Lambert walls would come back as Principled, a
+   different and costlier render than the CLI's.)
 Writes bench/results/blender_addon.md.
 """
 import argparse
@@ -75,7 +78,7 @@ def main():
                  "target < 1 s"))
 
     # 3: the same glTF through Blender and through the CLI.
-    scene = os.path.join(ROOT, "scenes", "cornell-glass.gltf")
+    scene = os.path.join(ROOT, "scenes", "glossy-interior.gltf")
     import numpy
     if not hasattr(numpy, "bool"):
         numpy.bool = bool
@@ -96,7 +99,7 @@ def main():
                         "480", "--spp", "64", "-q"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         cli_wall.append(time.perf_counter() - t0)
     b, c = min(blender_wall), min(cli_wall)
-    rows.append(("cornell-glass 640x480 64 spp in Blender (F12 to done)", "%.2f s" % b, ""))
+    rows.append(("glossy-interior 640x480 64 spp in Blender (F12 to done)", "%.2f s" % b, ""))
     rows.append(("the same with the CLI (process start to image written)", "%.2f s" % c, ""))
     rows.append(("Blender-side overhead", "%+.1f%%" % (100 * (b - c) / c), "target <= 10%"))
 
