@@ -50,6 +50,14 @@ void write_image(const std::string& path, int width, int height, const float* rg
   if (!out->close() || !ok) throw Error(ErrorCode::Io, "cannot write '" + path + "': " + (err.empty() ? out->geterror() : err));
 }
 
+namespace {
+// An alpha channel that is 1 everywhere is no coverage at all: dropped, so
+// the texture costs no memory for it and its material needs no filter.
+void drop_opaque_alpha(TextureDesc& t) {
+  if (std::all_of(t.alpha.begin(), t.alpha.end(), [](float a) { return a >= 1; })) t.alpha.clear();
+}
+}  // namespace
+
 // An image file as a texture: RGB, plus alpha where the file has it (grey +
 // alpha or RGBA). Colour images stored in 8 or 16 bits are sRGB-encoded and
 // decoded here; data images (normal maps) and float files are read as they are.
@@ -77,7 +85,7 @@ TextureDesc texture_from_file(const std::string& path, bool color) {
   if (nc == 2 || nc == 4) {
     t.alpha.resize(n);
     for (size_t i = 0; i < n; ++i) t.alpha[i] = all[i * nc + nc - 1];
-    if (std::all_of(t.alpha.begin(), t.alpha.end(), [](float a) { return a >= 1; })) t.alpha.clear();
+    drop_opaque_alpha(t);
   }
   return t;
 }
@@ -107,7 +115,7 @@ TextureDesc texture_from_srgb8(const std::string& name, int width, int height, i
       float v = bits == 16 ? float(texels[2 * k] | (texels[2 * k + 1] << 8)) : float(texels[k]);
       t.alpha[i] = v * scale;
     }
-    if (std::all_of(t.alpha.begin(), t.alpha.end(), [](float a) { return a >= 1; })) t.alpha.clear();  // opaque after all
+    drop_opaque_alpha(t);
   }
   return t;
 }

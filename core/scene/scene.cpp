@@ -610,8 +610,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   float len = length(ns);
   hit.ns = len > 1e-6f ? ns / len : hit.ng;
   if (dot(hit.ns, hit.ng) < 0) hit.ns = -hit.ns;
-  Vec2 ta = uvs_[v[0]], tb = uvs_[v[1]], tc = uvs_[v[2]];
-  hit.uv = {ta.x * bary0 + tb.x * u + tc.x * w, ta.y * bary0 + tb.y * u + tc.y * w};
+  hit.uv = interpolate(uvs_, v, u, w);
   hit.uv1 = interpolate(uvs1_, v, u, w);
   hit.material = tri_material_[t];
   // The tangent frame normal maps need: the triangle's uv gradients in the
