@@ -280,19 +280,13 @@ class Loader {
         for (size_t i = 0; i + 2 < N.size(); i += 3) d.normals.push_back({N[i], N[i + 1], N[i + 2]});
       else warn_once("ignoring NORMAL accessors whose count differs from POSITION");
     }
-    auto uv = prim.attributes.find("TEXCOORD_0");
-    if (uv != prim.attributes.end()) {
-      std::vector<float> T = read_floats(uv->second, 2, "TEXCOORD_0");
+    for (auto [name, uvs] : {std::pair<const char*, std::vector<Vec2>*>{"TEXCOORD_0", &d.uvs}, {"TEXCOORD_1", &d.uvs1}}) {
+      auto uv = prim.attributes.find(name);
+      if (uv == prim.attributes.end()) continue;
+      std::vector<float> T = read_floats(uv->second, 2, name);
       if (T.size() / 2 == d.positions.size())
-        for (size_t i = 0; i + 1 < T.size(); i += 2) d.uvs.push_back({T[i], T[i + 1]});
-      else warn_once("ignoring TEXCOORD_0 accessors whose count differs from POSITION");
-    }
-    auto uv1 = prim.attributes.find("TEXCOORD_1");
-    if (uv1 != prim.attributes.end()) {
-      std::vector<float> T = read_floats(uv1->second, 2, "TEXCOORD_1");
-      if (T.size() / 2 == d.positions.size())
-        for (size_t i = 0; i + 1 < T.size(); i += 2) d.uvs1.push_back({T[i], T[i + 1]});
-      else warn_once("ignoring TEXCOORD_1 accessors whose count differs from POSITION");
+        for (size_t i = 0; i + 1 < T.size(); i += 2) uvs->push_back({T[i], T[i + 1]});
+      else warn_once(std::string("ignoring ") + name + " accessors whose count differs from POSITION");
     }
     for (const auto& [name, accessor_index] : prim.attributes) {
       (void)accessor_index;
