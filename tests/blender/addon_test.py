@@ -366,6 +366,55 @@ def test_instancing():
           "instances and the array modifier are exported (%s triangles)" % lantern_module("engine").last_render.get("triangles"))
 
 
+def test_split_normals():
+    """Every triangle corner the exporter hands over carries Blender's own
+    split normal and position: auto smooth (a cylinder's sharp rims), mixed
+    flat and smooth faces, and custom normals."""
+    clear_scene()
+    white = material("white", "diffuse")
+    bpy.ops.mesh.primitive_cylinder_add(vertices=24, location=(0, 0, 0))
+    rims = bpy.context.active_object
+    bpy.ops.object.shade_smooth()
+    rims.data.use_auto_smooth = True  # 30 degrees: the rims are sharp, the side is smooth
+    half = add_sphere("half smooth", (3, 0, 0), 1.0, white)
+    for p in half.data.polygons:
+        p.use_smooth = p.center.x > 0  # local coordinates
+    custom = add_box("custom", (-4, -1, -1), (-2, 1, 1), white)
+    custom.data.use_auto_smooth = True
+    custom.data.normals_split_custom_set([(0.0, 0.6, 0.8)] * len(custom.data.loops))
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    lib = sys.modules["lantern._lib"].load()
+    device = lib.ltnNewDevice()
+    exporter = None
+    try:
+        exporter = sys.modules["lantern.export"].Exporter(device, depsgraph, lambda text: None)
+        for obj in (rims, half, custom):
+            ev = obj.evaluated_get(depsgraph)
+            a = exporter.mesh_arrays(ev)
+            me = ev.data
+            me.calc_loop_triangles()
+            me.calc_normals_split()
+            n = len(me.loop_triangles)
+            loops = np.empty(n * 3, np.int32)
+            me.loop_triangles.foreach_get("loops", loops)
+            vertex = np.empty(n * 3, np.int32)
+            me.loop_triangles.foreach_get("vertices", vertex)
+            want_n = np.empty((len(me.loops), 3), np.float32)
+            me.loops.foreach_get("normal", want_n.ravel())
+            want_p = np.empty((len(me.vertices), 3), np.float32)
+            me.vertices.foreach_get("co", want_p.ravel())
+            idx = a["indices"].astype(np.int64)
+            distinct = len(np.unique(want_n[loops].round(4), axis=0))
+            check(a["normals"] is not None and np.array_equal(a["normals"][idx], want_n[loops])
+                  and np.array_equal(a["positions"][idx], want_p[vertex]),
+                  "%s: every exported corner has Blender's split normal and position (%d triangles, %d distinct normals, %d vertices)"
+                  % (obj.name, n, distinct, len(a["positions"])))
+    finally:
+        if exporter is not None:
+            lib.ltnRelease(exporter.scene)
+        lib.ltnRelease(device)
+
+
 def test_sensor_fits_and_shift():
     for fit, size, shift in (("HORIZONTAL", (64, 48), (0.1, -0.05)), ("VERTICAL", (64, 48), (0.0, 0.1)),
                              ("AUTO", (48, 64), (-0.1, 0.0))):
@@ -510,7 +559,7 @@ def main():
     args = ap.parse_args(argv)
     os.makedirs(args.work, exist_ok=True)
     tests = [test_install_and_enable, test_light_types, test_material_kinds, test_instancing,
-             test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library,
+             test_split_normals, test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library,
              test_command_line]
     for t in tests:
         if t is test_install_and_enable or not args.only or args.only in t.__name__:
