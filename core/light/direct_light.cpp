@@ -20,7 +20,8 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
     if (!lights.choose(set, k, u_pick, li, expected)) continue;
     LightSample ls;
     if (!sample_light(scene, scene.lights()[li], hit.p, u_point, ls)) continue;
-    Vec3 f = bsdf_eval(sp, wo, ls.wi);
+    float bsdf_density;
+    Vec3 f = bsdf_eval(sp, wo, ls.wi, bsdf_density);
     if (is_black(f)) continue;
     Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi);
     float tmax = ls.dist >= 1e29f ? 1e30f : ls.dist * (1 - 1e-4f);
@@ -29,7 +30,7 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
     // The plan puts `expected` rays on this light on average, each with
     // density ls.pdf: together one sample of density expected x pdf.
     float pdf = expected * ls.pdf;
-    float w = (ls.delta || !mis) ? 1.0f : power_heuristic(pdf, bsdf_pdf(sp, wo, ls.wi));
+    float w = (ls.delta || !mis) ? 1.0f : power_heuristic(pdf, bsdf_density);
     sum += f * ls.Li * (w / pdf);
   }
   return sum;

@@ -293,6 +293,8 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   return pdf;
 }
 
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, wo, wi, pdf); }
+
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
   LocalFrame f(sp, wo);
   Vec3 lo = f.frame.to_local(wo);
@@ -306,6 +308,12 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
     if (li.z <= 0) return false;
     s.wi = f.frame.to_world(li);
     if (!reflects(sp, wo, s.wi)) return false;
+    if (l.diffuse_lambert && l.p_diffuse == 1) {
+      // Lambert alone: f cos / pdf is the colour, no mixture to weigh.
+      s.pdf = l.p_diffuse * cosine_hemisphere_pdf(li.z);
+      s.weight = l.diffuse;
+      return true;
+    }
   } else if (uc < l.p_diffuse + l.p_specular) {
     if (l.spec_delta) {
       Vec3 li(-lo.x, -lo.y, lo.z);

@@ -64,6 +64,8 @@ inline bool holds_photons(const ShadingPoint& sp, float glossy_threshold) {
 // The density bsdf_sample draws non-delta directions with (solid angle):
 // the lobes' densities weighted by the probability of picking each.
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
+// Both at once, for the price of one: bsdf_eval's value, bsdf_pdf in `pdf`.
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);
 // Samples wi given wo (both pointing away from the surface). `uc` picks the
 // lobe. For non-delta samples weight = bsdf_eval / bsdf_pdf. Returns false
 // when the path is absorbed.

@@ -11,11 +11,11 @@
 namespace lantern {
 
 inline uint32_t reverse_bits(uint32_t x) {
-  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  // Bytes in reverse order (one instruction), then the bits within each byte.
+  x = __builtin_bswap32(x);
   x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  return ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 }
 
 // 32-bit integer hash (a murmur3-style finaliser) for seeds.
@@ -89,16 +89,23 @@ class Sampler {
   // reversals cancel: shuffled i = reverse(LK(reverse(index))), and
   // owen(sobol0(i)) = reverse(LK(i)), owen(sobol1(i)) = reverse(LK(reverse(sobol1(i)))).
   Vec2 next_2d() {
-    uint32_t s = hash_u32(pixel_seed_ + 0x68e31da4u * ++dimension_);
-    uint32_t sx = hash_u32(s), sy = hash_u32(sx);
-    uint32_t i = reverse_bits(laine_karras_permutation(reversed_index_, s));
+    uint32_t s = next_dimension_seed(), sx = hash_u32(s), sy = hash_u32(sx);
+    uint32_t i = shuffled_index(s);
     uint32_t x = reverse_bits(laine_karras_permutation(i, sx));
     uint32_t y = reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy));
     return {u32_to_unit_float(x), u32_to_unit_float(y)};
   }
-  float next_1d() { return next_2d().x; }
+  // next_2d().x, without the second coordinate's work: the sampler is a
+  // tenth of a path-traced render, and half its calls want one number.
+  float next_1d() {
+    uint32_t s = next_dimension_seed();
+    return u32_to_unit_float(reverse_bits(laine_karras_permutation(shuffled_index(s), hash_u32(s))));
+  }
 
  private:
+  uint32_t next_dimension_seed() { return hash_u32(pixel_seed_ + 0x68e31da4u * ++dimension_); }
+  uint32_t shuffled_index(uint32_t s) const { return reverse_bits(laine_karras_permutation(reversed_index_, s)); }
+
   uint32_t pixel_seed_;
   uint32_t reversed_index_;
   uint32_t dimension_ = 0;

@@ -613,12 +613,16 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   hit.uv = interpolate(uvs_, v, u, w);
   hit.uv1 = interpolate(uvs1_, v, u, w);
   hit.material = tri_material_[t];
-  // The tangent frame normal maps need: the triangle's uv gradients in the
-  // map's uv set (the bitangent's sign) and the interpolated vertex tangent.
+  // The tangent frame normal maps need, and only they (it is a tenth of a
+  // hit's cost): the triangle's uv gradients in the map's uv set (the
+  // bitangent's sign) and the interpolated vertex tangent.
+  hit.dpdu = hit.dpdv = hit.tangent = Vec3(0.0f);
   const TextureRef& normal_map = materials_[hit.material].normal_texture;
-  const std::vector<Vec2>& nuv = normal_map.uv_set ? uvs1_ : uvs_;
-  if (!uv_gradients(a, b, c, nuv[v[0]], nuv[v[1]], nuv[v[2]], hit.dpdu, hit.dpdv)) hit.dpdu = hit.dpdv = Vec3(0.0f);
-  hit.tangent = tangents_.empty() ? Vec3(0.0f) : tangents_[v[0]] * bary0 + tangents_[v[1]] * u + tangents_[v[2]] * w;
+  if (normal_map.valid()) {
+    const std::vector<Vec2>& nuv = normal_map.uv_set ? uvs1_ : uvs_;
+    if (!uv_gradients(a, b, c, nuv[v[0]], nuv[v[1]], nuv[v[2]], hit.dpdu, hit.dpdv)) hit.dpdu = hit.dpdv = Vec3(0.0f);
+    if (!tangents_.empty()) hit.tangent = tangents_[v[0]] * bary0 + tangents_[v[1]] * u + tangents_[v[2]] * w;
+  }
   hit.light = tri_light_[t];
   hit.is_area_light = false;
   return true;
