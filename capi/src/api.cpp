@@ -27,6 +27,7 @@
 #include "render/params.h"
 #include "render/renderer.h"
 #include "render/settings.h"
+#include "scene/material_check.h"
 #include "scene/scene.h"
 #include "scene/scene_desc.h"
 
@@ -274,27 +275,16 @@ struct MaterialImpl : ConfigurableImpl {
     m.specular = params.f("specular", m.specular);
     m.transmission = params.f("transmission", m.transmission);
     m.transmission_roughness = params.f("transmission_roughness", m.transmission_roughness);
-    for (auto [name, v] : {std::pair<const char*, float>{"roughness", m.roughness}, {"metallic", m.metallic},
-                           {"specular", m.specular}, {"transmission", m.transmission},
-                           {"transmission_roughness", m.transmission_roughness}})
-      if (!(v >= 0 && v <= 1))
-        throw Error(ErrorCode::InvalidArgument, std::string("material ") + name + " must be in [0, 1] (got " + std::to_string(v) + ")");
-    if ((m.kind == MaterialKind::Glass || m.kind == MaterialKind::Principled) && !(m.ior > 0))
-      throw Error(ErrorCode::InvalidArgument, "glass IOR must be > 0 (got " + std::to_string(m.ior) + ")");
-    if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
-      throw Error(ErrorCode::InvalidArgument, "material colours and emission must not be negative");
     m.normal_scale = params.f("normal_strength", m.normal_scale);
     m.alpha = params.f("alpha", m.alpha);
     m.alpha_cutoff = params.f("alpha_cutoff", m.alpha_cutoff);
-    if (!std::isfinite(m.normal_scale)) throw Error(ErrorCode::InvalidArgument, "material normal_strength must be finite");
-    if (!(m.alpha >= 0 && m.alpha <= 1) || !(m.alpha_cutoff >= 0 && m.alpha_cutoff <= 1))
-      throw Error(ErrorCode::InvalidArgument, "material alpha and alpha_cutoff must be in [0, 1]");
     if (const PValue* a = params.get("alpha_mode")) {
       if (a->s == "opaque") m.alpha_mode = AlphaMode::Opaque;
       else if (a->s == "mask") m.alpha_mode = AlphaMode::Mask;
       else if (a->s == "blend") m.alpha_mode = AlphaMode::Blend;
       else throw Error(ErrorCode::InvalidArgument, "material alpha_mode must be opaque, mask or blend (got '" + a->s + "')");
     }
+    check_material_values(m, "material", ErrorCode::InvalidArgument);
     // Image textures by path, each read once here. Colour images are
     // sRGB-decoded, normal maps are data.
     for (auto [slot, color] : {std::pair<const char*, bool>{"base_color_texture", true}, {"emission_texture", true},

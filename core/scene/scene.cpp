@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "render/memory_budget.h"
+#include "scene/material_check.h"
 #include "sample/warp.h"
 
 namespace lantern {
@@ -87,12 +88,8 @@ struct AlphaCoverage {
       if (m.alpha_mode == AlphaMode::Opaque) continue;
       float u = RTCHitN_u(args->hit, args->N, i), w = RTCHitN_v(args->hit, args->N, i);
       float alpha = m.alpha;
-      if (m.base_color_texture.valid()) {
-        const uint32_t* v = &s->triangles_[3 * prim];
-        const TextureRef& ref = m.base_color_texture;
-        Vec2 uv = interpolate(ref.uv_set ? s->uvs1_ : s->uvs_, v, u, w);
-        alpha *= s->textures_[uint32_t(ref.texture)].alpha_lookup(ref.transform.apply(uv));
-      }
+      if (m.base_color_texture.valid())
+        alpha *= s->texture(uint32_t(m.base_color_texture.texture)).alpha_lookup(s->texture_uv_at(m.base_color_texture, prim, u, w));
       float threshold = m.alpha_mode == AlphaMode::Mask
                             ? m.alpha_cutoff
                             : hash_unit({prim, bits(RTCRayN_org_x(args->ray, args->N, i)), bits(RTCRayN_org_y(args->ray, args->N, i)),
@@ -186,17 +183,7 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
     for (size_t i = 0; i < desc.materials.size(); ++i) {
       const MaterialDesc& m = desc.materials[i];
       std::string what = "material " + std::to_string(i) + (m.name.empty() ? "" : " ('" + m.name + "')");
-      if (!is_finite(m.base_color) || !is_finite(m.emission) || !finite(m.ior))
-        throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite value");
-      if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
-        throw Error(ErrorCode::InvalidScene, what + " has a negative colour or emission");
-      if ((m.kind == MaterialKind::Glass || (m.kind == MaterialKind::Principled && m.transmission > 0)) && !(m.ior > 0))
-        throw Error(ErrorCode::InvalidScene, what + " has IOR " + std::to_string(m.ior) + "; it must be > 0");
-      for (auto [name, v] : {std::pair<const char*, float>{"roughness", m.roughness}, {"metallic", m.metallic},
-                             {"specular", m.specular}, {"transmission", m.transmission},
-                             {"transmission_roughness", m.transmission_roughness}})
-        if (!(v >= 0 && v <= 1))
-          throw Error(ErrorCode::InvalidScene, what + ": " + name + " = " + std::to_string(v) + " is outside [0, 1]");
+      check_material_values(m, what, ErrorCode::InvalidScene);
       for (const TextureRef* tex : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.emission_texture,
                                    &m.transmission_texture}) {
         if (tex->texture >= int32_t(desc.textures.size()))
@@ -206,11 +193,6 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
           throw Error(ErrorCode::InvalidScene, what + " reads a texture through uv set " + std::to_string(tex->uv_set) +
                                                    "; Lantern keeps two (TEXCOORD_0 and TEXCOORD_1)");
       }
-      if (!std::isfinite(m.normal_scale))
-        throw Error(ErrorCode::InvalidScene, what + " has a NaN or infinite normal scale");
-      if (!(m.alpha >= 0 && m.alpha <= 1) || !(m.alpha_cutoff >= 0 && m.alpha_cutoff <= 1))
-        throw Error(ErrorCode::InvalidScene, what + ": alpha and alpha cutoff must be in [0, 1]");
-      if (int(m.alpha_mode) > int(AlphaMode::Blend)) throw Error(ErrorCode::InvalidScene, what + " has an unknown alpha mode");
       if (max_component(m.base_color) > 1 && m.kind != MaterialKind::Glass)
         warnings.warn(what + " reflects more than it receives (base colour > 1)");
       Material c;
@@ -657,10 +639,8 @@ Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const {
   n = t.n;
   Le = l.emission;
   const Material& m = materials_[l.material];
-  if (m.emission_texture.valid()) {
-    const uint32_t* v = &triangles_[3 * t.tri];
-    Le *= texture_value(m.emission_texture, interpolate(uvs_, v, bc.x, bc.y), interpolate(uvs1_, v, bc.x, bc.y));
-  }
+  if (m.emission_texture.valid())
+    Le *= textures_[uint32_t(m.emission_texture.texture)].lookup(texture_uv_at(m.emission_texture, t.tri, bc.x, bc.y));
   return t.a + t.e1 * bc.x + t.e2 * bc.y;
 }
 
@@ -672,6 +652,10 @@ Vec3 Scene::emitted(const Light& l, const SurfaceHit& hit) const {
 
 Vec3 Scene::texture_value(const TextureRef& ref, Vec2 uv0, Vec2 uv1) const {
   return textures_[uint32_t(ref.texture)].lookup(ref.transform.apply(ref.uv_set ? uv1 : uv0));
+}
+
+Vec2 Scene::texture_uv_at(const TextureRef& ref, uint32_t tri, float u, float w) const {
+  return ref.transform.apply(interpolate(ref.uv_set ? uvs1_ : uvs_, &triangles_[3 * tri], u, w));
 }
 
 Vec3 Scene::mean_texture_value(const TextureRef& ref) const {

@@ -97,6 +97,9 @@ class Scene {
   void build_bvh();
   void build_tangents();
   Vec3 mean_texture_value(const TextureRef& ref) const;  // (1,1,1) without a texture
+  // Where a texture reads at barycentrics (u, w) of triangle `tri`: its own
+  // uv set interpolated (only that one), then its transform.
+  Vec2 texture_uv_at(const TextureRef& ref, uint32_t tri, float u, float w) const;
 
   RTCDevice device_;
   RTCScene rtc_scene_ = nullptr;
