@@ -357,6 +357,12 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
     s.wi = f.frame.to_world(li);
     if (reflects(sp, wo, s.wi) == transmitted) return false;
     s.transmitted = transmitted;
+    if (l.p_dielectric == 1) {
+      // The only lobe (Glass): its own value and density are the mixture's.
+      s.pdf = p;
+      s.weight = value * (l.dielectric / p);
+      return true;
+    }
   } else {
     return false;
   }

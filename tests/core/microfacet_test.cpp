@@ -271,6 +271,24 @@ double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo) {
   return sum * (kPi / nt) * (2 * kPi / np);
 }
 
+// Monte Carlo directional albedo: the mean red sampling weight over n
+// samples from wo, with its standard error.
+struct Estimate {
+  double mean, se;
+};
+Estimate albedo_by_sampling(const ShadingPoint& sp, Vec3 wo, std::mt19937& rng, int n = 200000) {
+  std::uniform_real_distribution<float> U(0, 1);
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    BsdfSample s;
+    double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) ? s.weight.x : 0;
+    sum += w;
+    sum2 += w * w;
+  }
+  double mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n)};
+}
+
 // Furnace: F = 1 everywhere, so all a single-scattering microfacet model
 // loses is light that would scatter more than once among the microfacets:
 // reflections its masking-shadowing term G2 / G1 says are blocked, and
@@ -283,7 +301,6 @@ double albedo_by_quadrature(const ShadingPoint& sp, Vec3 wo) {
 // horizon, which caps the albedo at integral over them of D cos = 1/2.
 TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<float> U(0, 1);
   double previous_loss = -1;
   for (float r : {0.3f, 0.6f, 1.0f}) {
     Material m = principled(r, 1, 0.5f);
@@ -291,15 +308,7 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     ShadingPoint sp = point_for(m);
     Vec3 wo = direction(0.5f, 0);
     double expected = albedo_by_quadrature(sp, wo);
-    double sum = 0, sum2 = 0;
-    const int n = 200000;
-    for (int i = 0; i < n; ++i) {
-      BsdfSample s;
-      double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) ? s.weight.x : 0;
-      sum += w;
-      sum2 += w * w;
-    }
-    double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+    auto [mean, se] = albedo_by_sampling(sp, wo, rng);
     double loss = 1 - expected;
     std::printf("conductor roughness %.1f: albedo %.4f by quadrature, %.4f +- %.4f sampled (loss %.1f%%)\n", r,
                 expected, mean, se, 100 * loss);
@@ -319,15 +328,7 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
       Material m = make(MaterialKind::Glass, r, Vec3(1.0f));
       ShadingPoint sp = point_for(m);
       Vec3 wo = direction(0.4f, 0) * Vec3(1, 1, side);
-      double sum = 0, sum2 = 0;
-      const int n = 200000;
-      for (int i = 0; i < n; ++i) {
-        BsdfSample s;
-        double w = bsdf_sample(sp, wo, {U(rng), U(rng)}, U(rng), s) ? s.weight.x : 0;
-        sum += w;
-        sum2 += w * w;
-      }
-      double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+      auto [mean, se] = albedo_by_sampling(sp, wo, rng);
       // The quadrature resolves lobes from roughness 0.3 up; at 0.1 almost nothing is lost.
       double expected = r >= 0.3f ? albedo_by_quadrature(sp, wo) : 1.0;
       std::printf("glass roughness %.1f side %+.0f: albedo %.4f by quadrature, %.4f +- %.4f sampled\n", r, side, expected,
