@@ -3,7 +3,8 @@
   blender -b --factory-startup --python bench/blender_addon.py -- \
       --zip build/lantern-blender-addon.zip --lantern build/bin/lantern
 
-1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart), flat and auto-smooth;
+1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart): a flat grid, the
+   same with auto smooth, then also image-textured (UVs), and a curved auto-smooth sphere;
 2. time from F12 (bpy.ops.render.render) to the first pixels in the Render Result;
 3. Blender-side overhead against the CLI on the same scene: scenes/glossy-interior.gltf
    imported into Blender and rendered by Lantern there, against `lantern render`
@@ -76,6 +77,29 @@ def main():
     best = best_render(engine)
     rows.append(("export of the same with auto smooth (split normals)", "%.3f s" % best["convert_seconds"],
                  "target < 1 s"))
+    # The same grid with an image texture: UVs per face corner too.
+    img = bpy.data.images.new("bench_texture", 64, 64)
+    img.filepath_raw = "/tmp/lantern_bench_texture.png"
+    img.file_format = "PNG"
+    img.save()
+    mat = bpy.data.materials.new("bench_textured")
+    mat.use_nodes = True
+    tex = mat.node_tree.nodes.new("ShaderNodeTexImage")
+    tex.image = img
+    mat.node_tree.links.new(tex.outputs["Color"], mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
+    grid.data.materials.append(mat)
+    best = best_render(engine)
+    rows.append(("export of the same, auto smooth and image-textured (split normals and UVs)",
+                 "%.3f s" % best["convert_seconds"], "target < 1 s"))
+    # A curved auto-smooth mesh: every vertex has its own normal, shared by its corners.
+    bpy.data.objects.remove(grid)
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=1002, ring_count=500, radius=2, location=(0, 0, 0))
+    sphere = bpy.context.active_object
+    bpy.ops.object.shade_smooth()
+    sphere.data.use_auto_smooth = True
+    best = best_render(engine)
+    rows.append(("export of a %d-triangle UV sphere with auto smooth (curved)" % best["triangles"],
+                 "%.3f s" % best["convert_seconds"], "target < 1 s"))
 
     # 3: the same glTF through Blender and through the CLI.
     scene = os.path.join(ROOT, "scenes", "glossy-interior.gltf")

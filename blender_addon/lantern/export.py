@@ -279,21 +279,11 @@ class Exporter:
             smooth = np.empty(len(me.polygons), bool)
             me.polygons.foreach_get("use_smooth", smooth)
             needs_uv = me.uv_layers.active is not None and any(self.uses_texture(m) for m in slots)
-            split = me.has_custom_normals or (me.use_auto_smooth and smooth.any()) or (smooth.any() and not smooth.all())
-            if needs_uv:
-                arrays = _split_by_loop(me, co, n)
-            elif split:
-                arrays = _split_by_corner(me, co, n)
+            if me.has_custom_normals or (me.use_auto_smooth and smooth.any()) or (smooth.any() and not smooth.all()):
+                normals = "split"
             else:
-                # Flat everywhere (the triangles' own normals) or smooth
-                # everywhere (the vertex normals): shared vertices.
-                tri = np.empty(n * 3, np.int32)
-                me.loop_triangles.foreach_get("vertices", tri)
-                vn = None
-                if smooth.all():
-                    vn = np.empty((len(me.vertices), 3), np.float32)
-                    me.vertices.foreach_get("normal", vn.ravel())
-                arrays = dict(positions=co.reshape(-1, 3), normals=vn, uv=None, indices=tri.astype(np.uint32))
+                normals = "smooth" if smooth.all() else "flat"
+            arrays = _corner_arrays(me, co.reshape(-1, 3), n, normals, needs_uv)
             arrays.update(material_index=mat, slots=slots, count=n)
         finally:
             if not borrowed:
@@ -443,47 +433,60 @@ def _vec(x, y, z):
     return Vector((x, y, z))
 
 
-def _split_by_loop(me, co, n):
-    """UVs (and split normals) differ per face corner: one vertex per loop,
-    as Blender stores them, so seams and sharp edges both come out right."""
-    me.calc_normals_split()
-    loops = np.empty(n * 3, np.int32)
-    me.loop_triangles.foreach_get("loops", loops)
-    lv = np.empty(len(me.loops), np.int32)
-    me.loops.foreach_get("vertex_index", lv)
-    normals = np.empty(len(me.loops) * 3, np.float32)
-    me.loops.foreach_get("normal", normals)
-    uv = np.empty(len(me.loops) * 2, np.float32)
-    me.uv_layers.active.data.foreach_get("uv", uv)
-    uv = uv.reshape(-1, 2)
-    uv[:, 1] = 1 - uv[:, 1]  # Blender's v runs up the image, Lantern's (glTF's) down
-    return dict(positions=np.ascontiguousarray(co.reshape(-1, 3)[lv]), normals=normals.reshape(-1, 3),
-                uv=uv, indices=loops.astype(np.uint32))
+
+def _rows(a):
+    """A C-contiguous (N, k) float32 array viewed as N opaque items of 4k
+    bytes: numpy gathers and scatters whole rows at once, twice as fast."""
+    return a.view(np.dtype((np.void, 4 * a.shape[1]))).ravel()
 
 
-def _split_by_corner(me, co, n):
-    """Split normals without UVs (auto smooth, custom normals, mixed flat and
-    smooth faces): a triangle corner shares its vertex wherever its split
-    normal is bit for bit the vertex normal, which is everywhere but along
-    sharp edges, and gets a vertex of its own elsewhere. Blender 3.4 reads a
-    triangle's corner normals and vertices several times faster than the
-    loops' vertex indices and normals (0.22 s against 0.48 s for 1M
-    triangles), which is what keeps a 1M-triangle auto-smooth export under
-    a second."""
-    me.calc_normals_split()
+def _corner_arrays(me, positions, n, normals, uv):
+    """The triangles' vertex arrays. Blender keeps normals and UVs per face
+    corner; Lantern per vertex. Each vertex takes the values of one of its
+    corners, and a corner shares the vertex wherever its own values are
+    those bit for bit, which is everywhere but along sharp edges, UV seams
+    and custom normals (Blender gives every corner of a smooth fan the same
+    split normal); elsewhere a corner gets a vertex of its own. `normals` is
+    "flat" (none: Lantern uses the triangles' own), "smooth" (the vertex
+    normals) or "split" (Blender's split normals: auto smooth, custom, mixed
+    faces). Everything is read per triangle corner (loop_triangles' vertices
+    and split_normals), which Blender 3.4 reads several times faster than
+    the loops' vertex indices and normals: 0.22 s against 0.48 s for 1M
+    triangles, what keeps a 1M-triangle auto-smooth export under a second."""
     corner_vertex = np.empty(n * 3, np.int32)
     me.loop_triangles.foreach_get("vertices", corner_vertex)
-    corner_normal = np.empty((n * 3, 3), np.float32)
-    me.loop_triangles.foreach_get("split_normals", corner_normal.ravel())
-    vn = np.empty((len(me.vertices), 3), np.float32)
-    me.vertices.foreach_get("normal", vn.ravel())
-    shared = np.take(vn, corner_vertex, axis=0)
-    a, b = corner_normal.view(np.int32), shared.view(np.int32)
-    own = np.flatnonzero((a[:, 0] != b[:, 0]) | (a[:, 1] != b[:, 1]) | (a[:, 2] != b[:, 2]))
-    positions = co.reshape(-1, 3)
+    vertices = len(positions)
+    per_vertex, per_corner = {}, {}  # name -> the values each vertex carries / each corner has
+    if normals == "smooth":
+        per_vertex["normals"] = np.empty((vertices, 3), np.float32)
+        me.vertices.foreach_get("normal", per_vertex["normals"].ravel())
+    elif normals == "split":
+        me.calc_normals_split()
+        per_corner["normals"] = np.empty((n * 3, 3), np.float32)
+        me.loop_triangles.foreach_get("split_normals", per_corner["normals"].ravel())
+    if uv:
+        loops = np.empty(n * 3, np.int32)
+        me.loop_triangles.foreach_get("loops", loops)
+        loop_uv = np.empty((len(me.loops), 2), np.float32)
+        me.uv_layers.active.data.foreach_get("uv", loop_uv.ravel())
+        loop_uv[:, 1] = 1 - loop_uv[:, 1]  # Blender's v runs up the image, Lantern's (glTF's) down
+        per_corner["uv"] = _rows(loop_uv).take(loops).view(np.float32).reshape(-1, 2)
+    differs = np.zeros(n * 3, bool)
+    for name, value in per_corner.items():
+        per_vertex[name] = np.zeros((vertices, value.shape[1]), np.float32)
+        if name == "normals":
+            per_vertex[name][:, 2] = 1  # a valid normal for loose vertices, which no corner names
+        vertex_rows = _rows(per_vertex[name])
+        vertex_rows[corner_vertex] = _rows(value)  # one of its corners' values per vertex
+        have, want = value.view(np.int32), vertex_rows.take(corner_vertex).view(np.int32).reshape(value.shape)
+        for k in range(value.shape[1]):
+            differs |= have[:, k] != want[:, k]
+    own = np.flatnonzero(differs)
     indices = corner_vertex.astype(np.uint32)
-    indices[own] = len(positions) + np.arange(len(own), dtype=np.uint32)
+    arrays = dict(positions=positions, normals=per_vertex.get("normals"), uv=per_vertex.get("uv"), indices=indices)
     if len(own):
-        positions = np.concatenate([positions, positions[corner_vertex[own]]])
-        vn = np.concatenate([vn, corner_normal[own]])
-    return dict(positions=positions, normals=vn, uv=None, indices=indices)
+        indices[own] = vertices + np.arange(len(own), dtype=np.uint32)
+        arrays["positions"] = np.concatenate([positions, positions[corner_vertex[own]]])
+        for name, value in per_vertex.items():
+            arrays[name] = np.concatenate([value, per_corner[name][own] if name in per_corner else value[corner_vertex[own]]])
+    return arrays

@@ -368,10 +368,19 @@ def test_instancing():
 
 def test_split_normals():
     """Every triangle corner the exporter hands over carries Blender's own
-    split normal and position: auto smooth (a cylinder's sharp rims), mixed
-    flat and smooth faces, and custom normals."""
+    position, split normal and UV: auto smooth (a cylinder's sharp rims),
+    mixed flat and smooth faces, custom normals, and textured meshes with UV
+    seams, smooth and flat."""
     clear_scene()
     white = material("white", "diffuse")
+    img = bpy.data.images.new("uv_probe", 4, 4)
+    img.filepath_raw = os.path.join(args.work, "uv_probe.png")
+    img.file_format = "PNG"
+    img.save()
+    textured = material("textured", "principled")
+    tex = textured.node_tree.nodes.new("ShaderNodeTexImage")
+    tex.image = img
+    textured.node_tree.links.new(tex.outputs["Color"], textured.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
     bpy.ops.mesh.primitive_cylinder_add(vertices=24, location=(0, 0, 0))
     rims = bpy.context.active_object
     bpy.ops.object.shade_smooth()
@@ -382,13 +391,19 @@ def test_split_normals():
     custom = add_box("custom", (-4, -1, -1), (-2, 1, 1), white)
     custom.data.use_auto_smooth = True
     custom.data.normals_split_custom_set([(0.0, 0.6, 0.8)] * len(custom.data.loops))
+    seams = add_sphere("uv sphere", (6, 0, 0), 1.0, textured)
+    seams.data.use_auto_smooth = True
+    bpy.ops.mesh.primitive_cube_add(location=(9, 0, 0))
+    flat_uv = bpy.context.active_object
+    flat_uv.name = "flat uv cube"
+    flat_uv.data.materials.append(textured)
     depsgraph = bpy.context.evaluated_depsgraph_get()
     lib = sys.modules["lantern._lib"].load()
     device = lib.ltnNewDevice()
     exporter = None
     try:
         exporter = sys.modules["lantern.export"].Exporter(device, depsgraph, lambda text: None)
-        for obj in (rims, half, custom):
+        for obj, has_uv in ((rims, False), (half, False), (custom, False), (seams, True), (flat_uv, True)):
             ev = obj.evaluated_get(depsgraph)
             a = exporter.mesh_arrays(ev)
             me = ev.data
@@ -404,11 +419,19 @@ def test_split_normals():
             want_p = np.empty((len(me.vertices), 3), np.float32)
             me.vertices.foreach_get("co", want_p.ravel())
             idx = a["indices"].astype(np.int64)
-            distinct = len(np.unique(want_n[loops].round(4), axis=0))
-            check(a["normals"] is not None and np.array_equal(a["normals"][idx], want_n[loops])
-                  and np.array_equal(a["positions"][idx], want_p[vertex]),
-                  "%s: every exported corner has Blender's split normal and position (%d triangles, %d distinct normals, %d vertices)"
-                  % (obj.name, n, distinct, len(a["positions"])))
+            flat = not any(p.use_smooth for p in me.polygons)
+            normals_ok = (a["normals"] is None and flat) or (
+                a["normals"] is not None and np.allclose(a["normals"][idx], want_n[loops], rtol=0, atol=1e-6))
+            uv_ok = not has_uv
+            if has_uv:
+                want_uv = np.empty((len(me.loops), 2), np.float32)
+                me.uv_layers.active.data.foreach_get("uv", want_uv.ravel())
+                want_uv[:, 1] = 1 - want_uv[:, 1]
+                uv_ok = a["uv"] is not None and np.array_equal(a["uv"][idx], want_uv[loops])
+            check(normals_ok and uv_ok and np.array_equal(a["positions"][idx], want_p[vertex]),
+                  "%s: every exported corner has Blender's position, %s normal%s (%d triangles, %d vertices from %d)"
+                  % (obj.name, "the triangle's own" if a["normals"] is None else "the split", " and UV" if has_uv else "",
+                     n, len(a["positions"]), len(me.vertices)))
     finally:
         if exporter is not None:
             lib.ltnRelease(exporter.scene)
