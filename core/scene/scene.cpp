@@ -88,8 +88,8 @@ struct AlphaCoverage {
       if (m.alpha_mode == AlphaMode::Opaque) continue;
       float u = RTCHitN_u(args->hit, args->N, i), w = RTCHitN_v(args->hit, args->N, i);
       float alpha = m.alpha;
-      if (m.base_color_texture.valid())
-        alpha *= s->texture(uint32_t(m.base_color_texture.texture)).alpha_lookup(s->texture_uv_at(m.base_color_texture, prim, u, w));
+      if (const TextureRef& ref = m.base_color_texture; ref.valid())
+        alpha *= s->texture(uint32_t(ref.texture)).alpha_lookup(s->texture_uv_at(ref, prim, u, w));
       float threshold = m.alpha_mode == AlphaMode::Mask
                             ? m.alpha_cutoff
                             : hash_unit({prim, bits(RTCRayN_org_x(args->ray, args->N, i)), bits(RTCRayN_org_y(args->ray, args->N, i)),
