@@ -111,24 +111,25 @@ def main():
     bpy.ops.import_scene.gltf(filepath=scene)
     bpy.context.scene.camera = next(o for o in bpy.context.scene.objects if o.type == "CAMERA")
     setup_lantern(640, 480, 64)
-    blender_wall = []
+    # Interleaved, Blender then CLI, three times: this machine's speed drifts
+    # by 10% between minutes, which back-to-back blocks of runs would read as overhead.
+    blender_wall, cli_wall = [], []
     for _ in range(3):
         t0 = time.perf_counter()
         bpy.ops.render.render(write_still=True)
         blender_wall.append(time.perf_counter() - t0)
-    cli_wall = []
-    for _ in range(3):
         t0 = time.perf_counter()
         subprocess.run([args.lantern, "render", scene, "-o", "/tmp/lantern_bench_cli.exr", "--width", "640", "--height",
                         "480", "--spp", "64", "-q"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         cli_wall.append(time.perf_counter() - t0)
+    print("Blender runs %s s, CLI runs %s s" % (["%.2f" % x for x in blender_wall], ["%.2f" % x for x in cli_wall]), flush=True)
     b, c = min(blender_wall), min(cli_wall)
     rows.append(("glossy-interior 640x480 64 spp in Blender (F12 to done)", "%.2f s" % b, ""))
     rows.append(("the same with the CLI (process start to image written)", "%.2f s" % c, ""))
     rows.append(("Blender-side overhead", "%+.1f%%" % (100 * (b - c) / c), "target <= 10%"))
 
     lines = ["# The Blender add-on's costs", "",
-             "Measured inside headless Blender 3.4.1 on this 2-core machine by bench/blender_addon.py; best of 3.", "",
+             "Measured inside headless Blender 3.4.1 on this 2-core machine by bench/blender_addon.py; best of 3 (renders interleaved with the CLI's).", "",
              "| what | measured | note |", "|---|---|---|"] + ["| %s | %s | %s |" % r for r in rows]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(ROOT, "bench", "results", "blender_addon.md"), "w") as f:
