@@ -433,7 +433,6 @@ def _vec(x, y, z):
     return Vector((x, y, z))
 
 
-
 def _rows(a):
     """A C-contiguous (N, k) float32 array viewed as N opaque items of 4k
     bytes: numpy gathers and scatters whole rows at once, twice as fast."""
