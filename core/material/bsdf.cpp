@@ -231,6 +231,23 @@ struct LocalFrame {
   }
 };
 
+// Cycles' bump shadowing term (Chiang, Li and Burley 2019, "Taming the
+// Shadow Terminator"), which Cycles 3.4 applies to diffuse lobes whose normal
+// a normal map moved off the interpolated one: light that grazes the smooth
+// surface reaches a bump tilted towards it only partly. g is the ratio of the
+// cosine the smooth surface sees to the one the bump sees (divided by the
+// tilt's cosine); below 1 it fades smoothly (g + g^2 - g^3) to 0. It scales f
+// only, not the sampling density. Where no map moved the normal, 1.
+float bump_shadowing(const ShadingPoint& sp, const LocalFrame& f, Vec3 wi) {
+  if (is_black(sp.ns - sp.ns_smooth)) return 1;
+  Vec3 smooth = f.outside ? sp.ns_smooth : -sp.ns_smooth, n = f.frame.n;
+  float denominator = dot(n, wi) * dot(smooth, n);
+  float g = denominator > 0 ? dot(smooth, wi) / denominator : 0;
+  if (g >= 1) return 1;
+  if (g <= 0) return 0;
+  return g + g * g - g * g * g;
+}
+
 // A lobe must not send light through a surface the geometric normal says it
 // cannot cross (reflection), or keep it on wo's side (refraction).
 bool reflects(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) * dot(wi, sp.ng) > 0; }
@@ -248,7 +265,7 @@ Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
   Vec3 value(0.0f);
   if (l.p_diffuse > 0 && same && li.z > 0) {
     float v = l.diffuse_lambert ? li.z * kInvPi : principled_diffuse(l.roughness, lo, li);
-    value += l.diffuse * v;
+    value += l.diffuse * (v * bump_shadowing(sp, f, wi));
     pdf += l.p_diffuse * cosine_hemisphere_pdf(li.z);
   }
   if (l.specular > 0 && !l.spec_delta && same) {
@@ -311,8 +328,8 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
     if (l.diffuse_lambert && l.p_diffuse == 1) {
       // Lambert alone: f cos / pdf is the colour, no mixture to weigh.
       s.pdf = l.p_diffuse * cosine_hemisphere_pdf(li.z);
-      s.weight = l.diffuse;
-      return true;
+      s.weight = l.diffuse * bump_shadowing(sp, f, s.wi);
+      return !is_black(s.weight);
     }
   } else if (uc < l.p_diffuse + l.p_specular) {
     if (l.spec_delta) {

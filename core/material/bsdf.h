@@ -40,6 +40,7 @@ struct ShadingPoint {
   Vec3 base_color;
   float roughness = 0, metallic = 0, transmission = 0;
   Vec3 ng, ns;
+  Vec3 ns_smooth;  // the interpolated normal before any normal map (Cycles' sd->N)
   // The material's own values, without textures.
   static ShadingPoint of(const Material& m, Vec3 ng, Vec3 ns) {
     ShadingPoint sp;
@@ -49,7 +50,7 @@ struct ShadingPoint {
     sp.metallic = m.metallic;
     sp.transmission = m.transmission;
     sp.ng = ng;
-    sp.ns = ns;
+    sp.ns = sp.ns_smooth = ns;
     return sp;
   }
 };

@@ -91,6 +91,52 @@ TEST(Diffuse, SamplingMatchesEvaluation) {
   EXPECT_EQ(bsdf_eval(sp, wo, Vec3(0, 0, -1)).x, 0.0f);
 }
 
+// A normal map tilts the diffuse lobe's normal; as in Cycles 3.4, light that
+// grazes the smooth surface then reaches the bump only partly (bsdf.cpp,
+// bump_shadowing): f is scaled by g + g^2 - g^3, g = cos(smooth, wi) /
+// (cos(n, wi) cos(smooth, n)), and sampling stays consistent with it.
+TEST(Diffuse, NormalMappedLobeTakesCyclesBumpShadowing) {
+  Material m;
+  m.base_color = Vec3(0.5f);
+  const Vec3 up(0, 0, 1), tilted = normalize(Vec3(0.6f, 0, 0.8f));
+  ShadingPoint mapped = ShadingPoint::of(m, up, up);
+  mapped.ns = tilted;
+  ShadingPoint plain = ShadingPoint::of(m, up, tilted);  // an interpolated normal: no term
+  const Vec3 wo = up;  // its mirror direction about the tilted normal clears the surface: no bending
+  const Vec3 grazing = normalize(Vec3(1, 0, 0.2f));
+  float lambert = 0.5f / kPi * dot(tilted, grazing);
+  float g = dot(up, grazing) / (dot(tilted, grazing) * dot(up, tilted));
+  ASSERT_GT(g, 0.2f);
+  ASSERT_LT(g, 0.5f);
+  EXPECT_NEAR(bsdf_eval(mapped, wo, grazing).x, lambert * (g + g * g - g * g * g), 1e-6);
+  EXPECT_NEAR(bsdf_eval(plain, wo, grazing).x, lambert, 1e-6);
+  // Light along the bump's own normal is not shadowed (g = 1).
+  EXPECT_NEAR(bsdf_eval(mapped, wo, tilted).x, 0.5f / kPi, 1e-6);
+  // Light below the smooth surface reaches no bump (g < 0), though the tilted lobe faces it.
+  EXPECT_EQ(bsdf_eval(mapped, wo, normalize(Vec3(1, 0, -0.1f))).x, 0.0f);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(0, 1);
+  Material principled;
+  principled.kind = MaterialKind::Principled;
+  principled.base_color = Vec3(0.5f);
+  principled.roughness = 0.5f;
+  ShadingPoint mapped_principled = ShadingPoint::of(principled, up, up);
+  mapped_principled.ns = tilted;
+  for (const ShadingPoint* sp : {&mapped, &mapped_principled}) {
+    int accepted = 0;
+    for (int i = 0; i < 2000; ++i) {
+      BsdfSample s;
+      if (!bsdf_sample(*sp, wo, {U(rng), U(rng)}, U(rng), s)) continue;
+      ++accepted;
+      float pdf;
+      Vec3 f = bsdf_eval(*sp, wo, s.wi, pdf);
+      ASSERT_GT(pdf, 0);
+      EXPECT_NEAR(f.x / pdf, s.weight.x, 1e-4 * (1 + s.weight.x));
+    }
+    EXPECT_GT(accepted, 1500);
+  }
+}
+
 TEST(Warp, ConcentricDiskStaysInDisk) {
   for (float a = 0; a <= 1; a += 0.125f)
     for (float b = 0; b <= 1; b += 0.125f) {

@@ -317,7 +317,9 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
     EXPECT_GE(loss, 0.0);
     EXPECT_LT(loss, r < 0.5f ? 0.03 : 0.7);
     previous_loss = loss;
-    if (r == 1.0f) EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1)), 0.5);
+    if (r == 1.0f) {
+      EXPECT_LT(albedo_by_quadrature(sp, Vec3(0, 0, 1)), 0.5);
+    }
   }
   // A rough dielectric (white glass): reflection + refraction, radiance
   // transport (no 1/eta^2 in Lantern's convention, see bsdf.h), from both sides. From inside, microfacets that

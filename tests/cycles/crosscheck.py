@@ -54,10 +54,7 @@ def main():
     ap.add_argument("--height", type=int, default=48)
     ap.add_argument("--spp", type=int, default=512)
     ap.add_argument("--blender", default="blender")
-    # textured-floor (normal map) is off by 1.7-2.1% and 2.2x the per-pixel
-    # noise against Cycles (issue 7, still open), so ./test.sh leaves it out;
-    # run it with --check textured-floor.
-    ap.add_argument("--check", nargs="+", default=["cornell-box", "cornell-glass", "materials"])
+    ap.add_argument("--check", nargs="+", default=["cornell-box", "cornell-glass", "materials", "textured-floor"])
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     cycles_script = os.path.join(args.scenes, "reference", "render_cycles.py")
