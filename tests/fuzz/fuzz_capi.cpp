@@ -139,14 +139,18 @@ void set_renderer_parameter(LTNRenderer renderer, Input& in) {
   }
 }
 
+// Every input renders at least once, so these set the cost of an execution.
+// A few hundred photons exercise every phase (importons, both maps, light
+// ids, the kd-trees) as well as thousands do, at about half the time per
+// input under ASan; the input can still raise them (set_renderer_parameter).
 void apply_fast_defaults(LTNRenderer renderer) {
   ltnSetInt(renderer, "width", 8);
   ltnSetInt(renderer, "height", 6);
   ltnSetInt(renderer, "spp", 1);
   ltnSetInt(renderer, "threads", 1);
-  ltnSetInt(renderer, "photon.count", 2000);
-  ltnSetInt(renderer, "light.photons", 2000);
-  ltnSetInt(renderer, "photon.importons", 64);
+  ltnSetInt(renderer, "photon.count", 256);
+  ltnSetInt(renderer, "light.photons", 256);
+  ltnSetInt(renderer, "photon.importons", 16);
 }
 
 void read_back(LTNRenderer renderer, LTNScene scene, Input& in) {
