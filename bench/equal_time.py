@@ -2,12 +2,15 @@
 """Equal-time error against the Cycles reference: Lantern vs Blender Cycles.
 
   bench/equal_time.py [--scenes cornell-box cornell-glass] [--budgets 1 2 4 8]
-                      [--integrators path]
+                      [--integrators path] [--seeds 3 4 5]
 
 Both renderers get the same render time (Lantern's --time, Cycles'
-cycles.time_limit) at 256x192 on this machine, in one run, seed 3 (the
-references used seeds 1 and 2, so errors and reference noise are
-independent). Start-up and scene load are excluded from the budget and
+cycles.time_limit) at 256x192 on this machine, in one run, seed 3 unless
+--seeds says otherwise (the references used seeds 1 and 2, so errors and
+reference noise are independent). With several seeds each renderer renders
+once per seed, the table has a row per seed, and a second table compares the
+renderers by their MSE averaged over the seeds: a single run's ratio moves by
+10-15% with the seed and with this machine's speed from minute to minute. Start-up and scene load are excluded from the budget and
 reported apart. Errors are measured against the mean of the two committed
 reference renders (scenes/reference/<scene>.seed{1,2}.exr); the reference's
 own noise (half the RMS of their difference) is printed beside them.
@@ -67,6 +70,7 @@ def main():
     ap.add_argument("--integrators", nargs="+", default=["path"])
     ap.add_argument("--name", default="equal_time", help="results file name (without .md)")
     ap.add_argument("--set", dest="sets", action="append", default=[], help="renderer parameter for Lantern, name=value")
+    ap.add_argument("--seeds", nargs="+", type=int, default=[3], help="one render per renderer and seed (not 1 or 2: the references')")
     args = ap.parse_args()
     os.makedirs(RESULTS, exist_ok=True)
     tmp = TMP
@@ -77,20 +81,24 @@ def main():
         curves = {}
         last = {}
         for budget in args.budgets:
-            for name in args.integrators + ["cycles"]:
-                out = os.path.join(tmp, "%s_%s_%g.exr" % (scene, name, budget))
-                if name == "cycles":
-                    render, wall = render_cycles(scene, out, budget)
-                    spp = -1  # Cycles records only the requested count, not what a time limit reached
-                else:
-                    st = render_lantern(scene, out, seconds=budget, integrator=name, sets=args.sets)
-                    render, spp, wall = st["preprocess_seconds"] + st["render_seconds"], st["spp_done"], st["wall"]
-                img = read_rgb(out)
-                rmse, rel = errors(img, ref)
-                curves.setdefault(name, []).append((render, rmse))
-                last[name] = img
-                rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise, region_mse(img, ref, scene)))
-                print("%s %gs %s: rmse %.5f relMSE %.5f spp %d" % (scene, budget, name, rmse, rel, spp), flush=True)
+            for seed in args.seeds:
+                for name in args.integrators + ["cycles"]:
+                    out = os.path.join(tmp, "%s_%s_%g_seed%d.exr" % (scene, name, budget, seed))
+                    if name == "cycles":
+                        render, wall = render_cycles(scene, out, budget, seed=seed)
+                        spp = -1  # Cycles records only the requested count, not what a time limit reached
+                    else:
+                        st = render_lantern(scene, out, seconds=budget, integrator=name, sets=args.sets, seed=seed)
+                        render, spp, wall = st["preprocess_seconds"] + st["render_seconds"], st["spp_done"], st["wall"]
+                    img = read_rgb(out)
+                    rmse, rel = errors(img, ref)
+                    if seed == args.seeds[0]:  # the plots show the first seed
+                        curves.setdefault(name, []).append((render, rmse))
+                        last[name] = img
+                    rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise,
+                                 region_mse(img, ref, scene), seed))
+                    print("%s %gs seed %d %s: rmse %.5f relMSE %.5f spp %d" % (scene, budget, seed, name, rmse, rel, spp),
+                          flush=True)
         plt.figure(figsize=(5, 3.6))
         for name, pts in curves.items():
             t, e = zip(*pts)
@@ -110,20 +118,35 @@ def main():
                          "%s %s |error| at %gs" % (scene, name, args.budgets[-1]), vmax)
 
     lines = ["# Equal-time error against the Cycles reference", "",
-             "256x192, seed 3, both renderers on all cores of this machine in one run. "
+             "256x192, seed%s %s, both renderers on all cores of this machine in one run. " % (
+                 "s" if len(args.seeds) > 1 else "", ", ".join(map(str, args.seeds))) +
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
              "'overhead' is start-up and scene load outside the render budget.", "",
-             "| scene | budget s | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    cyc = {(r[0], r[1]): r[6] for r in rows if r[2] == "cycles"}
-    cyc_region = {(r[0], r[1]): r[9] for r in rows if r[2] == "cycles"}
+             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    cyc = {(r[0], r[1], r[10]): r[6] for r in rows if r[2] == "cycles"}
+    cyc_region = {(r[0], r[1], r[10]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
-        ratio = r[6] / cyc[(r[0], r[1])]
+        ratio = r[6] / cyc[(r[0], r[1], r[10])]
         region = "-" if np.isnan(r[9]) else "%.6f" % r[9]
-        region_ratio = "-" if np.isnan(r[9]) else "%.1fx" % (cyc_region[(r[0], r[1])] / r[9])
+        region_ratio = "-" if np.isnan(r[9]) else "%.1fx" % (cyc_region[(r[0], r[1], r[10])] / r[9])
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s |" % (
-            r[0], r[1], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio))
+        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s |" % (
+            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio))
+    if len(args.seeds) > 1:
+        lines += ["", "Over the %d seeds: RMSE from the MSE averaged over the seeds, and the range of the per-seed ratios." % len(args.seeds), "",
+                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios |",
+                  "|---|---|---|---|---|---|---|"]
+        groups = {}
+        for r in rows:
+            groups.setdefault((r[0], r[1], r[2]), []).append(r)
+        for (scene, budget, name), rs in groups.items():
+            rmse = np.sqrt(np.mean([r[6] ** 2 for r in rs]))
+            cycles_rmse = np.sqrt(np.mean([cyc[(scene, budget, r[10])] ** 2 for r in rs]))
+            per_seed = [r[6] / cyc[(scene, budget, r[10])] for r in rs]
+            spp = "-" if rs[0][5] < 0 else "%.0f" % np.mean([r[5] for r in rs])
+            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f |" % (
+                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed)))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
         f.write(text)

@@ -22,7 +22,8 @@ bin="$root/build/bin"
   "$bin/cancel_latency" "$root/scenes/cornell-glass.gltf" 20
 } > "$results/throughput.md"
 # issue 2: path vs Cycles; issue 3: photon vs path vs Cycles on the photon scenes
-/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --name equal_time
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --seeds 3 4 5 \
+  --name equal_time
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-glass indirect-caustic door-slit --budgets 2 4 8 16 \
   --integrators path photon --name equal_time_photon_scenes
 # issue 7: glossy and rough materials
