@@ -29,12 +29,14 @@ add_library(lantern_core STATIC
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb PkgConfig::OIIO)
+# stb_image, which tinygltf decodes images with: the loader reads image
+# headers with it before decoding (io/gltf_loader.cpp, load_image_checked).
+find_library(STB_LIBRARY stb REQUIRED)
+target_include_directories(lantern_core SYSTEM PRIVATE /usr/include/stb)
+target_link_libraries(lantern_core PUBLIC ${STB_LIBRARY})
 if(LANTERN_FUZZ)
   # The fuzz build instruments the glTF parser as well (see io/tinygltf_impl.cpp).
-  find_library(STB_LIBRARY stb REQUIRED)
   target_sources(lantern_core PRIVATE io/tinygltf_impl.cpp)
-  target_include_directories(lantern_core SYSTEM PRIVATE /usr/include/stb)
-  target_link_libraries(lantern_core PUBLIC ${STB_LIBRARY})
 else()
   target_link_libraries(lantern_core PUBLIC TinyGLTF::TinyGLTF)
 endif()

@@ -1,5 +1,6 @@
 #include "io/gltf_loader.h"
 
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -24,6 +25,36 @@ using tinygltf::Model;
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_transmission", "KHR_materials_ior",
                                                     "KHR_materials_emissive_strength", "KHR_lights_punctual",
                                                     "KHR_materials_specular", "KHR_texture_transform"};
+
+// stb_image (which tinygltf decodes with) allocates whatever size an image's
+// header declares, and several of the formats it accepts fill that size from
+// a few bytes (RLE, or a JPEG read past its end): a 10 kB .glb that
+// tests/fuzz made asked for 3 GB and 19 s. So the header is read first, and
+// an image is not decoded if it would exceed the memory budget, or if its
+// pixels would outnumber its bytes by more than 4096 to 1 beyond 16 MiB
+// (deflate, PNG's compression, stops near 1032 to 1). It is then left
+// undecoded, with a warning, like any image stb cannot read.
+bool load_image_checked(tinygltf::Image* image, int index, std::string* err, std::string* warn, const unsigned char* bytes,
+                        int size) {
+  int w = 0, h = 0, components = 0;
+  if (stbi_info_from_memory(bytes, size, &w, &h, &components)) {
+    double pixel_bytes = double(w) * h * components * (stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1);
+    std::string what = "image " + std::to_string(index) + " (" + std::to_string(w) + " x " + std::to_string(h) + ")";
+    try {
+      // 8-bit texels become float RGB and alpha, in the description and the scene.
+      check_scene_allocation(double(w) * h * 16 * 2 + pixel_bytes, what, "the image's resolution");
+      if (pixel_bytes > 16.0 * (1 << 20) && pixel_bytes > 4096.0 * size)
+        throw Error(ErrorCode::InvalidScene, what + " declares " + std::to_string(int64_t(pixel_bytes)) +
+                                                 " bytes of pixels in only " + std::to_string(size) +
+                                                 " bytes, more than a PNG or JPEG can hold");
+    } catch (const Error& e) {
+      if (warn) *warn += std::string(e.what()) + ": not decoded\n";
+      image->image.clear();
+      return true;  // an undecoded image: its textures are ignored, with a warning
+    }
+  }
+  return tinygltf::LoadImageData(image, index, err, warn, 0, 0, bytes, size, nullptr);
+}
 
 class Loader {
  public:
@@ -487,7 +518,8 @@ class Loader {
     try {
       const unsigned char* bytes = view_bytes(im.bufferView);
       if (bv->byteLength > size_t(INT32_MAX)) throw Error(ErrorCode::InvalidScene, "image larger than 2 GiB");
-      if (!tinygltf::LoadImageData(&copy, src, &err, &warn, 0, 0, bytes, int(bv->byteLength), nullptr)) copy.image.clear();
+      if (!load_image_checked(&copy, src, &err, &warn, bytes, int(bv->byteLength))) copy.image.clear();
+      if (!warn.empty()) warn_once("glTF: " + warn.substr(0, warn.find_last_not_of('\n') + 1));
     } catch (const Error& e) {
       warn_once("image " + std::to_string(src) + ": " + e.what());
       copy.image.clear();
@@ -573,8 +605,9 @@ class Loader {
 // come with tinygltf's own correctly sized bytes.
 bool decode_image_from_uri(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
                            int height, const unsigned char* bytes, int size, void* user) {
+  (void)width, (void)height, (void)user;  // tinygltf passes 0, 0 and our null
   if (image->bufferView >= 0) return true;
-  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, user);
+  return load_image_checked(image, index, err, warn, bytes, size);
 }
 
 bool is_binary_gltf(const std::string& path) {

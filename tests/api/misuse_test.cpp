@@ -427,6 +427,35 @@ TEST(FuzzFindings, EachCrashIsNowAClearError) {
   EXPECT_NE(msg.find("names camera 3, which does not exist"), std::string::npos) << msg;
 }
 
+// An image whose header declares far more pixels than its bytes could hold
+// (fuzz_gltf: a 10 kB .glb asked stb_image for 371 MB of TGA pixels, and the
+// scene for 3 GB, in 19 s): it is not decoded, with a warning naming it.
+TEST(FuzzFindings, ImagesDeclaringMorePixelsThanTheirBytesHoldAreNotDecoded) {
+  // An RLE greyscale TGA of 8192 x 8192 (stb_image reads TGA whatever the
+  // mime type says), one run of 128 pixels, then nothing: stb would read
+  // zeros past the end and fill all 64 MiB.
+  const unsigned char tga[] = {0, 0, 11, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x00, 0x20, 0x00, 0x20, 8, 0, 0xff, 0x80};
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  std::string gltf = triangle_gltf(pos, idx);
+  gltf.replace(gltf.find("\"attributes\":{\"POSITION\":0}"), 27, "\"attributes\":{\"POSITION\":0},\"material\":0");
+  gltf.insert(gltf.rfind('}'), ",\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
+                                "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"data:image/png;base64," +
+                                    base64(std::string(reinterpret_cast<const char*>(tga), sizeof tga)) + "\"}]");
+  Device dev;
+  Log log;
+  ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
+  LTNScene s = ltnNewScene(dev.get());
+  ASSERT_EQ(ltnSceneLoadGLTF(s, write_file("image-bomb.gltf", gltf).c_str(), nullptr), LTN_ERROR_NONE) << take_error();
+  ASSERT_EQ(ltnCommit(s), LTN_ERROR_NONE) << take_error();
+  EXPECT_TRUE(log.contains("image 0 (8192 x 8192) declares 67108864 bytes of pixels in only 20 bytes")) << log.lines.size();
+  EXPECT_TRUE(log.contains("texture 0 has no decodable image"));
+  LTNSceneInfo info;
+  ASSERT_EQ(ltnGetSceneInfo(s, &info), LTN_ERROR_NONE);
+  EXPECT_LT(info.bytes, uint64_t(1) << 20) << "the texture was decoded after all";
+  ltnRelease(s);
+}
+
 // Accessors whose type, stride or size does not fit their data.
 TEST(BadGLTF, WrongAccessorTypesStridesAndCounts) {
   float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
