@@ -28,6 +28,7 @@ bin="$root/build/bin"
   --integrators path photon --name equal_time_photon_scenes
 # issue 7: glossy and rough materials
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes glossy-interior --budgets 4 8 16 --integrators photon path --name equal_time_glossy
+/usr/bin/python3 "$root/bench/texture_filter.py"
 {
   echo "# Stored photons in the regions the camera sees or gathers from"
   echo

@@ -4,6 +4,7 @@ add_library(lantern_core STATIC
   sample/distribution.cpp
   scene/camera.cpp
   scene/scene.cpp
+  scene/texture_set.cpp
   scene/material_check.cpp
   material/bsdf.cpp
   light/light.cpp

@@ -80,7 +80,8 @@ class Scene:
         self.nodes.append({"name": name, "mesh": len(self.meshes) - 1})
 
     def texture(self, png):
-        """Adds a PNG image (bytes) and returns its texture index (repeat, linear filtering)."""
+        """Adds a PNG image (bytes) and returns its texture index (repeat, linear filtering, mipmapped
+        minification: Lantern filters distant texture detail from MIP levels)."""
         self.images.append(png)
         return len(self.images) - 1
         self.nodes.append({"name": name, "mesh": len(self.meshes) - 1})
@@ -188,7 +189,7 @@ class Scene:
         }
         if self.images:
             doc["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()} for png in self.images]
-            doc["samplers"] = [{"magFilter": 9729, "minFilter": 9729, "wrapS": 10497, "wrapT": 10497}]
+            doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}]
             doc["textures"] = [{"sampler": 0, "source": i} for i in range(len(self.images))]
         if self.camera:
             doc["cameras"] = [self.camera]
@@ -530,7 +531,25 @@ def textured_floor():
     return s
 
 
-SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials, glossy_interior, textured_floor]
+def checker_horizon():
+    """The texture-filtering benchmark (bench/texture_filter.py): a 400 m
+    diffuse plane with a fine checker (256 x 256 texels, 8-texel checks,
+    repeated 64 times: 20 cm checks) seen from 1.5 m up towards the horizon,
+    where hundreds of checks fall into one pixel. A point light far above
+    lights it evenly and nothing else is there, so the only noise is the
+    texture's: what MIP filtering removes."""
+    s = Scene("checker-horizon")
+    checker = s.texture(png(256, 256, lambda x, y: (235, 235, 235) if (x // 8 + y // 8) % 2 else (20, 20, 20)))
+    floor = s.material("floor", (1, 1, 1), base_color_texture=checker)
+    pos = [(-200, 0, -200), (-200, 0, 200), (200, 0, 200), (200, 0, -200)]
+    uvs = [(0, 0), (0, 64), (64, 64), (64, 0)]
+    s.add_mesh("floor", pos, [0, 1, 2, 0, 2, 3], floor, normals=[(0, 1, 0)] * 4, uvs=uvs)
+    s.point_light("sky", (0, 2000, 0), 4.0e9)
+    s.look_at((0.3, 1.5, 10.0), (0.0, -9.2, -30.0), 40, 4 / 3)  # pitched 15 degrees down: the horizon near the top
+    return s
+
+
+SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials, glossy_interior, textured_floor, checker_horizon]
 
 
 def main():

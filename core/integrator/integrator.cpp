@@ -47,6 +47,18 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
   light_stats_.light_sampler = strategy_name(lights_->strategy());
 }
 
+void Integrator::prepare_textures(const Scene& scene, const RenderSettings& s) {
+  footprint_camera_ = Camera(scene.camera_desc(), s.width, s.height);
+  footprint_scale_ = s.texture_filter ? std::max(0.125f, s.spp > 0 ? 1 / std::sqrt(float(s.spp)) : 0.0f) : 0.0f;
+}
+
+void Integrator::set_texture_footprint(SurfaceHit& hit) const {
+  if (footprint_scale_ == 0 || hit.is_area_light) return;
+  footprint_camera_.pixel_footprint(hit.p, hit.ng, hit.dpdx, hit.dpdy);
+  hit.dpdx *= footprint_scale_;
+  hit.dpdy *= footprint_scale_;
+}
+
 void Integrator::statistics(IntegratorStats& out) const {
   own_statistics(out);
   out.light_sampler = light_stats_.light_sampler;
@@ -58,14 +70,14 @@ void Integrator::statistics(IntegratorStats& out) const {
 ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
   const Material& m = scene.material(hit.material);
   ShadingPoint sp = ShadingPoint::of(m, hit.ng, hit.ns);
-  if (m.base_color_texture.valid()) sp.base_color *= scene.texture_value(m.base_color_texture, hit.uv, hit.uv1);
+  if (m.base_color_texture.valid()) sp.base_color *= scene.texture_value(m.base_color_texture, hit);
   if (m.metallic_roughness_texture.valid()) {  // glTF: roughness in G, metallic in B
-    Vec3 t = scene.texture_value(m.metallic_roughness_texture, hit.uv, hit.uv1);
+    Vec3 t = scene.texture_value(m.metallic_roughness_texture, hit);
     sp.roughness = std::min(1.0f, std::max(0.0f, sp.roughness * t.y));
     sp.metallic = std::min(1.0f, std::max(0.0f, sp.metallic * t.z));
   }
   if (m.transmission_texture.valid())
-    sp.transmission = std::min(1.0f, std::max(0.0f, sp.transmission * scene.texture_value(m.transmission_texture, hit.uv, hit.uv1).x));
+    sp.transmission = std::min(1.0f, std::max(0.0f, sp.transmission * scene.texture_value(m.transmission_texture, hit).x));
   Vec3 tangent = length(hit.tangent) > 0 ? hit.tangent : hit.dpdu;
   if (m.normal_texture.valid() && length(tangent) > 0) {
     // Tangent space as glTF defines it (and Blender's MikkTSpace): X the
@@ -77,7 +89,11 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
       t = normalize(t);
       Vec3 b = cross(hit.ns, t);
       if (dot(b, hit.dpdv) > 0) b = -b;
-      Vec3 c = scene.texture_value(m.normal_texture, hit.uv, hit.uv1);
+      // Normal maps are read at full resolution whatever the footprint:
+      // averaged normals flatten the bumps a pixel's samples would shade
+      // one by one (textured-floor's photon render 0.5% off Cycles with
+      // them filtered), and Cycles does not filter them either.
+      Vec3 c = scene.texture_value(m.normal_texture, hit, false);
       Vec3 n = t * ((2 * c.x - 1) * m.normal_scale) + b * ((2 * c.y - 1) * m.normal_scale) + hit.ns * (2 * c.z - 1);
       if (length(n) > 0) {
         n = normalize(n);

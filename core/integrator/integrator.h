@@ -8,6 +8,7 @@
 
 #include "light/direct_light.h"
 #include "math/vec.h"
+#include "scene/camera.h"
 #include "sample/sampler.h"
 
 namespace lantern {
@@ -64,6 +65,9 @@ class Integrator {
   // samplers: traces the light-id photons first). The renderer calls it
   // before preprocess(); polls ctx.cancel.
   void prepare_lights(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx);
+  // Sets up texture footprints for this render's camera, size and samples
+  // (texture.filter); the renderer calls it first.
+  void prepare_textures(const Scene& scene, const RenderSettings& settings);
   // Work before the first pixel (photon tracing); polls ctx.cancel.
   virtual void preprocess(const Scene&, const RenderSettings&, PreprocessContext&) {}
   virtual Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const = 0;
@@ -73,9 +77,18 @@ class Integrator {
 
  protected:
   virtual void own_statistics(IntegratorStats&) const {}
+  // Gives a camera path's hit its texture footprint (SurfaceHit::dpdx, dpdy):
+  // the camera's pixel footprint at the point (pbrt-v4's approximation, for
+  // every bounce), narrowed to max(1/8, 1/sqrt(spp)) pixels as pbrt-v4 does,
+  // since the samples of a pixel antialias the rest. Textures then read the
+  // MIP level that footprint covers: distant detail is averaged, not aliased
+  // and not fetched texel by texel. Photons and importons keep point samples.
+  void set_texture_footprint(SurfaceHit& hit) const;
 
  private:
   std::unique_ptr<LightSampler> lights_;
+  Camera footprint_camera_;
+  float footprint_scale_ = 0;  // 0: no footprints (texture.filter off)
   IntegratorStats light_stats_;
 };
 

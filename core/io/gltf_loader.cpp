@@ -490,8 +490,9 @@ class Loader {
       t.wrap_u = wrap_mode(s.wrapS);
       t.wrap_v = wrap_mode(s.wrapT);
       t.nearest = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
-      if (s.minFilter >= 0 && s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR)
-        warn_once("mipmapped minification filters are read as plain filtering (Lantern keeps no mipmaps)");
+      // A minification filter without MIPMAP asks for full resolution
+      // however small the texture appears (undefined: Lantern filters).
+      t.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
     }
     int32_t id = int32_t(scene_.textures.size());
     scene_.textures.push_back(std::move(t));

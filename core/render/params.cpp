@@ -18,6 +18,9 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads; 0 = all cores"},
       {"memory_limit", ParamType::Float, "0", 0, 1e15, "",
        "bytes a render may allocate (image, photon maps); renders that would need more are refused; 0 = 3/4 of this machine's memory"},
+      {"texture.filter", ParamType::Bool, "1", 0, 1, "",
+       "filter textures over a pixel's footprint from their MIP pyramids (max(1/8, 1/sqrt(spp)) pixels wide, as pbrt-v4); "
+       "off: read full resolution bilinearly, as Cycles"},
       {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
       {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
       {"photon.count", ParamType::Int, "500000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},

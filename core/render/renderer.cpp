@@ -54,6 +54,7 @@ bool RenderJob::out_of_time() const {
 void RenderJob::run() {
   start_ = render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Preprocess);
+  integrator_->prepare_textures(*scene_, settings_);
   integrator_->prepare_lights(*scene_, settings_, *pre_);
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
   preprocess_seconds_ = seconds_since(start_);

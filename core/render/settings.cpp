@@ -25,6 +25,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   s.memory_limit = p.number("memory_limit");
   s.max_depth = int(p.number("path.max_depth"));
   s.rr_depth = int(p.number("path.rr_depth"));
+  s.texture_filter = p.number("texture.filter") != 0;
   PhotonParams& ph = s.photon;
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));

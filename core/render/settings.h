@@ -47,6 +47,7 @@ struct RenderSettings {
   double memory_limit = 0;  // bytes; 0: 3/4 of physical memory
   int max_depth = 32;
   int rr_depth = 3;
+  bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)
   PhotonParams photon;
   LightParams light;
 

@@ -34,4 +34,25 @@ void Camera::generate(float x, float y, Vec3& origin, Vec3& dir) const {
   }
 }
 
+void Camera::pixel_footprint(Vec3 p, Vec3 n, Vec3& dpdx, Vec3& dpdy) const {
+  Vec3 step[2] = {right_ * (2 / width_), up_ * (-2 / height_)};  // one pixel on the view plane at distance 1
+  Vec3* out[2] = {&dpdx, &dpdy};
+  for (int k = 0; k < 2; ++k) {
+    *out[k] = Vec3(0.0f);
+    if (ortho_) {  // parallel rays, origins a pixel apart
+      float cos_n = dot(forward_, n);
+      if (std::abs(cos_n) > 1e-4f) *out[k] = step[k] - forward_ * (dot(step[k], n) / cos_n);
+      continue;
+    }
+    Vec3 to_p = p - origin_;
+    float depth = dot(to_p, forward_);
+    if (!(depth > 0)) continue;
+    Vec3 d = to_p / depth + step[k];  // the neighbouring pixel's ray, forward component 1
+    float cos_n = dot(d, n);
+    if (std::abs(cos_n) < 1e-4f * length(d)) continue;
+    *out[k] = origin_ + d * (dot(to_p, n) / cos_n) - p;
+  }
+  if (!is_finite(dpdx) || !is_finite(dpdy)) dpdx = dpdy = Vec3(0.0f);
+}
+
 }  // namespace lantern

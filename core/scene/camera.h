@@ -14,6 +14,13 @@ class Camera {
 
   // Primary ray through image position (x, y) in pixels, (0,0) the top-left corner.
   void generate(float x, float y, Vec3& origin, Vec3& dir) const;
+  // How a point p (normal n) seen by this camera moves on its tangent plane
+  // when the pixel moves by one in x and in y: the rays through the
+  // neighbouring pixels met with the plane (Igehy's ray differentials for a
+  // camera hit). pbrt-v4 uses the same for every hit of a path, seen as if
+  // directly from the camera; so do the integrators (texture footprints).
+  // Zero where the plane is edge-on to the neighbouring rays.
+  void pixel_footprint(Vec3 p, Vec3 n, Vec3& dpdx, Vec3& dpdy) const;
 
  private:
   bool ortho_ = false;

@@ -89,7 +89,7 @@ struct AlphaCoverage {
       float u = RTCHitN_u(args->hit, args->N, i), w = RTCHitN_v(args->hit, args->N, i);
       float alpha = m.alpha;
       if (const TextureRef& ref = m.base_color_texture; ref.valid())
-        alpha *= s->texture(uint32_t(ref.texture)).alpha_lookup(s->texture_uv_at(ref, prim, u, w));
+        alpha *= s->textures_->alpha(uint32_t(ref.texture), s->texture_uv_at(ref, prim, u, w));
       float threshold = m.alpha_mode == AlphaMode::Mask
                             ? m.alpha_cutoff
                             : hash_unit({prim, bits(RTCRayN_org_x(args->ray, args->N, i)), bits(RTCRayN_org_y(args->ray, args->N, i)),
@@ -217,26 +217,7 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       materials_.push_back(c);
     }
     if (materials_.empty()) materials_.push_back(Material{});  // the default grey diffuse
-    for (const TextureDesc& t : desc.textures) {
-      if (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3 ||
-          (!t.alpha.empty() && t.alpha.size() != size_t(t.width) * t.height))
-        throw Error(ErrorCode::InvalidScene, "texture '" + t.name + "' has inconsistent size");
-      if (int(t.wrap_u) > int(TextureWrap::Mirror) || int(t.wrap_v) > int(TextureWrap::Mirror))
-        throw Error(ErrorCode::InvalidScene, "texture '" + t.name + "' has an unknown wrap mode");
-      Texture x;
-      x.width = t.width;
-      x.height = t.height;
-      x.srgb = t.srgb;
-      x.nearest = t.nearest;
-      x.wrap_u = t.wrap_u;
-      x.wrap_v = t.wrap_v;
-      x.rgb = t.rgb;
-      x.alpha = t.alpha;
-      for (float& v : x.rgb)
-        if (!finite(v) || v < 0) v = 0;  // NaN texels would poison every path
-      for (float& v : x.alpha) v = finite(v) ? std::min(std::max(v, 0.0f), 1.0f) : 1.0f;
-      textures_.push_back(std::move(x));
-    }
+    textures_ = std::make_unique<TextureSet>(desc.textures);
     flatten_meshes(desc, warnings);
     build_tangents();
     build_lights(desc, warnings);
@@ -538,7 +519,7 @@ void Scene::build_bvh() {
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
                  light_tri_geometry_.capacity() * sizeof(LightTriangle) +
                  lights_.capacity() * sizeof(Light);
-  for (const Texture& t : textures_) stats_.bytes += (t.rgb.capacity() + t.alpha.capacity()) * sizeof(float);
+  stats_.bytes += textures_->bytes();
   for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();
 }
 
@@ -578,7 +559,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
     hit.is_area_light = true;
     hit.material = 0;
     hit.uv = hit.uv1 = {};
-    hit.dpdu = hit.dpdv = hit.tangent = Vec3(0.0f);
+    hit.dpdu = hit.dpdv = hit.tangent = hit.dpdx = hit.dpdy = Vec3(0.0f);
     return true;
   }
   uint32_t t = rh.hit.primID;
@@ -595,6 +576,8 @@ bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   hit.uv = interpolate(uvs_, v, u, w);
   hit.uv1 = interpolate(uvs1_, v, u, w);
   hit.material = tri_material_[t];
+  hit.tri = t;
+  hit.dpdx = hit.dpdy = Vec3(0.0f);
   // The tangent frame normal maps need, and only they (it is a tenth of a
   // hit's cost): the triangle's uv gradients in the map's uv set (the
   // bitangent's sign) and the interpolated vertex tangent.
@@ -640,18 +623,38 @@ Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const {
   Le = l.emission;
   const Material& m = materials_[l.material];
   if (m.emission_texture.valid())
-    Le *= textures_[uint32_t(m.emission_texture.texture)].lookup(texture_uv_at(m.emission_texture, t.tri, bc.x, bc.y));
+    Le *= textures_->rgb(uint32_t(m.emission_texture.texture), {texture_uv_at(m.emission_texture, t.tri, bc.x, bc.y), {}, {}});
   return t.a + t.e1 * bc.x + t.e2 * bc.y;
 }
 
 Vec3 Scene::emitted(const Light& l, const SurfaceHit& hit) const {
   if (l.kind != LightKind::Mesh) return l.emission;
   const Material& m = materials_[l.material];
-  return m.emission_texture.valid() ? l.emission * texture_value(m.emission_texture, hit.uv, hit.uv1) : l.emission;
+  return m.emission_texture.valid() ? l.emission * texture_value(m.emission_texture, hit) : l.emission;
 }
 
-Vec3 Scene::texture_value(const TextureRef& ref, Vec2 uv0, Vec2 uv1) const {
-  return textures_[uint32_t(ref.texture)].lookup(ref.transform.apply(ref.uv_set ? uv1 : uv0));
+Vec3 Scene::texture_value(const TextureRef& ref, const SurfaceHit& hit, bool filtered) const {
+  TextureFootprint at{ref.transform.apply(ref.uv_set ? hit.uv1 : hit.uv), {}, {}};
+  if (filtered && (!is_black(hit.dpdx) || !is_black(hit.dpdy))) {
+    // The footprint in uv: the barycentric change that best moves the point
+    // by dpdx (least squares in the triangle's plane), through the ref's uv
+    // set and transform (pbrt-v4's SurfaceInteraction::ComputeDifferentials).
+    const uint32_t* v = &triangles_[3 * hit.tri];
+    Vec3 e1 = positions_[v[1]] - positions_[v[0]], e2 = positions_[v[2]] - positions_[v[0]];
+    float a = dot(e1, e1), b = dot(e1, e2), c = dot(e2, e2), det = a * c - b * b;
+    if (det > 0 && std::isfinite(det)) {
+      const std::vector<Vec2>& uv = ref.uv_set ? uvs1_ : uvs_;
+      Vec2 t1{uv[v[1]].x - uv[v[0]].x, uv[v[1]].y - uv[v[0]].y}, t2{uv[v[2]].x - uv[v[0]].x, uv[v[2]].y - uv[v[0]].y};
+      auto duv = [&](Vec3 dp) {
+        float r1 = dot(e1, dp), r2 = dot(e2, dp);
+        float b1 = (c * r1 - b * r2) / det, b2 = (a * r2 - b * r1) / det;
+        return ref.transform.apply_vector({t1.x * b1 + t2.x * b2, t1.y * b1 + t2.y * b2});
+      };
+      at.duvdx = duv(hit.dpdx);
+      at.duvdy = duv(hit.dpdy);
+    }
+  }
+  return textures_->rgb(uint32_t(ref.texture), at);
 }
 
 Vec2 Scene::texture_uv_at(const TextureRef& ref, uint32_t tri, float u, float w) const {
@@ -659,13 +662,7 @@ Vec2 Scene::texture_uv_at(const TextureRef& ref, uint32_t tri, float u, float w)
 }
 
 Vec3 Scene::mean_texture_value(const TextureRef& ref) const {
-  if (!ref.valid()) return Vec3(1.0f);
-  const Texture& t = textures_[uint32_t(ref.texture)];
-  Vec3 sum(0.0f);
-  for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
-    sum += t.srgb ? Vec3(Texture::decode(t.rgb[i]), Texture::decode(t.rgb[i + 1]), Texture::decode(t.rgb[i + 2]))
-                  : Vec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]);
-  return sum / float(std::max<size_t>(1, t.rgb.size() / 3));
+  return ref.valid() ? textures_->mean(uint32_t(ref.texture)) : Vec3(1.0f);
 }
 
 }  // namespace lantern

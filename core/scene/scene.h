@@ -14,6 +14,7 @@
 #include "sample/distribution.h"
 #include "scene/camera.h"
 #include "scene/scene_desc.h"
+#include "scene/texture_set.h"
 #include "util/error.h"
 
 namespace lantern {
@@ -31,6 +32,11 @@ struct SurfaceHit {
   Vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1 (uv where the mesh has no second set)
   Vec3 dpdu, dpdv;  // how the point moves with the normal map's uv set (zero where it does not vary)
   Vec3 tangent;     // normal maps' tangent, interpolated from the vertices (zero: none built; use dpdu)
+  // The texture filter's footprint: how the point moves across one pixel in
+  // x and y (zero: textures are point-sampled at full resolution). Camera
+  // paths set it (Integrator::set_texture_footprint); photons leave it zero.
+  Vec3 dpdx, dpdy;
+  uint32_t tri = 0;  // the scene triangle hit
   float t = 0;
   uint32_t material = 0;
   int32_t light = -1;  // the light this point emits as (emissive meshes, rect/disk lights)
@@ -65,12 +71,10 @@ class Scene {
   static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d);
 
   const Material& material(uint32_t i) const { return materials_[i]; }
-  const Texture& texture(uint32_t i) const { return textures_[i]; }
   const std::vector<Light>& lights() const { return lights_; }
   const Distribution1D& light_power() const { return light_power_; }
   // Indices of the sun lights: escaped rays check these, not every light.
   const std::vector<uint32_t>& suns() const { return suns_; }
-  const Camera& camera() const { return camera_; }
   const CameraDesc& camera_desc() const { return camera_desc_; }
   Vec3 world_color() const { return world_color_; }
   const SceneStats& stats() const { return stats_; }
@@ -83,8 +87,9 @@ class Scene {
   // Radiance a surface light emits at `hit` (a mesh light's texture applied);
   // surface_light_radiance adds which sides emit.
   Vec3 emitted(const Light& l, const SurfaceHit& hit) const;
-  // A material texture's value at a point with uv sets uv0 and uv1.
-  Vec3 texture_value(const TextureRef& ref, Vec2 uv0, Vec2 uv1) const;
+  // A material texture's value at a hit, filtered over the hit's footprint
+  // (`filtered` false: at full resolution whatever the footprint).
+  Vec3 texture_value(const TextureRef& ref, const SurfaceHit& hit, bool filtered = true) const;
   const std::vector<Vec3>& positions() const { return positions_; }
   // Benchmarks only: every ray traced from now on is appended to `log` (set
   // null to stop). Not thread-safe: record with one thread.
@@ -121,11 +126,10 @@ class Scene {
   std::vector<size_t> mesh_tri_begin_;           // first kept triangle of each mesh (+ end)
 
   std::vector<Material> materials_;
-  std::vector<Texture> textures_;
+  std::unique_ptr<TextureSet> textures_;
   std::vector<Light> lights_;
   std::vector<uint32_t> suns_;
   Distribution1D light_power_;
-  Camera camera_;
   CameraDesc camera_desc_;
   Vec3 world_color_;
   SceneStats stats_;

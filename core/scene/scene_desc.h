@@ -30,6 +30,12 @@ struct TextureTransform {
     Vec2 q{uv.x * scale.x, uv.y * scale.y};
     return {c * q.x + s * q.y + offset.x, -s * q.x + c * q.y + offset.y};
   }
+  // How a uv difference transforms (the offset left out): texture footprints.
+  Vec2 apply_vector(Vec2 d) const {
+    float c = std::cos(rotation), s = std::sin(rotation);
+    Vec2 q{d.x * scale.x, d.y * scale.y};
+    return {c * q.x + s * q.y, -s * q.x + c * q.y};
+  }
 };
 
 // A material's texture: which texture, read through which uv set (glTF's
@@ -78,7 +84,8 @@ struct TextureDesc {
   std::vector<float> rgb;    // width * height * 3
   std::vector<float> alpha;  // width * height, or empty: opaque
   TextureWrap wrap_u = TextureWrap::Repeat, wrap_v = TextureWrap::Repeat;
-  bool nearest = false;      // glTF magFilter NEAREST: no bilinear filtering
+  bool nearest = false;      // glTF magFilter NEAREST: no bilinear filtering (and no MIP levels)
+  bool mipmaps = true;       // minified lookups filter MIP levels (glTF minFilter NEAREST or LINEAR: no)
   // Texels still sRGB-encoded: decoded after filtering, as Cycles does for
   // 8-bit colour images (filtering encoded values keeps edges as dark as
   // Blender shows them).

@@ -61,6 +61,52 @@ TEST(MaterialTextures, EmissionTextureMultipliesEmission) {
   EXPECT_NEAR(mean_red(d, s, 4), 2 * 0.25, 1e-4);  // the camera sees only the quad
 }
 
+// A 512 x 512 one-texel checker of 0 and 1 as emission, filling a 24 x 24
+// image (about 20 texels per pixel) at 1 sample per pixel. Filtered
+// (texture.filter, the default: a 1-pixel footprint at 1 spp) every pixel
+// reads the checker's mean, 0.5, from the MIP pyramid; point-sampled, each
+// pixel is a bilinear blend of four texels at a random place: 0.5 - 2 (ax -
+// 0.5)(ay - 0.5), whose spread is 1/6.
+TEST(MaterialTextures, DistantDetailIsFilteredFromMipLevelsNotAliased) {
+  std::string path = std::string(::testing::TempDir()) + "/checker512.pfm";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fprintf(f, "PF\n512 512\n-1.0\n");
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x) {
+      float v = float((x + y) % 2), px[3] = {v, v, v};
+      std::fwrite(px, sizeof(float), 3, f);
+    }
+  std::fclose(f);
+  for (int filter : {1, 0}) {
+    Device d;
+    Scene s(d);
+    Object m = new_material(d, "diffuse");
+    m.set("base_color", 0.0f, 0.0f, 0.0f).set("emission", 1.0f, 1.0f, 1.0f).set("emission_texture", path.c_str()).commit();
+    s.attach_mesh(textured_quad(d, 0, 2, s.attach_material(m)));
+    const float eye[3] = {0, 0, 3}, at[3] = {0, 0, 0};
+    s.set_camera(look_at(d, eye, at, 1.1f, 0));  // the quad fills the view
+    s.commit();
+    Renderer r = renderer(d, 24, 24, 1);
+    r.set("texture.filter", filter).commit();
+    r.render(s);
+    std::vector<float> img = r.framebuffer();
+    double sum = 0, sum2 = 0;
+    size_t n = img.size() / 4;
+    for (size_t i = 0; i < n; ++i) {
+      sum += img[4 * i];
+      sum2 += double(img[4 * i]) * img[4 * i];
+    }
+    double mean = sum / n, spread = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+    if (filter) {
+      EXPECT_NEAR(mean, 0.5, 0.02);
+      EXPECT_LT(spread, 0.05) << "filtered pixels should all read the mean";
+    } else {
+      EXPECT_NEAR(mean, 0.5, 0.05);  // 576 samples of spread 1/6: 7 standard errors
+      EXPECT_GT(spread, 0.12) << "point samples of a fine checker should scatter";
+    }
+  }
+}
+
 // A constant tangent-space normal tilted 30 degrees towards +u, under a sun
 // straight above: the diffuse radiance is rho / pi x E x cos 30.
 TEST(MaterialTextures, NormalMapTiltsTheShadingNormal) {

@@ -19,21 +19,20 @@ import OpenImageIO as oiio
 
 NO_CAMERA = "the file has no camera: using a default camera"
 DARK = "the scene has no lights and a black world"
-MIPMAPS = "mipmapped minification filters are read as plain filtering"
 TANGENTS = "ignoring TANGENT: normal maps use tangents generated"
 # Per model (its folder): the start of every warning it must raise, and no others.
 WARNINGS = {
     "Avocado": [TANGENTS, NO_CAMERA, DARK],
     "Box": [NO_CAMERA, DARK],
     "BoxInterleaved": [NO_CAMERA, DARK],
-    "BoxTextured": [MIPMAPS, NO_CAMERA, DARK],
+    "BoxTextured": [NO_CAMERA, DARK],
     "Cameras": [DARK],
     "CesiumMilkTruck": ["ignoring animations: rendering the rest pose", NO_CAMERA, DARK],
-    "EmissiveStrengthTest": [MIPMAPS, NO_CAMERA],
+    "EmissiveStrengthTest": [NO_CAMERA],
     "LightsPunctualLamp": [TANGENTS, NO_CAMERA],
     "MetalRoughSpheresNoTextures": ["skipped 196 zero-area triangle(s) in 98 meshes", NO_CAMERA, DARK],
     "MultiUVTest": [TANGENTS],
-    "NormalTangentTest": [MIPMAPS, "occlusionTexture is ignored", NO_CAMERA, DARK],
+    "NormalTangentTest": ["occlusionTexture is ignored", NO_CAMERA, DARK],
     "OrientationTest": [NO_CAMERA, DARK],
     "RecursiveSkeletons": ["ignoring animations", "ignoring skins: meshes are rendered unskinned",
                            "ignoring vertex colours (COLOR_0)", NO_CAMERA, DARK],
@@ -41,7 +40,7 @@ WARNINGS = {
     "SimpleSparseAccessor": [NO_CAMERA, DARK],
     "TextureCoordinateTest": [NO_CAMERA, DARK],
     "TextureTransformTest": [NO_CAMERA, DARK],
-    "TransmissionRoughnessTest": ["ignoring extension KHR_materials_volume", MIPMAPS, NO_CAMERA, DARK],
+    "TransmissionRoughnessTest": ["ignoring extension KHR_materials_volume", NO_CAMERA, DARK],
     "TransmissionTest": ["ignoring extension KHR_xmp"],
     "Triangle": [NO_CAMERA, DARK],
     "TriangleWithoutIndices": [NO_CAMERA, DARK],
