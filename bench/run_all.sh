@@ -19,7 +19,12 @@ bin="$root/build/bin"
   echo "|---|---|---|---|---|---|"
   for s in cornell-box cornell-glass rooms-10x10; do "$bin/ray_throughput" "$root/scenes/$s.gltf" --spp 64; done
   echo
+  echo "Phases: 2 render, 6 importons, 7 photons, 8 build, 9 light-id photons."
+  echo
   "$bin/cancel_latency" "$root/scenes/cornell-glass.gltf" 20
+  "$bin/cancel_latency" "$root/scenes/textured-floor.gltf" 20
+  "$bin/cancel_latency" "$root/scenes/cornell-glass.gltf" 20 photon
+  "$bin/cancel_latency" "$root/scenes/rooms-10x10.gltf" 20 photon
 } > "$results/throughput.md"
 # issue 2: path vs Cycles; issue 3: photon vs path vs Cycles on the photon scenes
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --seeds 3 4 5 \

@@ -38,10 +38,12 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
         if (scene.intersect(ray, hit) && !hit.is_area_light) probes.push_back(hit.p);
       }
     ids = trace_light_ids(scene, s.light, s.seed, probes, ctx.cancel, ctx.done);
-    light_stats_.light_id_photons = ids->size();
-    light_stats_.light_id_bytes = ids->bytes();
-    light_stats_.light_query_radius = ids->radius();
-    if (ids->size() == 0) ctx.warn("no light-id photon reached a diffuse surface: every shadow ray samples all lights by power");
+    if (ids) {  // null: cancelled (the sampler falls back to power, for a render that stops now)
+      light_stats_.light_id_photons = ids->size();
+      light_stats_.light_id_bytes = ids->bytes();
+      light_stats_.light_query_radius = ids->radius();
+      if (ids->size() == 0) ctx.warn("no light-id photon reached a diffuse surface: every shadow ray samples all lights by power");
+    }
   }
   lights_ = std::make_unique<LightSampler>(scene, s.light, std::move(ids));
   light_stats_.light_sampler = strategy_name(lights_->strategy());

@@ -67,12 +67,14 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
       }
     }
   });
+  if (cancel.load()) return;  // cancelled: no tree to build (nobody reads it)
   size_t total = 0;
   for (auto& p : parts) total += p.size();
   std::vector<Importon> all;
   all.reserve(total);
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
-  tree_ = KdTree<Importon>(std::move(all));
+  tree_ = KdTree<Importon>(std::move(all), &cancel);
+  if (cancel.load()) return;
 
   // f = 1 / min W over the first diffuse hits of a few hundred camera rays.
   float min_w = 1e30f;

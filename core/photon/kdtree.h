@@ -6,6 +6,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -24,8 +25,11 @@ template <typename T>  // T has Vec3 position() const
 class KdTree {
  public:
   KdTree() = default;
-  explicit KdTree(std::vector<T> items) : items_(std::move(items)), axis_(items_.size(), 0) {
-    build(0, items_.size(), 0);
+  // `cancel` set stops the build (checked at large nodes): the tree is then
+  // not to be queried, as happens only when a render is being cancelled.
+  explicit KdTree(std::vector<T> items, const std::atomic<bool>* cancel = nullptr)
+      : items_(std::move(items)), axis_(items_.size(), 0) {
+    build(0, items_.size(), 0, cancel);
   }
 
   const std::vector<T>& items() const { return items_; }
@@ -107,8 +111,8 @@ class KdTree {
   }
 
  private:
-  void build(size_t lo, size_t hi, int depth) {
-    if (hi - lo <= 1) return;
+  void build(size_t lo, size_t hi, int depth, const std::atomic<bool>* cancel) {
+    if (hi - lo <= 1 || (cancel && hi - lo > 4096 && cancel->load(std::memory_order_relaxed))) return;
     Vec3 bmin(1e30f), bmax(-1e30f);
     for (size_t i = lo; i < hi; ++i) {
       Vec3 q = items_[i].position();
@@ -128,10 +132,10 @@ class KdTree {
     // The two halves are independent; nth_element is deterministic, so the
     // tree is the same at any thread count.
     if (hi - lo > 20000 && depth < 12)
-      tbb::parallel_invoke([&] { build(lo, mid, depth + 1); }, [&] { build(mid + 1, hi, depth + 1); });
+      tbb::parallel_invoke([&] { build(lo, mid, depth + 1, cancel); }, [&] { build(mid + 1, hi, depth + 1, cancel); });
     else {
-      build(lo, mid, depth + 1);
-      build(mid + 1, hi, depth + 1);
+      build(lo, mid, depth + 1, cancel);
+      build(mid + 1, hi, depth + 1, cancel);
     }
   }
 

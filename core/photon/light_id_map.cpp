@@ -42,8 +42,10 @@ uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
 }
 
 LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
-                       const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene)
+                       const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene,
+                       const std::atomic<bool>* cancel)
     : radius_(query_radius) {
+  auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
   if (primary.empty()) return;
   std::vector<IdPhoton> decoded(primary.size());
   tbb::parallel_for(size_t(0), primary.size(), [&](size_t i) {
@@ -59,7 +61,8 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   }
   const float extent = length(hi - lo);
   primary = {};
-  photons_ = KdTree<IdPhoton>(std::move(decoded));
+  photons_ = KdTree<IdPhoton>(std::move(decoded), cancel);
+  if (cancelled()) return;
   // Automatic radius: 3x the median distance to the 16th nearest photon at
   // the probes; without probes at sites spread by area (a first thinning
   // with a guess), not by photon density, which crowds around every lamp.
@@ -82,24 +85,48 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
     }
   }
   // One site per cell a third of the radius wide: as dense as a shading point needs.
+  if (cancelled()) return;
   cell_ = radius_ < 1e29f ? std::max(radius_ / 3, 1e-30f) : 1e29f;  // a denormal radius must not make the cell 0
   const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_);
-  // Precompute the sets at the sites, in parallel, then pack them in key order.
+  // Precompute the sets at the sites, in parallel, then pack them in key
+  // order. Each chunk of sites keeps only the ids it found, in arrays its
+  // own thread allocates: one zeroed array of capacity ids for every site
+  // would be tens of MB of page faults (60 ms on rooms-10x10 here) before
+  // the first cancel check.
   capacity = std::min(capacity, LightSet::kCapacity);  // gather's per-light arrays
-  std::vector<uint32_t> all_ids(kept.size() * size_t(capacity));
-  std::vector<float> all_power(all_ids.size());
-  std::vector<int> counts(kept.size());
-  tbb::parallel_for(size_t(0), kept.size(), [&](size_t i) {
-    counts[i] = gather(kept[i].first, kept[i].second, &all_ids[i * capacity], &all_power[i * capacity], capacity, scene);
+  const size_t chunk = 1024, chunks = (kept.size() + chunk - 1) / chunk;
+  struct Found {
+    std::vector<uint32_t> ids;
+    std::vector<float> power;
+    std::vector<uint32_t> begin;  // per site of the chunk, into ids (+ end)
+  };
+  std::vector<Found> found(chunks);
+  // The longest step of the light-id phase (each site traces shadow rays):
+  // it polls the cancel flag so that ltnCancel stops it within milliseconds.
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    Found& f = found[c];
+    uint32_t ids[LightSet::kCapacity];
+    float power[LightSet::kCapacity];
+    for (size_t i = c * chunk; i < std::min(kept.size(), (c + 1) * chunk); ++i) {
+      if (cancelled()) return;
+      int n = gather(kept[i].first, kept[i].second, ids, power, capacity, scene);
+      f.begin.push_back(uint32_t(f.ids.size()));
+      f.ids.insert(f.ids.end(), ids, ids + n);
+      f.power.insert(f.power.end(), power, power + n);
+    }
+    f.begin.push_back(uint32_t(f.ids.size()));
   });
+  if (cancelled()) return;
   std::vector<std::pair<uint64_t, uint32_t>> order(kept.size());
   for (size_t i = 0; i < kept.size(); ++i) order[i] = {cell_key(kept[i].first, kept[i].second, cell_), uint32_t(i)};
   std::sort(order.begin(), order.end());
   for (const auto& [key, i] : order) {
+    const Found& f = found[i / chunk];
+    uint32_t b = f.begin[i % chunk], e = f.begin[i % chunk + 1];
     site_keys_.push_back(key);
-    sites_.push_back(Site{Photon::encode_direction(kept[i].second), uint16_t(counts[i]), uint32_t(ids_.size())});
-    ids_.insert(ids_.end(), all_ids.begin() + i * capacity, all_ids.begin() + i * capacity + counts[i]);
-    power_.insert(power_.end(), all_power.begin() + i * capacity, all_power.begin() + i * capacity + counts[i]);
+    sites_.push_back(Site{Photon::encode_direction(kept[i].second), uint16_t(e - b), uint32_t(ids_.size())});
+    ids_.insert(ids_.end(), f.ids.begin() + b, f.ids.begin() + e);
+    power_.insert(power_.end(), f.power.begin() + b, f.power.begin() + e);
   }
 }
 
@@ -188,8 +215,10 @@ std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParam
   ps.seed = seed ^ 0x5bd1e995u;  // independent of the photon maps' photons
   ps.primary_only = true;
   PhotonMaps m = trace_photons(scene, nullptr, ps, cancel, done);
-  return std::make_unique<LightIdMap>(std::move(m.primary), params.query_radius, probes, m.cache_sites,
-                                      LightSet::kCapacity, &scene);
+  if (cancel.load()) return nullptr;  // cancelled: the render stops before any shading point asks
+  auto map = std::make_unique<LightIdMap>(std::move(m.primary), params.query_radius, probes, m.cache_sites,
+                                          LightSet::kCapacity, &scene, &cancel);
+  return cancel.load() ? nullptr : std::move(map);
 }
 
 

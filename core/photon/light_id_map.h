@@ -32,9 +32,12 @@ class LightIdMap {
   // distance to the 16th nearest photon, so a query finds ~150 photons and a
   // light bringing 2% of the light at x leaves none there only e^-3 of the time.
   // `sites`: (position, normal) where sets are precomputed; with `scene`,
-  // there only lights with a photon in sight of the site count.
+  // there only lights with a photon in sight of the site count. `cancel`
+  // set stops the precomputation (the map is then unusable: the render is
+  // stopping).
   LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
-             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene);
+             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene,
+             const std::atomic<bool>* cancel = nullptr);
 
   // L_on at p (normal n): up to `capacity` distinct light ids with the summed
   // power (luminance) of their photons near p: the set of the site of p's

@@ -118,6 +118,9 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     }
     done.fetch_add(end - c * chunk, std::memory_order_relaxed);
   });
+  // Cancelled: merging and building the maps of what was traced would
+  // hold ltnCancel up for tens of milliseconds, for maps nobody reads.
+  if (cancel.load()) return maps;
 
   std::vector<Photon> global, caustic;
   size_t ng = 0, nc = 0;
@@ -142,8 +145,8 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     maps.primary = std::move(global);
     return maps;
   }
-  tbb::parallel_invoke([&] { maps.global = KdTree<Photon>(std::move(global)); },
-                       [&] { maps.caustic = KdTree<Photon>(std::move(caustic)); });
+  tbb::parallel_invoke([&] { maps.global = KdTree<Photon>(std::move(global), &cancel); },
+                       [&] { maps.caustic = KdTree<Photon>(std::move(caustic), &cancel); });
   maps.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return maps;
 }

@@ -2,21 +2,36 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 namespace lantern {
 
 RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, const KdTree<Photon>& global,
                              const KdTree<Photon>& caustic, const EstimateSettings& global_est,
                              const EstimateSettings& caustic_est, const std::atomic<bool>& cancel) {
-  std::vector<CacheSite> out(sites.size());
-  tbb::parallel_for(size_t(0), sites.size(), [&](size_t i) {
-    if (cancel.load(std::memory_order_relaxed)) return;
-    Vec3 x = sites[i].first, n = sites[i].second;
-    float r2 = 0;
-    Vec3 e = irradiance_estimate(global, x, n, global_est, &r2) + irradiance_estimate(caustic, x, n, caustic_est);
-    out[i] = CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 16};
+  // In chunks, each allocated by the thread that fills it: one zeroed array
+  // of all sites up front takes 40 ms of page faults on this machine for
+  // 344k sites, time a cancel would wait for.
+  const size_t chunk = 4096, chunks = (sites.size() + chunk - 1) / chunk;
+  std::vector<std::vector<CacheSite>> parts(chunks);
+  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    for (size_t i = c * chunk; i < std::min(sites.size(), (c + 1) * chunk); ++i) {
+      if (cancel.load(std::memory_order_relaxed)) return;
+      Vec3 x = sites[i].first, n = sites[i].second;
+      float r2 = 0;
+      Vec3 e = irradiance_estimate(global, x, n, global_est, &r2) + irradiance_estimate(caustic, x, n, caustic_est);
+      parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 16});
+    }
   });
+  if (cancel.load()) return;  // cancelled: an empty cache (the render is stopping)
+  std::vector<CacheSite> out;
+  out.reserve(sites.size());
+  for (std::vector<CacheSite>& p : parts) {
+    out.insert(out.end(), p.begin(), p.end());
+    p = {};
+  }
   for (const CacheSite& s : out) max_reach2_ = std::max(max_reach2_, s.reach2);
-  tree_ = KdTree<CacheSite>(std::move(out));
+  tree_ = KdTree<CacheSite>(std::move(out), &cancel);
 }
 
 bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene) const {
