@@ -54,8 +54,13 @@ void Integrator::prepare_textures(const Scene& scene, const RenderSettings& s) {
   footprint_scale_ = s.texture_filter ? std::max(0.125f, s.spp > 0 ? 1 / std::sqrt(float(s.spp)) : 0.0f) : 0.0f;
 }
 
-void Integrator::set_texture_footprint(SurfaceHit& hit) const {
+void Integrator::set_texture_footprint(const Scene& scene, SurfaceHit& hit) const {
   if (footprint_scale_ == 0 || hit.is_area_light) return;
+  const Material& m = scene.material(hit.material);
+  // Only filtered textures use it (normal maps are read at full resolution).
+  if (!m.base_color_texture.valid() && !m.metallic_roughness_texture.valid() && !m.emission_texture.valid() &&
+      !m.transmission_texture.valid())
+    return;
   footprint_camera_.pixel_footprint(hit.p, hit.ng, hit.dpdx, hit.dpdy);
   hit.dpdx *= footprint_scale_;
   hit.dpdy *= footprint_scale_;

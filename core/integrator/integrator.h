@@ -83,7 +83,7 @@ class Integrator {
   // since the samples of a pixel antialias the rest. Textures then read the
   // MIP level that footprint covers: distant detail is averaged, not aliased
   // and not fetched texel by texel. Photons and importons keep point samples.
-  void set_texture_footprint(SurfaceHit& hit) const;
+  void set_texture_footprint(const Scene& scene, SurfaceHit& hit) const;
 
  private:
   std::unique_ptr<LightSampler> lights_;

@@ -34,7 +34,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
       L += beta * escaped_radiance(scene, ray.d, &lights(), after_delta ? nullptr : &set, prev_pdf);
       break;
     }
-    set_texture_footprint(hit);
+    set_texture_footprint(scene, hit);
     // Emission at the hit, MIS-weighted against the light sample taken at the previous vertex.
     if (hit.light >= 0) {
       const Light& light = scene.lights()[hit.light];

@@ -103,7 +103,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       L += beta * escaped_radiance(scene, ray.d, &lights(), after_delta ? nullptr : &set, prev_pdf);
       break;
     }
-    set_texture_footprint(hit);
+    set_texture_footprint(scene, hit);
     if (hit.light >= 0) {
       Vec3 Le = surface_light_radiance(scene, scene.lights()[hit.light], hit, ray.d);
       float w = after_delta || is_black(Le) ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
@@ -153,7 +153,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
         gathered += bs.weight * scene.world_color();  // direct light from the world (suns are light-sampled)
         continue;
       }
-      set_texture_footprint(gh);
+      set_texture_footprint(scene, gh);
       if (bs.delta && gh.light >= 0) gathered += bs.weight * surface_light_radiance(scene, scene.lights()[gh.light], gh, bs.wi);
       if (gh.is_area_light) continue;
       ShadingPoint gsp = shading_point(scene, gh);
