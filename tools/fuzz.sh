@@ -34,7 +34,11 @@ if [[ -z "$runs" ]]; then
 fi
 
 commit=$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- core capi tests/fuzz || echo "+changes")
-declare -A max_len=([gltf]=65536 [capi]=4096)
+declare -A max_len
+for t in gltf capi; do
+  max_len[$t]=$(awk -v t="$t" '$1 == t { print $2 }' "$root/tests/fuzz/max_len.txt")
+  [[ -n "${max_len[$t]}" ]] || { echo "tests/fuzz/max_len.txt has no line for $t" >&2; exit 1; }
+done
 for t in gltf capi; do
   dir="$work/$t"
   mkdir -p "$dir/corpus"
