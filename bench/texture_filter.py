@@ -110,14 +110,15 @@ def large_texture_table(args):
     with open(gltf, "w") as f:
         json.dump(doc, f)
     text = ("\n## One %d x %d texture\n\nThe same floor with a %d x %d PNG (%.0f MB on disk), 640 x 480, 16 spp, path. "
-            "Load: the command's wall time less preprocess and render (PNG decoding, the pyramid, the BVH). "
+            "Load: the command's wall time less preprocess and render (PNG decoding, level 0, the BVH); preprocess: "
+            "the coarser MIP levels (built by the first render that filters) and the light-id photons. "
             "Peak memory: the process's, as the statistics report it.\n\n" % (n, n, n, n, os.path.getsize(png) / 1e6))
-    text += "| texture.filter | load s | render s | scene MiB | peak memory MiB |\n|---|---|---|---|---|\n"
+    text += "| texture.filter | load s | preprocess s | render s | scene MiB | peak memory MiB |\n|---|---|---|---|---|---|\n"
     for filt in (0, 1):
         out = os.path.join(benchlib.TMP, "large_%d_%d.exr" % (n, filt))
         st = benchlib.render_lantern(gltf, out, spp=16, sets=["texture.filter=%d" % filt], width=640, height=480)
         load = st["wall"] - st["render_seconds"] - st["preprocess_seconds"]
-        text += "| %s | %.2f | %.2f | %.0f | %.0f |\n" % ("on" if filt else "off", load, st["render_seconds"],
+        text += "| %s | %.2f | %.2f | %.2f | %.0f | %.0f |\n" % ("on" if filt else "off", load, st["preprocess_seconds"], st["render_seconds"],
                                                       st["scene_bytes"] / 2**20, st["peak_memory_bytes"] / 2**20)
         print("large texture, filter %d: load %.2f s, render %.2f s, peak %.0f MiB" % (filt, load, st["render_seconds"], st["peak_memory_bytes"] / 2**20))
     return text

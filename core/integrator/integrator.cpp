@@ -52,6 +52,7 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
 void Integrator::prepare_textures(const Scene& scene, const RenderSettings& s) {
   footprint_camera_ = Camera(scene.camera_desc(), s.width, s.height);
   footprint_scale_ = s.texture_filter ? std::max(0.125f, s.spp > 0 ? 1 / std::sqrt(float(s.spp)) : 0.0f) : 0.0f;
+  if (footprint_scale_ > 0) scene.prepare_texture_filtering();
 }
 
 void Integrator::set_texture_footprint(const Scene& scene, SurfaceHit& hit) const {

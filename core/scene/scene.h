@@ -90,6 +90,9 @@ class Scene {
   // A material texture's value at a hit, filtered over the hit's footprint
   // (`filtered` false: at full resolution whatever the footprint).
   Vec3 texture_value(const TextureRef& ref, const SurfaceHit& hit, bool filtered = true) const;
+  // Builds the textures' coarser MIP levels if no render has yet (renders
+  // that filter call it first; thread-safe).
+  void prepare_texture_filtering() const { textures_->prepare_mip_levels(); }
   const std::vector<Vec3>& positions() const { return positions_; }
   // Benchmarks only: every ray traced from now on is appended to `log` (set
   // null to stop). Not thread-safe: record with one thread.

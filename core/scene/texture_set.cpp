@@ -5,7 +5,9 @@
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <mutex>
 #include <string>
 
 #include <tbb/parallel_for.h>
@@ -17,9 +19,10 @@ namespace lantern {
 namespace {
 constexpr int kTile = 64;  // OIIO's tile edge for our pyramids
 // OIIO's cache holds copies of the tiles lookups touched; the pyramids are
-// in memory anyway, so it needs no more than their size, and a modest limit
-// costs re-copies only.
-constexpr double kMaxCacheMB = 256, kMinCacheMB = 4;
+// in memory anyway, so a modest limit costs re-copies only. All scenes share
+// it (see TextureSet::Oiio), so each is charged its share: at most its
+// pyramids' size.
+constexpr double kCacheMB = 256;
 }  // namespace
 
 // One texture's MIP levels, rows top to bottom, `channels` floats per texel
@@ -41,7 +44,11 @@ struct TextureSet::Pyramid {
     int width, height;
     std::vector<float> texels;
   };
+  // Reserved for all levels at once, so that building the coarser ones
+  // (prepare_mip_levels, while other renders may read level 0) never moves
+  // a level.
   std::vector<Level> levels;
+  int planned_levels = 1;  // level 0, and the coarser ones once prepared
   int channels = 3;
   bool srgb = false, nearest = false;
   TextureWrap wrap_u = TextureWrap::Repeat, wrap_v = TextureWrap::Repeat;
@@ -188,9 +195,8 @@ class PyramidInput final : public OIIO::ImageInput {
 
  private:
   const Pyramid::Level* level(int subimage, int miplevel) const {
-    if (!pyramid_ || subimage != 0 || miplevel < 0 || miplevel >= count_ ||
-        size_t(first_ + miplevel) >= pyramid_->levels.size())
-      return nullptr;
+    // Only levels that existed when this image was registered: count_.
+    if (!pyramid_ || subimage != 0 || miplevel < 0 || miplevel >= count_) return nullptr;
     return &pyramid_->levels[size_t(first_ + miplevel)];
   }
   const Pyramid* pyramid_ = nullptr;
@@ -234,8 +240,31 @@ float sane_derivative(float d) { return std::isfinite(d) ? std::min(std::max(d, 
 
 }  // namespace
 
+// OIIO's shared TextureSystem, configured once. Lantern does not create a
+// private one per scene: OIIO 2.4's TextureSystem::destroy deletes it through
+// a mistyped pointer (AddressSanitizer's new-delete-type-mismatch, inside
+// libOpenImageIO), so every sanitizer build would fail. Each scene's images
+// get names no other scene uses, and a scene's destruction invalidates them:
+// the cache closes their inputs and drops their tiles, and nothing asks for
+// those names again.
+OIIO::TextureSystem* shared_texture_system() {
+  static OIIO::TextureSystem* ts = [] {
+    OIIO::TextureSystem* t = OIIO::TextureSystem::create(true);
+    t->attribute("max_memory_MB", float(kCacheMB));
+    t->attribute("autotile", 0);
+    t->attribute("automip", 0);
+    t->attribute("deduplicate", 0);
+    return t;
+  }();
+  return ts;
+}
+
 struct TextureSet::Oiio {
   OIIO::TextureSystem* system = nullptr;
+  std::vector<OIIO::ustring> names;
+  std::string prefix;          // this set's image names
+  std::once_flag mip_once;     // prepare_mip_levels
+  std::atomic<bool> mips_ready{false};
   // Per texture: level 0, and levels 1 on (null: no coarser level).
   std::vector<OIIO::TextureSystem::TextureHandle*> full, mip;
   OIIO::TextureSystem::TextureHandle* add(const Pyramid& p, const std::string& name, int first, int count) {
@@ -245,6 +274,7 @@ struct TextureSet::Oiio {
     config.attribute("lantern:first_level", first);
     config.attribute("lantern:levels", count);
     OIIO::ustring file(name);
+    names.push_back(file);
     OIIO::TextureSystem::TextureHandle* handle = nullptr;
     if (system->imagecache()->add_file(file, &PyramidInput::create, &config)) handle = system->get_texture_handle(file);
     if (!handle || !system->good(handle))
@@ -252,7 +282,7 @@ struct TextureSet::Oiio {
     return handle;
   }
   ~Oiio() {
-    if (system) OIIO::TextureSystem::destroy(system, true);
+    for (OIIO::ustring n : names) system->invalidate(n, true);
   }
 };
 
@@ -283,29 +313,45 @@ TextureSet::TextureSet(const std::vector<TextureDesc>& descs) : oiio_(std::make_
       sum += t.srgb ? Vec3(decode_srgb(out[0]), decode_srgb(out[1]), decode_srgb(out[2])) : Vec3(out[0], out[1], out[2]);
     }
     p->mean = sum / float(n);
-    p->levels.push_back(std::move(top));
     // Nearest filtering (glTF's NEAREST, Blender's Closest) reads full
     // resolution only, as Cycles does: no pyramid; nor where a glTF sampler
     // asks for none.
-    while (!p->nearest && t.mipmaps && (p->levels.back().width > 1 || p->levels.back().height > 1))
-      p->levels.push_back(half_level(p->levels.back(), p->channels, p->srgb && p->levels.size() == 1, p->wrap_u, p->wrap_v));
+    planned_bytes_ += top.texels.size() * sizeof(float);
+    if (!p->nearest && t.mipmaps)
+      for (int w = t.width, h = t.height; w > 1 || h > 1; ++p->planned_levels) {
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+        planned_bytes_ += size_t(w) * h * p->channels * sizeof(float);
+      }
+    p->levels.reserve(size_t(p->planned_levels));
+    p->levels.push_back(std::move(top));
     textures_.push_back(std::move(p));
   }
   if (textures_.empty()) return;
 
-  OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);  // private: one scene's textures, its own cache
-  oiio_->system = ts;
-  cache_bytes_ = size_t(std::min(std::max(double(pyramid_bytes()) / (1 << 20), kMinCacheMB), kMaxCacheMB) * (1 << 20));
-  ts->attribute("max_memory_MB", float(double(cache_bytes_) / (1 << 20)));
-  ts->attribute("autotile", 0);
-  ts->attribute("automip", 0);
-  ts->attribute("deduplicate", 0);
+  oiio_->system = shared_texture_system();
+  cache_bytes_ = std::min(planned_bytes_, size_t(kCacheMB * (1 << 20)));
+  static std::atomic<uint64_t> next_set{0};  // names no other scene uses
+  const std::string prefix = "lantern-" + std::to_string(next_set++) + "-texture-";
   for (size_t i = 0; i < textures_.size(); ++i) {
     const Pyramid& p = *textures_[i];
-    std::string name = "lantern-texture-" + std::to_string(i);
+    std::string name = prefix + std::to_string(i);
     oiio_->full.push_back(oiio_->add(p, name, 0, 1));
-    oiio_->mip.push_back(p.levels.size() > 1 ? oiio_->add(p, name + "-mip", 1, int(p.levels.size()) - 1) : nullptr);
   }
+  oiio_->prefix = prefix;
+  oiio_->mip.assign(textures_.size(), nullptr);  // sized now: prepare_mip_levels only fills it
+}
+
+void TextureSet::prepare_mip_levels() const {
+  std::call_once(oiio_->mip_once, [this] {
+    for (size_t i = 0; i < textures_.size(); ++i) {
+      Pyramid& p = *textures_[i];
+      while (int(p.levels.size()) < p.planned_levels)
+        p.levels.push_back(half_level(p.levels.back(), p.channels, p.srgb && p.levels.size() == 1, p.wrap_u, p.wrap_v));
+      if (p.planned_levels > 1) oiio_->mip[i] = oiio_->add(p, oiio_->prefix + std::to_string(i) + "-mip", 1, p.planned_levels - 1);
+    }
+    oiio_->mips_ready.store(true, std::memory_order_release);
+  });
 }
 
 TextureSet::~TextureSet() = default;
@@ -320,7 +366,8 @@ Vec3 TextureSet::rgb(uint32_t i, const TextureFootprint& at) const {
   // under one texel `full`, over two `mip`, a blend between (no seam where
   // the choice changes).
   float texels = std::sqrt(std::max(dsdx * dsdx * w * w + dtdx * dtdx * h * h, dsdy * dsdy * w * w + dtdy * dtdy * h * h));
-  float to_mip = oiio_->mip[i] ? std::min(std::max(texels - 1, 0.0f), 1.0f) : 0.0f;
+  const bool mips = oiio_->mips_ready.load(std::memory_order_acquire) && oiio_->mip[i];
+  float to_mip = mips ? std::min(std::max(texels - 1, 0.0f), 1.0f) : 0.0f;
   Vec3 v(0.0f);
   if (to_mip < 1) {  // full resolution, bilinear, decoded after filtering
     float c[3] = {0, 0, 0};
@@ -350,13 +397,6 @@ float TextureSet::alpha(uint32_t i, Vec2 uv) const {
 
 Vec3 TextureSet::mean(uint32_t i) const { return textures_[i]->mean; }
 
-size_t TextureSet::pyramid_bytes() const {
-  size_t b = 0;
-  for (const auto& p : textures_)
-    for (const Pyramid::Level& l : p->levels) b += l.texels.capacity() * sizeof(float);
-  return b;
-}
-
-size_t TextureSet::bytes() const { return pyramid_bytes() + cache_bytes_; }
+size_t TextureSet::bytes() const { return planned_bytes_ + cache_bytes_; }
 
 }  // namespace lantern

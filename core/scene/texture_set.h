@@ -26,14 +26,19 @@ struct TextureFootprint {
 
 class TextureSet {
  public:
-  // Validates each texture (throws Error naming the bad one), clears NaN and
-  // negative texels and builds the pyramids.
+  // Validates each texture (throws Error naming the bad one) and clears NaN
+  // and negative texels. The coarser MIP levels wait for
+  // prepare_mip_levels: a scene that is only loaded, or rendered without
+  // filtering, never pays for them.
   explicit TextureSet(const std::vector<TextureDesc>& textures);
   ~TextureSet();
   TextureSet(const TextureSet&) = delete;
   TextureSet& operator=(const TextureSet&) = delete;
 
   size_t size() const { return textures_.size(); }
+  // Builds the coarser levels (once; concurrent callers wait for the first).
+  // Until then every lookup reads full resolution. Thread-safe with lookups.
+  void prepare_mip_levels() const;
   // Linear RGB at a footprint (8-bit sRGB textures decoded after filtering,
   // as Cycles decodes them).
   Vec3 rgb(uint32_t texture, const TextureFootprint& at) const;
@@ -42,9 +47,9 @@ class TextureSet {
   float alpha(uint32_t texture, Vec2 uv) const;
   // Mean linear RGB over the image (a mesh light's power).
   Vec3 mean(uint32_t texture) const;
-  // The pyramids, plus the most OIIO's tile cache may hold on top (copies
-  // of the tiles lookups touched; its limit is the pyramids' size, at least
-  // 4 and at most 256 MiB).
+  // The pyramids (all levels, built or not), plus the most OIIO's tile cache may hold of them on top
+  // (copies of the tiles lookups touched: up to the pyramids' size, and the
+  // cache, shared by all scenes, holds 256 MiB at most).
   size_t bytes() const;
 
   static float decode_srgb(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
@@ -53,9 +58,8 @@ class TextureSet {
 
  private:
   struct Oiio;
-  size_t pyramid_bytes() const;
   std::vector<std::unique_ptr<Pyramid>> textures_;
-  size_t cache_bytes_ = 0;
+  size_t planned_bytes_ = 0, cache_bytes_ = 0;
   std::unique_ptr<Oiio> oiio_;
 };
 

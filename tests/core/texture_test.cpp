@@ -59,6 +59,16 @@ TEST(TextureSet, WrapModesAndNearest) {
   EXPECT_NEAR(set.rgb(2, {{0.55f, 0.5f}, {}, {}}).x, 1.0f, 1e-6f);
 }
 
+TEST(TextureSet, FootprintsReadFullResolutionUntilTheLevelsArePrepared) {
+  TextureSet set({checker(256, 0.0f, 1.0f)});
+  Vec2 uv{0.5f / 256, 0.5f / 256}, dx{16.0f / 256, 0}, dy{0, 16.0f / 256};
+  EXPECT_NEAR(read(set, uv, dx, dy), 0.0f, 1e-5f);  // the texel under uv
+  set.prepare_mip_levels();
+  EXPECT_NEAR(read(set, uv, dx, dy), 0.5f, 0.02f);  // the mean over the footprint
+  set.prepare_mip_levels();                          // once only
+  EXPECT_NEAR(read(set, uv, dx, dy), 0.5f, 0.02f);
+}
+
 TEST(TextureSet, SrgbTexelsAreDecodedAfterFiltering) {
   TextureDesc t = grey(2, 1, {0.0f, 1.0f});
   t.srgb = true;
@@ -71,6 +81,7 @@ TEST(TextureSet, SrgbTexelsAreDecodedAfterFiltering) {
 
 TEST(TextureSet, WideFootprintsReadTheMeanOfWhatTheyCover) {
   TextureSet set({checker(256, 0.0f, 1.0f)});
+  set.prepare_mip_levels();
   // Full resolution sees the texels...
   EXPECT_NEAR(read(set, {0.5f / 256, 0.5f / 256}), 0.0f, 1e-5f);
   EXPECT_NEAR(read(set, {1.5f / 256, 0.5f / 256}), 1.0f, 1e-5f);
@@ -103,6 +114,7 @@ TextureDesc srgb_checker() {
 
 TEST(TextureSet, CoarseLevelsOfSrgbTexturesAverageWhatFullResolutionShows) {
   TextureSet set({srgb_checker()});
+  set.prepare_mip_levels();
   float full = point_lookup_mean(set);
   // Decoding after bilinear filtering makes each dark-to-bright ramp sag, so
   // the picture's mean lies below the texels' (0.5); averaging encoded
@@ -121,6 +133,7 @@ TEST(TextureSet, OddSizesKeepTheirMeanDownThePyramid) {
   // mean of all nine (a repeating bilinear picture's mean is its texels'),
   // not of a 2 x 2 corner.
   TextureSet set({grey(3, 3, {9, 0, 0, 0, 0, 0, 0, 0, 0})});
+  set.prepare_mip_levels();
   EXPECT_NEAR(read(set, {0.5f, 0.5f}, {1, 0}, {0, 1}), 1.0f, 0.01f);
   EXPECT_NEAR(set.mean(0).x, 1.0f, 1e-5f);
 }
