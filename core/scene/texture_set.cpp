@@ -35,10 +35,13 @@ constexpr double kCacheMB = 256;
 // averaging encoded values would darken a distant black-and-white checker
 // from 0.5 to decode(0.5) = 0.21.
 //
-// OIIO sees two images per texture, so that each is filtered in one
-// encoding: `full`, level 0 alone (lookups whose footprint is under a texel,
-// and every point lookup), and `mip`, levels 1 and coarser, a pyramid of its
-// own (OIIO's (s, t) span the image whatever its resolution).
+// Lookups whose footprint is under a texel, and every point lookup, read
+// level 0 bilinearly here (full_resolution): they are most lookups, and
+// OIIO's general sampler made textured-floor's whole render 30% slower for
+// what four texel reads and three lerps do. OIIO's TextureSystem serves the
+// filtered lookups: it sees levels 1 and coarser as an image of its own
+// (its (s, t) span an image whatever its resolution), `mip`, which its tile
+// cache holds and its anisotropic filter reads.
 struct TextureSet::Pyramid {
   struct Level {
     int width, height;
@@ -235,6 +238,28 @@ float reduce(float x, TextureWrap mode) {
   }
   return x - std::floor(x);
 }
+// Level 0 at (s, t): bilinear between the four nearest texel centres (or
+// the nearest texel), wrapped, channels [first, first + n). What Cycles'
+// Linear and Closest read.
+void full_resolution(const Pyramid& p, float s, float t, int first, int n, float* out) {
+  const Pyramid::Level& l = p.levels[0];
+  auto texel = [&](int x, int y) {
+    return &l.texels[(size_t(wrap_index(y, l.height, p.wrap_v)) * l.width + wrap_index(x, l.width, p.wrap_u)) * p.channels + first];
+  };
+  float fx = s * l.width, fy = t * l.height;
+  if (p.nearest) {
+    const float* v = texel(int(std::floor(fx)), int(std::floor(fy)));
+    std::copy(v, v + n, out);
+    return;
+  }
+  fx -= 0.5f;
+  fy -= 0.5f;
+  float x0 = std::floor(fx), y0 = std::floor(fy), ax = fx - x0, ay = fy - y0;
+  int ix = int(x0), iy = int(y0);
+  const float *a = texel(ix, iy), *b = texel(ix + 1, iy), *c = texel(ix, iy + 1), *d = texel(ix + 1, iy + 1);
+  for (int k = 0; k < n; ++k) out[k] = (a[k] * (1 - ax) + b[k] * ax) * (1 - ay) + (c[k] * (1 - ax) + d[k] * ax) * ay;
+}
+
 // A derivative wider than the whole texture reads its coarsest level anyway.
 float sane_derivative(float d) { return std::isfinite(d) ? std::min(std::max(d, -1.0f), 1.0f) : 0.0f; }
 
@@ -265,8 +290,7 @@ struct TextureSet::Oiio {
   std::string prefix;          // this set's image names
   std::once_flag mip_once;     // prepare_mip_levels
   std::atomic<bool> mips_ready{false};
-  // Per texture: level 0, and levels 1 on (null: no coarser level).
-  std::vector<OIIO::TextureSystem::TextureHandle*> full, mip;
+  std::vector<OIIO::TextureSystem::TextureHandle*> mip;  // per texture; null: no coarser level
   OIIO::TextureSystem::TextureHandle* add(const Pyramid& p, const std::string& name, int first, int count) {
     OIIO::ImageSpec config;
     const Pyramid* address = &p;
@@ -333,11 +357,6 @@ TextureSet::TextureSet(const std::vector<TextureDesc>& descs) : oiio_(std::make_
   cache_bytes_ = std::min(planned_bytes_, size_t(kCacheMB * (1 << 20)));
   static std::atomic<uint64_t> next_set{0};  // names no other scene uses
   const std::string prefix = "lantern-" + std::to_string(next_set++) + "-texture-";
-  for (size_t i = 0; i < textures_.size(); ++i) {
-    const Pyramid& p = *textures_[i];
-    std::string name = prefix + std::to_string(i);
-    oiio_->full.push_back(oiio_->add(p, name, 0, 1));
-  }
   oiio_->prefix = prefix;
   oiio_->mip.assign(textures_.size(), nullptr);  // sized now: prepare_mip_levels only fills it
 }
@@ -362,8 +381,8 @@ Vec3 TextureSet::rgb(uint32_t i, const TextureFootprint& at) const {
   float s = reduce(at.uv.x, p.wrap_u), t = reduce(at.uv.y, p.wrap_v);
   float dsdx = sane_derivative(at.duvdx.x), dtdx = sane_derivative(at.duvdx.y);
   float dsdy = sane_derivative(at.duvdy.x), dtdy = sane_derivative(at.duvdy.y);
-  // The footprint's longer axis in full-resolution texels picks the image:
-  // under one texel `full`, over two `mip`, a blend between (no seam where
+  // The footprint's longer axis in full-resolution texels picks the source:
+  // under one texel level 0, over two `mip`, a blend between (no seam where
   // the choice changes).
   float texels = std::sqrt(std::max(dsdx * dsdx * w * w + dtdx * dtdx * h * h, dsdy * dsdy * w * w + dtdy * dtdy * h * h));
   const bool mips = oiio_->mips_ready.load(std::memory_order_acquire) && oiio_->mip[i];
@@ -371,8 +390,7 @@ Vec3 TextureSet::rgb(uint32_t i, const TextureFootprint& at) const {
   Vec3 v(0.0f);
   if (to_mip < 1) {  // full resolution, bilinear, decoded after filtering
     float c[3] = {0, 0, 0};
-    OIIO::TextureOpt opt = options(p, OIIO::TextureOpt::MipModeNoMIP);
-    oiio_->system->texture(oiio_->full[i], nullptr, opt, s, t, 0, 0, 0, 0, 3, c);
+    full_resolution(p, s, t, 0, 3, c);
     v = p.srgb ? Vec3(decode_srgb(c[0]), decode_srgb(c[1]), decode_srgb(c[2])) : Vec3(c[0], c[1], c[2]);
     v *= 1 - to_mip;
   }
@@ -388,10 +406,8 @@ Vec3 TextureSet::rgb(uint32_t i, const TextureFootprint& at) const {
 float TextureSet::alpha(uint32_t i, Vec2 uv) const {
   const Pyramid& p = *textures_[i];
   if (p.channels < 4) return 1;
-  OIIO::TextureOpt opt = options(p, OIIO::TextureOpt::MipModeNoMIP);
-  opt.firstchannel = 3;
   float a = 1;
-  oiio_->system->texture(oiio_->full[i], nullptr, opt, reduce(uv.x, p.wrap_u), reduce(uv.y, p.wrap_v), 0, 0, 0, 0, 1, &a);
+  full_resolution(p, reduce(uv.x, p.wrap_u), reduce(uv.y, p.wrap_v), 3, 1, &a);
   return a;
 }
 
