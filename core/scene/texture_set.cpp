@@ -215,14 +215,15 @@ OIIO::TextureOpt::Wrap oiio_wrap(TextureWrap w) {
   return OIIO::TextureOpt::WrapPeriodic;
 }
 
-OIIO::TextureOpt options(const Pyramid& p, OIIO::TextureOpt::MipMode mip) {
+// How OIIO filters the coarser levels: anisotropically over the footprint,
+// bilinear within a level (OIIO's default is bicubic when magnifying).
+// Nearest-filtered textures have no coarser levels.
+OIIO::TextureOpt mip_options(const Pyramid& p) {
   OIIO::TextureOpt opt;
   opt.swrap = oiio_wrap(p.wrap_u);
   opt.twrap = oiio_wrap(p.wrap_v);
-  // Bilinear within a level, as Cycles' Linear (OIIO's default is bicubic
-  // when magnifying); nearest for glTF's NEAREST (Blender's Closest).
-  opt.interpmode = p.nearest ? OIIO::TextureOpt::InterpClosest : OIIO::TextureOpt::InterpBilinear;
-  opt.mipmode = mip;
+  opt.interpmode = OIIO::TextureOpt::InterpBilinear;
+  opt.mipmode = OIIO::TextureOpt::MipModeAniso;
   return opt;
 }
 
@@ -396,7 +397,7 @@ Vec3 TextureSet::rgb(uint32_t i, const TextureFootprint& at) const {
   }
   if (to_mip > 0) {  // the linear pyramid, filtered over the footprint (anisotropic)
     float c[3] = {0, 0, 0};
-    OIIO::TextureOpt opt = options(p, OIIO::TextureOpt::MipModeAniso);
+    OIIO::TextureOpt opt = mip_options(p);
     oiio_->system->texture(oiio_->mip[i], nullptr, opt, s, t, dsdx, dtdx, dsdy, dtdy, 3, c);
     v += Vec3(c[0], c[1], c[2]) * to_mip;
   }
