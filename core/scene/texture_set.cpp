@@ -264,8 +264,6 @@ void full_resolution(const Pyramid& p, float s, float t, int first, int n, float
 // A derivative wider than the whole texture reads its coarsest level anyway.
 float sane_derivative(float d) { return std::isfinite(d) ? std::min(std::max(d, -1.0f), 1.0f) : 0.0f; }
 
-}  // namespace
-
 // OIIO's shared TextureSystem, configured once. Lantern does not create a
 // private one per scene: OIIO 2.4's TextureSystem::destroy deletes it through
 // a mistyped pointer (AddressSanitizer's new-delete-type-mismatch, inside
@@ -285,10 +283,14 @@ OIIO::TextureSystem* shared_texture_system() {
   return ts;
 }
 
+}  // namespace
+
+
 struct TextureSet::Oiio {
   OIIO::TextureSystem* system = nullptr;
   std::vector<OIIO::ustring> names;
   std::string prefix;          // this set's image names
+  // Null until prepare_mip_levels: a scene never filtered never starts OIIO.
   std::once_flag mip_once;     // prepare_mip_levels
   std::atomic<bool> mips_ready{false};
   std::vector<OIIO::TextureSystem::TextureHandle*> mip;  // per texture; null: no coarser level
@@ -354,16 +356,15 @@ TextureSet::TextureSet(const std::vector<TextureDesc>& descs) : oiio_(std::make_
   }
   if (textures_.empty()) return;
 
-  oiio_->system = shared_texture_system();
   cache_bytes_ = std::min(planned_bytes_, size_t(kCacheMB * (1 << 20)));
   static std::atomic<uint64_t> next_set{0};  // names no other scene uses
-  const std::string prefix = "lantern-" + std::to_string(next_set++) + "-texture-";
-  oiio_->prefix = prefix;
+  oiio_->prefix = "lantern-" + std::to_string(next_set++) + "-texture-";
   oiio_->mip.assign(textures_.size(), nullptr);  // sized now: prepare_mip_levels only fills it
 }
 
 void TextureSet::prepare_mip_levels() const {
   std::call_once(oiio_->mip_once, [this] {
+    if (!textures_.empty()) oiio_->system = shared_texture_system();
     for (size_t i = 0; i < textures_.size(); ++i) {
       Pyramid& p = *textures_[i];
       while (int(p.levels.size()) < p.planned_levels)
