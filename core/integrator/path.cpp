@@ -40,7 +40,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
       const Light& light = scene.lights()[hit.light];
       Vec3 Le = surface_light_radiance(scene, light, hit, ray.d);
       if (!is_black(Le)) {
-        float w = after_delta ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
+        float w = after_delta ? 1.0f : bsdf_emission_weight(scene, lights(), set, prev_p, hit, prev_pdf, 1);
         L += beta * Le * w;
       }
     }
@@ -48,7 +48,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
 
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
-    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, true);
+    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, 1);
 
     Vec2 u_dir = sampler.next_2d();
     Vec2 u_lobe_rr = sampler.next_2d();

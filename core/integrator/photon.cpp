@@ -106,7 +106,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     set_texture_footprint(scene, hit);
     if (hit.light >= 0) {
       Vec3 Le = surface_light_radiance(scene, scene.lights()[hit.light], hit, ray.d);
-      float w = after_delta || is_black(Le) ? 1.0f : power_heuristic(prev_pdf, direct_light_pdf(scene, lights(), set, prev_p, hit));
+      float w = after_delta || is_black(Le) ? 1.0f : bsdf_emission_weight(scene, lights(), set, prev_p, hit, prev_pdf, 1);
       L += beta * Le * w;
     }
     if (hit.is_area_light) break;
@@ -115,7 +115,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     if (!holds_photons(sp, glossy_threshold_)) {
       // Specular, or glossy too smooth to hold photons: traced on, as a path
       // tracer does, with light sampling where the lobe is not a delta.
-      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, true);
+      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, 1);
       Vec2 u = sampler.next_2d();
       float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
       BsdfSample bs;
@@ -133,13 +133,18 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       L += beta * map_radiance(sp, hit.p, wo, true);
       break;
     }
-    L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, false);
+    // Direct light: the shadow rays and the gathering rays below are two
+    // strategies for the same light, combined by MIS. Light sampling picks
+    // points on an emitter by area and is noisy where only a sliver of it
+    // matters (a ceiling beside the back of a lamp hung 1 cm below it, as in
+    // rooms-10x10); gathering alone is noisy for small lights.
+    L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, gather_rays_);
     L += beta * map_radiance(sp, hit.p, wo, false);  // caustics
     // Final gathering: rays sampled by the BSDF (cosine-distributed for
     // Lambert); their hits on photon-holding surfaces read both maps (global
-    // + caustic there). Emission they find is light sampling's, except
-    // through a delta lobe; light that reaches x through a specular bounce
-    // is the caustic map's at x.
+    // + caustic there). Emission they find is MIS-weighted against the shadow
+    // rays (in full through a delta lobe); light that reaches x through a
+    // specular bounce is the caustic map's at x.
     Vec3 gathered(0.0f);
     for (int g = 0; g < gather_rays_; ++g) {
       Vec2 u = sampler.next_2d();
@@ -150,11 +155,15 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       SurfaceHit gh;
       ++counter.rays;
       if (!scene.intersect(gr, gh)) {
-        gathered += bs.weight * scene.world_color();  // direct light from the world (suns are light-sampled)
+        gathered += bs.weight * escaped_radiance(scene, bs.wi, &lights(), bs.delta ? nullptr : &set, float(gather_rays_) * bs.pdf);
         continue;
       }
       set_texture_footprint(scene, gh);
-      if (bs.delta && gh.light >= 0) gathered += bs.weight * surface_light_radiance(scene, scene.lights()[gh.light], gh, bs.wi);
+      if (gh.light >= 0) {
+        Vec3 Le = surface_light_radiance(scene, scene.lights()[gh.light], gh, bs.wi);
+        float w = bs.delta || is_black(Le) ? 1.0f : bsdf_emission_weight(scene, lights(), set, hit.p, gh, bs.pdf, gather_rays_);
+        gathered += bs.weight * Le * w;
+      }
       if (gh.is_area_light) continue;
       ShadingPoint gsp = shading_point(scene, gh);
       if (!holds_photons(gsp, glossy_threshold_)) continue;

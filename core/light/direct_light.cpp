@@ -7,7 +7,7 @@
 namespace lantern {
 
 Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
-                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, bool mis) {
+                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples) {
   lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d(), set, glossiness(sp, wo));
   ++counter.shading_points;
   counter.lights_on += uint64_t(set.count);
@@ -23,14 +23,24 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
     float bsdf_density;
     Vec3 f = bsdf_eval(sp, wo, ls.wi, bsdf_density);
     if (is_black(f)) continue;
-    Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi);
-    float tmax = ls.dist >= 1e29f ? 1e30f : ls.dist * (1 - 1e-4f);
+    // The shadow ray runs from the offset origin to the light point itself.
+    // Along wi for ls.dist it would end past the light's surface by the
+    // offset over the cosine: a lamp hung 1 cm below a ceiling shadowed
+    // nearly every ray from the ceiling beside it that way.
+    Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi), dir = ls.wi;
+    float tmax = 1e30f;
+    if (ls.dist < 1e29f) {
+      Vec3 to = hit.p + ls.wi * ls.dist - origin;
+      float len = length(to);
+      dir = to / len;
+      tmax = len * (1 - 1e-4f);
+    }
     ++counter.rays;
-    if (scene.occluded(origin, ls.wi, tmax)) continue;
+    if (scene.occluded(origin, dir, tmax)) continue;
     // The plan puts `expected` rays on this light on average, each with
     // density ls.pdf: together one sample of density expected x pdf.
     float pdf = expected * ls.pdf;
-    float w = (ls.delta || !mis) ? 1.0f : power_heuristic(pdf, bsdf_density);
+    float w = (ls.delta || bsdf_samples == 0) ? 1.0f : power_heuristic(pdf, float(bsdf_samples) * bsdf_density);
     sum += f * ls.Li * (w / pdf);
   }
   return sum;
@@ -41,6 +51,11 @@ float direct_light_pdf(const Scene& scene, const LightSampler& lights, const Lig
   if (hit.light < 0) return 0;
   const Light& l = scene.lights()[hit.light];
   return lights.expected_rays(set, uint32_t(hit.light)) * surface_light_pdf(l, from, hit.p, hit.ng);
+}
+
+float bsdf_emission_weight(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
+                           const SurfaceHit& hit, float bsdf_pdf, int bsdf_samples) {
+  return power_heuristic(float(bsdf_samples) * bsdf_pdf, direct_light_pdf(scene, lights, set, from, hit));
 }
 
 Vec3 escaped_radiance(const Scene& scene, Vec3 d, const LightSampler* lights, const LightSet* set, float bsdf_pdf) {

@@ -25,21 +25,29 @@ struct RayCounter {
 
 // Reflected direct light towards wo (BSDF and cosine included), from the
 // shadow rays `lights` plans at this point (LightSampler: S rays, split over
-// L_on / L_off or picked by power or by the light BVH). With `mis`, weighted
-// against BSDF sampling (the caller then counts emission its BSDF ray hits,
-// using direct_light_pdf with the same `set`); without, the full estimate.
-// `set` is filled with the plan.
+// L_on / L_off or picked by power or by the light BVH), weighted with MIS
+// against `bsdf_samples` BSDF-sampled rays from the same point whose emission
+// the caller counts (weighted by bsdf_emission_weight with the same `set`).
+// With 0 BSDF samples, the full light-sampling estimate. `set` is filled with
+// the plan.
 Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
-                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, bool mis = true);
+                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples);
 
 // Effective solid-angle density (expected rays x pdf of the point) with which
 // the plan `set` made at `from` samples the light point a BSDF ray just hit.
 float direct_light_pdf(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
                        const SurfaceHit& hit);
 
+// MIS weight of emission that one of `bsdf_samples` BSDF rays (density
+// bsdf_pdf) leaving `from` found at `hit`, against the light sampling the plan
+// `set` made there: the power heuristic over both strategies' sample counts.
+float bsdf_emission_weight(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
+                           const SurfaceHit& hit, float bsdf_pdf, int bsdf_samples);
+
 // Radiance a ray leaving the scene along d picks up (world colour and suns).
 // With a plan (`set` non-null: the bounce was not delta), each sun is
-// MIS-weighted against the plan's light sampling.
+// MIS-weighted against the plan's light sampling; bsdf_pdf is then the BSDF
+// density times the number of BSDF rays taken at that point.
 Vec3 escaped_radiance(const Scene& scene, Vec3 d, const LightSampler* lights, const LightSet* set, float bsdf_pdf);
 
 }  // namespace lantern

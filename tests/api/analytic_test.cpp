@@ -94,6 +94,21 @@ TEST(Analytic, PlaneUnderDiskLight) {
   EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
 }
 
+// Form factor from a point to a parallel rectangle h away with one corner
+// straight across from it and the opposite corner at (a, b) in its plane:
+// F = 1/(2 pi) [A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + B/sqrt(1+B^2) atan(A/sqrt(1+B^2))],
+// A = a/h, B = b/h. It is odd in a and in b, so any rectangle [a0, a1] x
+// [b0, b1] is the signed sum over its four corners.
+static double corner_form_factor(double a, double b, double h) {
+  double A = a / h, B = b / h;
+  return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * M_PI);
+}
+static double rectangle_form_factor(double a0, double a1, double b0, double b1, double h) {
+  return corner_form_factor(a1, b1, h) - corner_form_factor(a0, b1, h) - corner_form_factor(a1, b0, h) +
+         corner_form_factor(a0, b0, h);
+}
+
 TEST(Analytic, PlaneUnderEmissiveRectangle) {
   Device d;
   Scene s(d);
@@ -104,14 +119,74 @@ TEST(Analytic, PlaneUnderEmissiveRectangle) {
   const float q[12] = {-a / 2, h, -b / 2, a / 2, h, -b / 2, a / 2, h, b / 2, -a / 2, h, b / 2};
   g.quad(q);
   s.attach_mesh(mesh(d, g, lamp));
-  // Form factor from a point to a parallel rectangle with its corner above it,
-  // F = 1/(2 pi) [A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + B/sqrt(1+B^2) atan(A/sqrt(1+B^2))];
-  // the centred rectangle is four such; E = pi L F.
-  double A = a / 2 / h, B = b / 2 / h;
-  double F = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
-              B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * M_PI);
-  double expected = rho / M_PI * (M_PI * L * 4 * F);
+  // E = pi L F at the point below the centre.
+  double expected = rho / M_PI * (M_PI * L * rectangle_form_factor(-a / 2, a / 2, -b / 2, b / 2, h));
   EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
+}
+
+// A lamp hung 1 cm below a ceiling lights, with its back (mesh lights emit
+// from both sides, as Cycles'), the ceiling in a band a few centimetres wide
+// around it; rooms-10x10 hangs its lamps so. The camera looks up at that band
+// beside the lamp, so the image mean is rho L F averaged over the ceiling it
+// covers. Shadow rays once ran along wi for the unoffset distance and ended
+// past the lamp: they hit it and it shadowed itself, which left the path
+// tracer 5x too dark here and the photon integrator (no MIS with its gather
+// rays then) nearly black. Both must match, and the photon integrator's MIS
+// of 2 shadow rays with 4 gathering rays must be no noisier than the path
+// tracer's 2 with 1.
+TEST(Analytic, CeilingBesideTheBackOfAHangingLamp) {
+  Device d;
+  Scene s(d);
+  const float rho = 0.7f, L = 10, h = 0.01f, half = 0.1f;
+  int ceiling = diffuse(d, s, rho);
+  int lamp = diffuse(d, s, 0.0f, L);
+  Geometry c, l;
+  const float ceiling_quad[12] = {-2, 1, -2, 2, 1, -2, 2, 1, 2, -2, 1, 2};
+  const float lamp_quad[12] = {-half, 1 - h, -half, half, 1 - h, -half, half, 1 - h, half, -half, 1 - h, half};
+  c.quad(ceiling_quad);
+  l.quad(lamp_quad);
+  s.attach_mesh(mesh(d, c, ceiling));
+  s.attach_mesh(mesh(d, l, lamp));
+  // Straight up from 10 cm below: the image is the ceiling square of half
+  // width w = 0.1 tan(fov / 2) around (0.13, 1, 0), the lamp out of view.
+  const float cx = 0.13f, fov = 0.3f;
+  const float eye[3] = {cx, 0.9f, 0}, at[3] = {cx, 1, 0};
+  s.set_camera(look_at(d, eye, at, fov, 1));
+  s.commit();
+  const double w = 0.1 * std::tan(0.5 * fov);
+  double expected = 0;
+  const int n = 64;  // midpoint rule over the square; F is smooth there
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      double x = cx + w * (2 * (i + 0.5) / n - 1), z = w * (2 * (j + 0.5) / n - 1);
+      expected += rho * L * rectangle_form_factor(-half - x, half - x, -half - z, half - z, h) / (n * n);
+    }
+  // Image mean and per-pixel noise (half the RMS difference of two seeds).
+  auto measure = [&](const char* integrator, double& mean, double& noise) {
+    std::vector<float> img[2];
+    for (int k = 0; k < 2; ++k) {
+      Renderer r(d);
+      r.set("integrator", integrator).set("width", 32).set("height", 32).set("spp", 16).set("seed", int64_t(k + 1));
+      r.set("photon.count", 20000).commit();
+      r.render(s);
+      img[k] = r.framebuffer();
+    }
+    double sum2 = 0, sum = 0;
+    const size_t pixels = img[0].size() / 4;
+    for (size_t i = 0; i < img[0].size(); i += 4) {
+      sum2 += double(img[0][i] - img[1][i]) * (img[0][i] - img[1][i]);
+      sum += 0.5 * (img[0][i] + img[1][i]);
+    }
+    mean = sum / pixels;
+    noise = 0.5 * std::sqrt(sum2 / pixels);
+    std::printf("%s: mean %.4f (expected %.4f), noise per pixel %.4f\n", integrator, mean, expected, noise);
+    // The mean of 2 x 1024 pixels: its standard error is noise / sqrt(2048).
+    EXPECT_NEAR(mean, expected, 4 * noise / std::sqrt(2.0 * pixels) + 0.002 * expected) << integrator;
+  };
+  double path_mean, path_noise, photon_mean, photon_noise;
+  measure("path", path_mean, path_noise);
+  measure("photon", photon_mean, photon_noise);
+  EXPECT_LT(photon_noise, path_noise);
 }
 
 TEST(Analytic, SunOnAPlane) {
