@@ -55,14 +55,15 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
     stats_.importance_scale = importance_->scale();
   }
   if (ctx.cancel.load()) return;
-  ctx.set_phase(Phase::Photons, p.count);
   PhotonSettings ps;
   ps.count = uint64_t(p.count);
   ps.q = p.q;
   ps.eps = p.eps;
   ps.eps_discard = p.eps_discard;
+  ps.guide_emission = p.guide_emission;
   ps.seed = s.seed;
   ps.glossy_threshold = p.glossy_threshold;
+  ctx.set_phase(Phase::Photons, ps.count + pilot_trajectories(ps, importance_ != nullptr));
   maps_ = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done);
   stats_.photons_traced = maps_.traced;
   stats_.photon_trace_seconds = maps_.trace_seconds;

@@ -17,6 +17,14 @@ namespace lantern {
 namespace {
 
 constexpr uint32_t kPhotonStream = 0xfffffff8u;
+constexpr uint32_t kPilotStream = 0xfffffff7u;
+
+// Guided emission: the share of trajectories still chosen by power alone, so
+// a light the pilot saw no importance from keeps a fair chance (and every
+// light a non-zero one: the estimate stays unbiased).
+constexpr double kPowerShare = 0.25;
+// Pilot trajectories per guided trajectory, and the fewest worth a pilot.
+constexpr uint64_t kPilotDivisor = 16, kMinPilot = 4096;
 
 struct ChunkOutput {
   std::vector<Photon> global, caustic;
@@ -24,14 +32,108 @@ struct ChunkOutput {
   uint64_t rejected = 0, discarded = 0;
 };
 
+// A photon leaves light `li`: its first ray and power (before 1/(N pmf)).
+bool emit(const Scene& scene, uint32_t li, Sampler& sampler, Ray& ray, Vec3& power) {
+  EmissionSample e;
+  Vec2 u_pos = sampler.next_2d(), u_dir = sampler.next_2d();
+  if (!sample_emission(scene, scene.lights()[li], u_pos, u_dir, e)) return false;
+  ray = Ray{e.origin + e.dir * (1e-5f * (1 + max_component(vmax(e.origin, -e.origin)))), e.dir, 1e30f};
+  power = e.power;
+  return true;
+}
+
+// One photon trajectory (Keller-Wald 2.1-2.3): scattered by the BSDF with
+// Russian roulette at surfaces that hold photons, passed on by specular ones
+// (and glossy ones below photon.glossy_threshold). `at_surface(hit, sp, wo,
+// depth, caustic, phi)` sees each surface that holds photons before the photon
+// scatters there; `caustic` is the last-event classification (L S+ D and
+// L D S+ D are caustic).
+template <class AtSurface>
+void walk(const Scene& scene, const PhotonSettings& s, Sampler& sampler, Ray ray, Vec3 phi, AtSurface&& at_surface) {
+  bool after_specular = false;
+  for (int depth = 0; depth < s.max_depth; ++depth) {
+    SurfaceHit hit;
+    if (!scene.intersect(ray, hit) || hit.is_area_light) return;
+    ShadingPoint sp = shading_point(scene, hit);
+    Vec3 wo = -ray.d;
+    if (!holds_photons(sp, s.glossy_threshold)) {
+      if (!follow_specular(hit, sp, sampler, phi, ray)) return;
+      after_specular = true;
+      continue;
+    }
+    at_surface(hit, sp, wo, depth, after_specular, phi);
+    // Russian roulette by the sample's weight (the albedo, for Lambert)
+    // keeps the photon's power constant.
+    Vec2 u_dir = sampler.next_2d();
+    float u_rr = sampler.next_1d();
+    float u_lobe = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
+    BsdfSample bs;
+    if (!bsdf_sample(sp, wo, u_dir, u_lobe, bs)) return;
+    float survive = std::min(1.0f, max_component(bs.weight));
+    if (u_rr >= survive) return;
+    phi *= bs.weight / survive;
+    ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+    after_specular = false;
+  }
+}
+
+// Beyond the paper: which lights to emit from. Importance-driven deposition
+// (Keller-Wald 2.1) stores only the photons the camera needs, but a light
+// whose photons all land out of view still gets its share of the tracing:
+// in rooms-10x10, 99% of trajectories start in rooms the camera never sees.
+// A pilot of power-chosen trajectories sums, per light, the deposition
+// probabilities its photons meet; the trajectories proper then choose lights
+// by that (mixed with kPowerShare by power). Photons carry Phi / (N pmf) of
+// the guided choice, so estimates stay unbiased. Integer tallies keep the
+// choice the same at any thread count.
+Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importance, const PhotonSettings& s,
+                               const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
+  const Distribution1D& power = scene.light_power();
+  const uint64_t pilot = pilot_trajectories(s, true);
+  std::vector<std::atomic<uint64_t>> tally(scene.lights().size());
+  const uint64_t chunk = 4096;
+  tbb::parallel_for(uint64_t(0), (pilot + chunk - 1) / chunk, [&](uint64_t c) {
+    for (uint64_t t = c * chunk; t < std::min(pilot, (c + 1) * chunk); ++t) {
+      if (cancel.load(std::memory_order_relaxed)) return;
+      Sampler sampler(s.seed, kPilotStream, uint32_t(t >> 32), uint32_t(t));
+      float u = sampler.next_1d();
+      uint32_t li = power.sample(u);
+      Ray ray;
+      Vec3 phi;
+      if (!emit(scene, li, sampler, ray, phi)) continue;
+      uint64_t found = 0;  // in units of 2^-16
+      walk(scene, s, sampler, ray, phi, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int, bool, Vec3) {
+        if (max_component(sp.base_color) > 0)
+          found += uint64_t(65536.0f * importance.probability(hit.p, facing(hit.ng, wo)));
+      });
+      if (found) tally[li].fetch_add(found, std::memory_order_relaxed);
+    }
+    done.fetch_add(std::min(pilot, (c + 1) * chunk) - c * chunk, std::memory_order_relaxed);
+  });
+  double total = 0;
+  for (const std::atomic<uint64_t>& t : tally) total += double(t.load());
+  if (total <= 0 || cancel.load()) return power;  // the pilot found no importance: power it is
+  std::vector<double> weight(tally.size());
+  for (size_t i = 0; i < tally.size(); ++i)
+    weight[i] = (1 - kPowerShare) * double(tally[i].load()) / total + kPowerShare * power.pmf(uint32_t(i));
+  return Distribution1D(weight);
+}
+
 }  // namespace
+
+uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance) {
+  if (!has_importance || !s.guide_emission || s.primary_only || s.count == 0) return 0;
+  return std::max(kMinPilot, s.count / kPilotDivisor);
+}
 
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
                          const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
   PhotonMaps maps;
   auto t0 = std::chrono::steady_clock::now();
-  const Distribution1D& power = scene.light_power();
-  if (power.empty() || s.count == 0) return maps;
+  if (scene.light_power().empty() || s.count == 0) return maps;
+  const Distribution1D lights = pilot_trajectories(s, importance != nullptr) > 0
+                                    ? guided_emission(scene, *importance, s, cancel, done)
+                                    : scene.light_power();
   const uint64_t both_maps = uint64_t(double(s.q) * double(s.count) + 0.5);  // Keller-Wald 2.4: first qN fill both maps
   const float inv_n = 1.0f / float(s.count);
   const float inv_q = 1.0f / s.q;
@@ -46,75 +148,49 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     const uint64_t end = std::min(s.count, (c + 1) * chunk);
     for (uint64_t t = c * chunk; t < end; ++t) {
       Sampler sampler(s.seed, kPhotonStream, uint32_t(t >> 32), uint32_t(t));
-      // Power-proportional light choice, then a position and direction on it.
       float u = sampler.next_1d();
-      uint32_t li = power.sample(u);
-      EmissionSample e;
-      Vec2 u_pos = sampler.next_2d(), u_dir = sampler.next_2d();
-      if (!sample_emission(scene, scene.lights()[li], u_pos, u_dir, e)) continue;
-      Vec3 phi = e.power * (inv_n / power.pmf(li));
-      const bool fills_global = t < both_maps;
-      Ray ray{e.origin + e.dir * (1e-5f * (1 + max_component(vmax(e.origin, -e.origin)))), e.dir, 1e30f};
-      bool after_specular = false;
-      for (int depth = 0; depth < s.max_depth; ++depth) {
+      uint32_t li = lights.sample(u);
+      Ray ray;
+      Vec3 phi;
+      if (!emit(scene, li, sampler, ray, phi)) continue;
+      phi *= inv_n / lights.pmf(li);
+      if (s.primary_only) {
+        // Keller-Wald 3's light-id photons: the first surface hit, any non-delta one.
         SurfaceHit hit;
-        if (!scene.intersect(ray, hit) || hit.is_area_light) break;
+        if (!scene.intersect(ray, hit) || hit.is_area_light) continue;
         ShadingPoint sp = shading_point(scene, hit);
-        Vec3 wo = -ray.d;
-        if (s.primary_only) {
-          if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
-            out.global.push_back(Photon::make(hit.p, phi, wo, kPhotonPrimary, li));
-            out.sites.push_back({hit.p, facing(hit.ng, wo)});  // a candidate site for the light-id sets
-          }
-          break;
+        if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
+          out.global.push_back(Photon::make(hit.p, phi, -ray.d, kPhotonPrimary, li));
+          out.sites.push_back({hit.p, facing(hit.ng, -ray.d)});  // a candidate site for the light-id sets
         }
-        if (holds_photons(sp, s.glossy_threshold)) {
-          // Keller-Wald 2.3: classify by the last scattering event. L S+ D and
-          // L D S+ D (indirect caustics) are caustic photons; the rest global.
-          const bool caustic = after_specular;
-          // A black surface reflects nothing: a photon there would only cost memory.
-          if ((caustic || fills_global) && max_component(sp.base_color) > 0) {
-            float p = 1;
-            if (importance) {
-              p = importance->probability(hit.p, facing(hit.ng, wo));
-              if (p < s.eps) {
-                if (s.eps_discard) {
-                  ++out.discarded;
-                  p = 0;
-                } else {
-                  p = s.eps;  // unbiased: stored photons carry 1/p
-                }
-              }
-            }
-            float xi = sampler.next_1d();
-            if (p > 0 && xi < p) {
-              Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
-              uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
-              (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
-              if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
-            } else if (p > 0) {
-              ++out.rejected;
-            }
-          }
-          // Scatter by the BSDF; Russian roulette by the sample's weight (the
-          // albedo, for Lambert) keeps the photon's power constant.
-          Vec2 u_dir2 = sampler.next_2d();
-          float u_rr = sampler.next_1d();
-          float u_lobe = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
-          BsdfSample bs;
-          if (!bsdf_sample(sp, wo, u_dir2, u_lobe, bs)) break;
-          float survive = std::min(1.0f, max_component(bs.weight));
-          if (u_rr >= survive) break;
-          phi *= bs.weight / survive;
-          ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
-          after_specular = false;
-        } else {
-          // Specular, or glossy below photon.glossy_threshold: passed on, and
-          // what it lights next is a caustic (L S+ D with S glossy too).
-          if (!follow_specular(hit, sp, sampler, phi, ray)) break;
-          after_specular = true;
-        }
+        continue;
       }
+      const bool fills_global = t < both_maps;
+      walk(scene, s, sampler, ray, phi, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int depth, bool caustic, Vec3 phi) {
+        // A black surface reflects nothing: a photon there would only cost memory.
+        if (!(caustic || fills_global) || max_component(sp.base_color) <= 0) return;
+        float p = 1;
+        if (importance) {
+          p = importance->probability(hit.p, facing(hit.ng, wo));
+          if (p < s.eps) {
+            if (s.eps_discard) {
+              ++out.discarded;
+              p = 0;
+            } else {
+              p = s.eps;  // unbiased: stored photons carry 1/p
+            }
+          }
+        }
+        float xi = sampler.next_1d();
+        if (p > 0 && xi < p) {
+          Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
+          uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
+          (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
+          if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
+        } else if (p > 0) {
+          ++out.rejected;
+        }
+      });
     }
     done.fetch_add(end - c * chunk, std::memory_order_relaxed);
   });

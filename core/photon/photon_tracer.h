@@ -23,6 +23,9 @@ struct PhotonSettings {
   // `global`, no importance, no caustic map.
   bool primary_only = false;
   float glossy_threshold = 0.3f;  // photon.glossy_threshold: where photons are stored
+  // photon.guide_emission: with an importance map, choose lights by the
+  // importance a pilot of their photons met rather than by power alone.
+  bool guide_emission = true;
 };
 
 struct PhotonMaps {
@@ -33,8 +36,12 @@ struct PhotonMaps {
   double trace_seconds = 0, build_seconds = 0;
 };
 
+// Pilot trajectories trace_photons traces before the N proper to choose
+// lights by importance (0 without importance or with guide_emission off).
+uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance);
+
 // `importance` may be null: the standard photon map (p = 1 everywhere).
-// `done` counts finished trajectories, for progress.
+// `done` counts finished trajectories, pilot ones included, for progress.
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
                          const std::atomic<bool>& cancel, std::atomic<uint64_t>& done);
 

@@ -26,6 +26,8 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"photon.count", ParamType::Int, "500000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},
       {"photon.q", ParamType::Float, "0.25", 1e-6, 1, "", "share of trajectories that also fill the global map; the caustic map gets 1/q times its resolution"},
       {"photon.importance", ParamType::Bool, "1", 0, 1, "", "store photons where the camera will see them (off: the standard photon map)"},
+      {"photon.guide_emission", ParamType::Bool, "1", 0, 1, "",
+       "with importance on: emit from each light in proportion to the importance a pilot of its photons found, not by power alone (unbiased)"},
       {"photon.importons", ParamType::Int, "0", 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
       {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
       {"photon.eps", ParamType::Float, "0.0001", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps)"},

@@ -30,6 +30,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));
   ph.importance = p.number("photon.importance") != 0;
+  ph.guide_emission = p.number("photon.guide_emission") != 0;
   ph.importons = int64_t(p.number("photon.importons"));
   ph.importon_neighbours = int(p.number("photon.importon_neighbours"));
   ph.eps = float(p.number("photon.eps"));

@@ -11,6 +11,7 @@ struct PhotonParams {
   int64_t count = 500000;
   float q = 0.25f;
   bool importance = true;
+  bool guide_emission = true;
   int64_t importons = 0;  // 0: the pixel count
   int importon_neighbours = 32;
   float eps = 1e-4f;

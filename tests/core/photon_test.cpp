@@ -42,11 +42,12 @@ ImportanceMap importance_for(const Scene& s, uint32_t seed, int w = 64, int h = 
   return ImportanceMap(s, cam, w, h, is, no_cancel);
 }
 
-PhotonMaps photons(const Scene& s, const ImportanceMap* imp, uint64_t n, float q, uint32_t seed) {
+PhotonMaps photons(const Scene& s, const ImportanceMap* imp, uint64_t n, float q, uint32_t seed, bool guided = true) {
   PhotonSettings ps;
   ps.count = n;
   ps.q = q;
   ps.seed = seed;
+  ps.guide_emission = guided;
   std::atomic<uint64_t> done{0};
   return trace_photons(s, imp, ps, no_cancel, done);
 }
@@ -101,6 +102,70 @@ TEST(Deposition, ImportanceDrivenStorageIsUnbiased) {
     EXPECT_NEAR(ma, mb, 4 * se + 1e-6) << "point " << k;
     EXPECT_GT(mb, 0);
   }
+}
+
+// Beyond the paper (photon_tracer.cpp, guided_emission): with importance,
+// trajectories choose lights by the importance a pilot of their photons
+// found. In occluded-lights only lamps 0-9 hang where the camera looks; 60
+// light sealed rooms and 30 sit in closed fixtures. By power the hall lamps
+// start 12% of the trajectories; guided, at least 75% (the rest by power).
+TEST(GuidedEmission, TrajectoriesStartAtTheLampsTheCameraNeeds) {
+  Fixture f;
+  auto scene = f.load("occluded-lights.gltf");
+  ImportanceMap imp = importance_for(*scene, 4);
+  PhotonMaps by_power = photons(*scene, &imp, 40000, 1.0f, 2, false);
+  PhotonMaps guided = photons(*scene, &imp, 40000, 1.0f, 2, true);
+  auto hall = [](const PhotonMaps& m) {
+    size_t n = 0;
+    for (const Photon& p : m.global.items()) n += p.light < 10;
+    return n;
+  };
+  std::printf("stored photons from hall lamps: by power %zu of %zu, guided %zu of %zu\n", hall(by_power),
+              by_power.global.size(), hall(guided), guided.global.size());
+  EXPECT_GT(double(hall(guided)), 3.0 * double(hall(by_power)));
+  EXPECT_GT(double(hall(guided)), 0.9 * double(guided.global.size()));
+}
+
+// Guided emission only moves where trajectories start; the photons carry
+// Phi / (N pmf) of that choice, so the irradiance summed over discs at 40
+// camera-visible points agrees with power-chosen emission (both with
+// importance-driven deposition) within 4 standard errors over 10 seeds.
+TEST(GuidedEmission, IsUnbiased) {
+  Fixture f;
+  auto scene = f.load("occluded-lights.gltf");
+  ImportanceMap probe = importance_for(*scene, 1000);
+  const int seeds = 10;
+  const size_t points = 40;
+  ASSERT_GE(probe.test_points().size(), points * 5);
+  std::vector<double> with, without;
+  for (int seed = 0; seed < seeds; ++seed) {
+    ImportanceMap imp = importance_for(*scene, uint32_t(seed));
+    PhotonMaps a = photons(*scene, &imp, 20000, 1.0f, uint32_t(seed), true);
+    PhotonMaps b = photons(*scene, &imp, 60000, 1.0f, uint32_t(seed + 500), false);
+    double sa = 0, sb = 0;
+    for (size_t k = 0; k < points; ++k) {
+      auto [x, n] = probe.test_points()[k * 5];
+      sa += disc_irradiance(a.global, x, n, 0.3f);
+      sb += disc_irradiance(b.global, x, n, 0.3f);
+    }
+    std::printf("seed %d: guided %.4f, by power %.4f\n", seed, sa, sb);
+    with.push_back(sa);
+    without.push_back(sb);
+  }
+  auto mean_var = [&](const std::vector<double>& v, double& var) {
+    double m = 0;
+    for (double x : v) m += x / v.size();
+    var = 0;
+    for (double x : v) var += (x - m) * (x - m) / (v.size() - 1);
+    return m;
+  };
+  double va, vb;
+  double ma = mean_var(with, va), mb = mean_var(without, vb);
+  double se = std::sqrt(va / seeds + vb / seeds);
+  std::printf("summed disc irradiance: guided %.4f, by power %.4f, 4 se %.4f\n", ma, mb, 4 * se);
+  EXPECT_NEAR(ma, mb, 4 * se);
+  EXPECT_GT(mb, 0);
+  EXPECT_LT(4 * se, 0.25 * mb) << "too few photons for the comparison to mean anything";
 }
 
 // p = 1 wherever the camera looks directly: at f's own test points by
@@ -204,6 +269,27 @@ TEST(PhotonDeterminism, SameMapsAtAnyThreadCount) {
   }
   ASSERT_EQ(a.global.size(), b.global.size());
   ASSERT_EQ(a.caustic.size(), b.caustic.size());
+  for (size_t i = 0; i < a.global.size(); ++i)
+    ASSERT_EQ(std::memcmp(&a.global.items()[i], &b.global.items()[i], sizeof(Photon)), 0);
+}
+
+// The guided light choice comes from integer tallies of a pilot: the same at
+// any thread count, and so are the maps it leads to.
+TEST(PhotonDeterminism, GuidedEmissionIsTheSameAtAnyThreadCount) {
+  Fixture f;
+  auto scene = f.load("occluded-lights.gltf");
+  ImportanceMap imp = importance_for(*scene, 6);
+  PhotonMaps a, b;
+  {
+    tbb::task_arena one(1);
+    one.execute([&] { a = photons(*scene, &imp, 20000, 0.5f, 9); });
+  }
+  {
+    tbb::task_arena two(2);
+    two.execute([&] { b = photons(*scene, &imp, 20000, 0.5f, 9); });
+  }
+  ASSERT_GT(a.global.size(), 1000u);
+  ASSERT_EQ(a.global.size(), b.global.size());
   for (size_t i = 0; i < a.global.size(); ++i)
     ASSERT_EQ(std::memcmp(&a.global.items()[i], &b.global.items()[i], sizeof(Photon)), 0);
 }
