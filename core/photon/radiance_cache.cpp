@@ -35,18 +35,26 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
 }
 
 bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene) const {
+  auto qualifies = [&](const Neighbour& h) {
+    const CacheSite& s = tree_.items()[h.index];
+    return s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z >= 0.9f && h.dist2 <= s.reach2;
+  };
+  // The answer is the nearest site that faces the same way and has x in its
+  // reach. The nearest site almost always does, and a one-nearest search is
+  // cheaper (its bound shrinks at the first site found): the four nearest
+  // are searched only when it does not.
   constexpr int k = 4;
   Neighbour heap[k];
-  int found = tree_.nearest(x, k, max_reach2_, heap);
-  float best = 1e30f;
-  int pick = -1;
-  for (int i = 0; i < found; ++i) {
-    const CacheSite& s = tree_.items()[heap[i].index];
-    if (s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z < 0.9f || heap[i].dist2 > s.reach2) continue;
-    if (heap[i].dist2 < best) {
-      best = heap[i].dist2;
-      pick = int(heap[i].index);
-    }
+  if (tree_.nearest(x, 1, max_reach2_, heap) == 0) return false;
+  int pick = qualifies(heap[0]) ? int(heap[0].index) : -1;
+  if (pick < 0) {
+    int found = tree_.nearest(x, k, max_reach2_, heap);
+    float best = 1e30f;
+    for (int i = 0; i < found; ++i)
+      if (qualifies(heap[i]) && heap[i].dist2 < best) {
+        best = heap[i].dist2;
+        pick = int(heap[i].index);
+      }
   }
   if (pick < 0) return false;
   const CacheSite& s = tree_.items()[uint32_t(pick)];
