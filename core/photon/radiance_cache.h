@@ -6,8 +6,11 @@
 // Sites sit at photon positions, so they are densest where it is brightest:
 // the nearest site to a gather hit leans towards the bright side of every
 // gradient (measured: +6.7% on indirect-caustic). A site is therefore used
-// only within a quarter of its own estimate radius, which bounds that bias by
-// the irradiance change over r/4; elsewhere the caller estimates from the maps.
+// only within r/sqrt(8) of itself, r its own estimate radius, which bounds
+// that bias by the irradiance change over that distance; elsewhere the caller
+// estimates from the maps. (r/4 missed a site 14% of the time; r/sqrt(8)
+// renders glossy-interior 1.5x faster and brightens it by 0.7%, door-slit
+// by 1.5%, measured at 16 spp.)
 #pragma once
 #include <atomic>
 #include <vector>
