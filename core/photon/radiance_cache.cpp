@@ -30,13 +30,19 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
     out.insert(out.end(), p.begin(), p.end());
     p = {};
   }
-  for (const CacheSite& s : out) max_reach2_ = std::max(max_reach2_, s.reach2);
-  tree_ = KdTree<CacheSite>(std::move(out), &cancel);
+  std::vector<CachePoint> points(out.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    max_reach2_ = std::max(max_reach2_, out[i].reach2);
+    points[i] = CachePoint{{out[i].pos[0], out[i].pos[1], out[i].pos[2]}, uint32_t(i)};
+  }
+  sites_ = std::move(out);
+  tree_ = KdTree<CachePoint>(std::move(points), &cancel);
 }
 
 bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene) const {
+  auto site = [&](const Neighbour& h) -> const CacheSite& { return sites_[tree_.items()[h.index].site]; };
   auto qualifies = [&](const Neighbour& h) {
-    const CacheSite& s = tree_.items()[h.index];
+    const CacheSite& s = site(h);
     return s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z >= 0.9f && h.dist2 <= s.reach2;
   };
   // The answer is the nearest site that faces the same way and has x in its
@@ -46,18 +52,18 @@ bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene)
   constexpr int k = 4;
   Neighbour heap[k];
   if (tree_.nearest(x, 1, max_reach2_, heap) == 0) return false;
-  int pick = qualifies(heap[0]) ? int(heap[0].index) : -1;
-  if (pick < 0) {
+  const CacheSite* pick = qualifies(heap[0]) ? &site(heap[0]) : nullptr;
+  if (!pick) {
     int found = tree_.nearest(x, k, max_reach2_, heap);
     float best = 1e30f;
     for (int i = 0; i < found; ++i)
       if (qualifies(heap[i]) && heap[i].dist2 < best) {
         best = heap[i].dist2;
-        pick = int(heap[i].index);
+        pick = &site(heap[i]);
       }
   }
-  if (pick < 0) return false;
-  const CacheSite& s = tree_.items()[uint32_t(pick)];
+  if (!pick) return false;
+  const CacheSite& s = *pick;
   if (scene && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * 4)) return false;
   irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
   return true;

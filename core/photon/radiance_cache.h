@@ -29,6 +29,14 @@ struct CacheSite {
   Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
 };
 
+// The kd-tree holds only positions and site numbers (16 B, not the site's
+// 40): lookups are bound by the memory their descent touches.
+struct CachePoint {
+  float pos[3];
+  uint32_t site;
+  Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
+};
+
 class RadianceCache {
  public:
   RadianceCache() = default;
@@ -39,11 +47,12 @@ class RadianceCache {
   // near enough (the caller then estimates from the maps).
   // With `scene`, the site must also be visible from x (no reading across a wall).
   bool lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene = nullptr) const;
-  size_t size() const { return tree_.size(); }
-  size_t bytes() const { return tree_.bytes(); }
+  size_t size() const { return sites_.size(); }
+  size_t bytes() const { return tree_.bytes() + sites_.capacity() * sizeof(CacheSite); }
 
  private:
-  KdTree<CacheSite> tree_;
+  KdTree<CachePoint> tree_;
+  std::vector<CacheSite> sites_;
   float max_reach2_ = 0;
 };
 
