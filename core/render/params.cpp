@@ -32,7 +32,7 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
       {"photon.eps", ParamType::Float, "0.0001", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps)"},
       {"photon.eps_mode", ParamType::String, "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
-      {"photon.gather_rays", ParamType::Int, "4", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit; 0 = read indirect light from the global map there (faster, biased)"},
+      {"photon.gather_rays", ParamType::Int, "1", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit (1 is best at equal time: more camera samples); 0 = read indirect light from the global map there (faster, biased)"},
       {"photon.global_neighbours", ParamType::Int, "64", 1, 512, "", "photons in each global map radiance estimate"},
       {"photon.caustic_neighbours", ParamType::Int, "48", 1, 512, "", "photons in each caustic map radiance estimate"},
       {"photon.max_radius", ParamType::Float, "0", 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},

@@ -16,7 +16,7 @@ struct PhotonParams {
   int importon_neighbours = 32;
   float eps = 1e-4f;
   bool eps_discard = false;
-  int gather_rays = 4;
+  int gather_rays = 1;
   int global_neighbours = 64, caustic_neighbours = 48;
   float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
   bool visualize = false;

@@ -167,7 +167,7 @@ TEST(Analytic, CeilingBesideTheBackOfAHangingLamp) {
     for (int k = 0; k < 2; ++k) {
       Renderer r(d);
       r.set("integrator", integrator).set("width", 32).set("height", 32).set("spp", 16).set("seed", int64_t(k + 1));
-      r.set("photon.count", 20000).commit();
+      r.set("photon.count", 20000).set("photon.gather_rays", 4).commit();
       r.render(s);
       img[k] = r.framebuffer();
     }
