@@ -98,6 +98,9 @@ int main(int argc, char** argv) {
   is.seed = 1;
   ImportanceMap importance(scene, camera, width, height, is, no);
   PhotonMaps driven = trace_photons(scene, &importance, ps, no, done);
+  PhotonSettings by_power = ps;  // the paper's light choice: by power, whatever the camera needs
+  by_power.guide_emission = false;
+  PhotonMaps driven_by_power = trace_photons(scene, &importance, by_power, no, done);
   // The paper's own density (every importon counts, whatever its normal):
   // importance leaks through thin walls (its Figure 4); ours filters by normal.
   ImportanceSettings leaky = is;
@@ -119,8 +122,9 @@ int main(int argc, char** argv) {
                 share(m.global).c_str(), share(m.caustic).c_str());
   };
   row("standard", standard);
-  row("importance", driven);
-  row("importance, no normal filter (paper)", driven_leaky);
+  row("importance, lights guided (default)", driven);
+  row("importance, lights by power (paper)", driven_by_power);
+  row("importance, lights guided, no normal filter (paper's density)", driven_leaky);
   rtcReleaseDevice(dev);
   return 0;
 }
