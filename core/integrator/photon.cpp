@@ -171,12 +171,18 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       // Christensen's precomputed irradiance where a site agrees, the maps
       // otherwise. At the far end of a gathering ray the BSDF's shape hardly
       // matters: any surface there reflects reflectance x E / pi (exact for
-      // Lambert; glossy lobes are smoothed, a small bias for a large saving).
+      // Lambert; a glossy lobe is taken to see light from all around evenly,
+      // a small bias for a large saving).
       Vec3 E;
-      if (precompute_ && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene))
-        gathered += bs.weight * reflectance_estimate(gsp, -bs.wi) * E * kInvPi;
-      else
+      if (precompute_ && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene)) {
+        // The reflectance by one BSDF sample there (no ray), the base colour for Lambert.
+        const bool lambert = gsp.material->kind == MaterialKind::Diffuse;
+        Vec2 ur = lambert ? Vec2{0, 0} : sampler.next_2d();
+        float uc = lambert ? 0 : sampler.next_1d();
+        gathered += bs.weight * reflectance_sample(gsp, -bs.wi, ur, uc) * E * kInvPi;
+      } else {
         gathered += bs.weight * map_radiance(gsp, gh.p, -bs.wi, true);
+      }
     }
     if (gather_rays_ > 0) {
       L += beta * gathered / float(gather_rays_);

@@ -290,15 +290,6 @@ float glossiness(const ShadingPoint& sp, Vec3 wo) {
   return (l.p_specular + l.p_dielectric) * (1 - l.roughness);
 }
 
-Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo) {
-  float cos_o = std::abs(dot(wo, sp.ns));
-  Lobes l = lobes_of(sp, cos_o);
-  Vec3 r = l.diffuse;
-  if (l.specular > 0) r += l.spec_fresnel(cos_o) * l.specular;  // a microfacet lobe reflects about its Fresnel
-  if (l.dielectric > 0) r += l.glass_reflect_tint * (l.dielectric * fresnel_dielectric(cos_o, l.ior));
-  return r;
-}
-
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   float pdf;
   return eval_lobes(sp, wo, wi, pdf);
@@ -389,6 +380,13 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
   if (!(s.pdf > 0)) return false;
   s.weight = value / s.pdf;
   return true;
+}
+
+Vec3 reflectance_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc) {
+  if (sp.material->kind == MaterialKind::Diffuse) return sp.base_color;  // Lambert: exact, no noise
+  BsdfSample bs;
+  if (!bsdf_sample(sp, wo, u, uc, bs) || bs.transmitted) return Vec3(0.0f);
+  return bs.weight;
 }
 
 }  // namespace lantern

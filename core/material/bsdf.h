@@ -77,11 +77,14 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
 // (1 - roughness). 0 for Lambert; light selection reads it (light_sampler.h).
 float glossiness(const ShadingPoint& sp, Vec3 wo);
 
-// About how much of the light arriving from all around the surface leaves
-// towards wo (the lobes' weights times their Fresnel): where a BSDF's shape
-// does not matter, as at the far end of a final-gathering ray, its
-// radiance is reflectance x irradiance / pi. Exact for Lambert.
-Vec3 reflectance_estimate(const ShadingPoint& sp, Vec3 wo);
+// How much of the light arriving from all around the surface (on wo's side)
+// leaves towards wo: where a BSDF's shape does not matter, as at the far end
+// of a final-gathering ray, its radiance is reflectance x irradiance / pi.
+// An unbiased one-sample estimate (a BSDF sample's weight where it reflects,
+// u and uc as for bsdf_sample); exactly the base colour for Lambert. The
+// lobes' weights times their Fresnel at wo, the estimate this replaced, ignore
+// the microfacet lobes' masking: glossy-interior came out 3-4% bright.
+Vec3 reflectance_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc);
 
 // Unpolarised Fresnel reflectance of a smooth dielectric; cos_i > 0 on the side
 // the normal points to, eta = n_inside / n_outside.

@@ -339,3 +339,44 @@ TEST(Furnace, RoughConductorAndDielectricLoseOnlyTheirSingleScatteringShare) {
       EXPECT_NEAR(mean, expected, r >= 0.3f ? 4 * se + 3e-3 : 0.01);
     }
 }
+
+// The final gather reads reflectance x E / pi at its far end. The reflectance
+// is one BSDF sample's weight (reflection only): its mean over many samples
+// must be the directional albedo, the hemisphere integral of f cos by
+// quadrature of the evaluated BSDF (Principled defaults, a brushed metal, a
+// rough glass's reflection). Lambert gives its base colour exactly.
+TEST(Reflectance, SampledReflectanceIsTheDirectionalAlbedo) {
+  const Material cases[] = {principled(0.5f, 0, 0.5f), principled(0.3f, 1, 0.5f), make(MaterialKind::Glossy, 0.4f),
+                            principled(0.3f, 0, 0.5f, 1)};
+  for (const Material& m : cases) {
+    ShadingPoint sp = point_for(m);
+    for (float theta_o : {0.2f, 0.9f, 1.35f}) {
+      Vec3 wo = direction(theta_o, 0.3f);
+      // Quadrature: midpoint rule in (cos theta, phi) over the upper hemisphere.
+      const int nt = 400, np = 200;
+      double quad = 0;
+      for (int i = 0; i < nt; ++i)
+        for (int j = 0; j < np; ++j) {
+          float c = (i + 0.5f) / nt, phi = 2 * float(M_PI) * (j + 0.5f) / np;
+          Vec3 wi = direction(std::acos(c), phi);
+          quad += luminance(bsdf_eval(sp, wo, wi)) * (2 * M_PI / (double(nt) * np));  // f cos dw, cos dw = d(cos) dphi
+        }
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<float> U(0, 0.99999994f);
+      const int n = 200000;
+      double sum = 0, sum2 = 0;
+      for (int k = 0; k < n; ++k) {
+        double r = luminance(reflectance_sample(sp, wo, {U(rng), U(rng)}, U(rng)));
+        sum += r;
+        sum2 += r * r;
+      }
+      double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+      std::printf("kind %d theta %.2f: sampled %.4f +- %.4f, quadrature %.4f\n", int(m.kind), theta_o, mean, se, quad);
+      EXPECT_NEAR(mean, quad, 4 * se + 0.004 * quad) << "kind " << int(m.kind) << " theta " << theta_o;
+    }
+  }
+  Material lambert = make(MaterialKind::Diffuse, 1, Vec3(0.3f, 0.5f, 0.7f));
+  Vec3 r = reflectance_sample(point_for(lambert), direction(0.7f, 0), {0.1f, 0.9f}, 0.5f);
+  EXPECT_EQ(r.x, 0.3f);
+  EXPECT_EQ(r.z, 0.7f);
+}
