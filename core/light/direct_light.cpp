@@ -32,6 +32,7 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
     if (ls.dist < 1e29f) {
       Vec3 to = hit.p + ls.wi * ls.dist - origin;
       float len = length(to);
+      if (!(len > 0)) continue;  // the light point is the origin itself
       dir = to / len;
       tmax = len * (1 - 1e-4f);
     }

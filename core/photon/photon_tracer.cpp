@@ -32,8 +32,11 @@ struct ChunkOutput {
   uint64_t rejected = 0, discarded = 0;
 };
 
-// A photon leaves light `li`: its first ray and power (before 1/(N pmf)).
-bool emit(const Scene& scene, uint32_t li, Sampler& sampler, Ray& ray, Vec3& power) {
+// A photon leaves a light chosen by `lights`: the light, its first ray and
+// power (before 1/(N pmf)).
+bool emit(const Scene& scene, const Distribution1D& lights, Sampler& sampler, uint32_t& li, Ray& ray, Vec3& power) {
+  float u = sampler.next_1d();
+  li = lights.sample(u);
   EmissionSample e;
   Vec2 u_pos = sampler.next_2d(), u_dir = sampler.next_2d();
   if (!sample_emission(scene, scene.lights()[li], u_pos, u_dir, e)) return false;
@@ -96,11 +99,10 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
     for (uint64_t t = c * chunk; t < std::min(pilot, (c + 1) * chunk); ++t) {
       if (cancel.load(std::memory_order_relaxed)) return;
       Sampler sampler(s.seed, kPilotStream, uint32_t(t >> 32), uint32_t(t));
-      float u = sampler.next_1d();
-      uint32_t li = power.sample(u);
+      uint32_t li;
       Ray ray;
       Vec3 phi;
-      if (!emit(scene, li, sampler, ray, phi)) continue;
+      if (!emit(scene, power, sampler, li, ray, phi)) continue;
       uint64_t found = 0;  // in units of 2^-16
       walk(scene, s, sampler, ray, phi, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int, bool, Vec3) {
         if (max_component(sp.base_color) > 0)
@@ -148,11 +150,10 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     const uint64_t end = std::min(s.count, (c + 1) * chunk);
     for (uint64_t t = c * chunk; t < end; ++t) {
       Sampler sampler(s.seed, kPhotonStream, uint32_t(t >> 32), uint32_t(t));
-      float u = sampler.next_1d();
-      uint32_t li = lights.sample(u);
+      uint32_t li;
       Ray ray;
       Vec3 phi;
-      if (!emit(scene, li, sampler, ray, phi)) continue;
+      if (!emit(scene, lights, sampler, li, ray, phi)) continue;
       phi *= inv_n / lights.pmf(li);
       if (s.primary_only) {
         // Keller-Wald 3's light-id photons: the first surface hit, any non-delta one.

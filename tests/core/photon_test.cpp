@@ -64,6 +64,15 @@ double disc_irradiance(const KdTree<Photon>& map, Vec3 x, Vec3 n, float r) {
   return sum / (M_PI * r * r);
 }
 
+// Sample mean of v, and its sample variance into `var`.
+double mean_var(const std::vector<double>& v, double& var) {
+  double m = 0;
+  for (double x : v) m += x / v.size();
+  var = 0;
+  for (double x : v) var += (x - m) * (x - m) / (v.size() - 1);
+  return m;
+}
+
 }  // namespace
 
 // Keller-Wald 2.1: storing with probability p and power Phi/p keeps every
@@ -88,13 +97,6 @@ TEST(Deposition, ImportanceDrivenStorageIsUnbiased) {
     }
   }
   for (size_t k = 0; k < points; ++k) {
-    auto mean_var = [&](const std::vector<double>& v, double& var) {
-      double m = 0;
-      for (double x : v) m += x / v.size();
-      var = 0;
-      for (double x : v) var += (x - m) * (x - m) / (v.size() - 1);
-      return m;
-    };
     double va, vb;
     double ma = mean_var(with[k], va), mb = mean_var(without[k], vb);
     double se = std::sqrt(va / seeds + vb / seeds);
@@ -152,13 +154,6 @@ TEST(GuidedEmission, IsUnbiased) {
     with.push_back(sa);
     without.push_back(sb);
   }
-  auto mean_var = [&](const std::vector<double>& v, double& var) {
-    double m = 0;
-    for (double x : v) m += x / v.size();
-    var = 0;
-    for (double x : v) var += (x - m) * (x - m) / (v.size() - 1);
-    return m;
-  };
   double va, vb;
   double ma = mean_var(with, va), mb = mean_var(without, vb);
   double se = std::sqrt(va / seeds + vb / seeds);
