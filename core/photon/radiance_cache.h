@@ -8,7 +8,8 @@
 // gradient (measured: +6.7% on indirect-caustic). A site is therefore used
 // only within r/sqrt(8) of itself, r its own estimate radius, which bounds
 // that bias by the irradiance change over that distance; elsewhere the caller
-// estimates from the maps. (r/4 missed a site 14% of the time; r/sqrt(8)
+// estimates from the maps. (At r/4 about 14% of lookups would find no site,
+// by estimate; at r/sqrt(8) 3.3% of rooms-10x10's missed, measured. r/sqrt(8)
 // renders glossy-interior 1.5x faster and brightens it by 0.7%, door-slit
 // by 1.5%, measured at 16 spp.)
 #pragma once
