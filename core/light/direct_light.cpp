@@ -47,12 +47,16 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
   return sum;
 }
 
+namespace {
+// Effective solid-angle density (expected rays x pdf of the point) with which
+// the plan `set` made at `from` samples the light point a BSDF ray just hit.
 float direct_light_pdf(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
                        const SurfaceHit& hit) {
   if (hit.light < 0) return 0;
   const Light& l = scene.lights()[hit.light];
   return lights.expected_rays(set, uint32_t(hit.light)) * surface_light_pdf(l, from, hit.p, hit.ng);
 }
+}  // namespace
 
 float bsdf_emission_weight(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
                            const SurfaceHit& hit, float bsdf_pdf, int bsdf_samples) {

@@ -33,11 +33,6 @@ struct RayCounter {
 Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
                          Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples);
 
-// Effective solid-angle density (expected rays x pdf of the point) with which
-// the plan `set` made at `from` samples the light point a BSDF ray just hit.
-float direct_light_pdf(const Scene& scene, const LightSampler& lights, const LightSet& set, Vec3 from,
-                       const SurfaceHit& hit);
-
 // MIS weight of emission that one of `bsdf_samples` BSDF rays (density
 // bsdf_pdf) leaving `from` found at `hit`, against the light sampling the plan
 // `set` made there: the power heuristic over both strategies' sample counts.
