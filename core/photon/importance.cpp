@@ -75,6 +75,17 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
   tree_ = KdTree<Importon>(std::move(all), &cancel);
   if (cancel.load()) return;
+  // W at every importon, once: photons near one then read it there.
+  sites_.resize(tree_.size());
+  tbb::parallel_for(size_t(0), tree_.size(), [&](size_t i) {
+    if (cancel.load(std::memory_order_relaxed)) return;
+    const Importon& imp = tree_.items()[i];
+    float r2 = 0;
+    float W = density(imp.position(), Vec3(imp.normal[0], imp.normal[1], imp.normal[2]), &r2);
+    sites_[i] = {W, r2 / 4};
+  });
+  for (const Site& site : sites_) max_reach2_ = std::max(max_reach2_, site.reach2);
+  if (cancel.load()) return;
 
   // f = 1 / min W over the first diffuse hits of a few hundred camera rays.
   float min_w = 1e30f;
@@ -88,27 +99,40 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
     if (!first_diffuse_hit(scene, ray.o, ray.d, sampler, hit, w, s.max_depth, s.glossy_threshold)) continue;
     Vec3 n = facing(hit.ng, -ray.d);
     test_points_.push_back({hit.p, n});
-    float W = density(hit.p, n);
+    float W = site_density(hit.p, n);  // what probability() reads, so p = 1 at every test point
     if (W > 0) min_w = std::min(min_w, W);
   }
   scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
 }
 
-float ImportanceMap::density(Vec3 x, Vec3 n) const {
+bool ImportanceMap::agrees(const Importon& imp, Vec3 n) const {
+  return imp.normal[0] * n.x + imp.normal[1] * n.y + imp.normal[2] * n.z > settings_.cos_agree;
+}
+
+float ImportanceMap::site_density(Vec3 x, Vec3 n) const {
+  int i = tree_.nearest_accepted(x, max_reach2_, [&](uint32_t j, float d2) {
+    return d2 <= sites_[j].reach2 && agrees(tree_.items()[j], n);
+  });
+  return i >= 0 ? sites_[uint32_t(i)].W : density(x, n);
+}
+
+float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
   constexpr int kMax = 256;
   Neighbour heap[kMax];
   int k = std::min(settings_.neighbours, kMax);
   float r2max = settings_.max_radius * settings_.max_radius;
   int found = tree_.nearest(x, k, r2max, heap);
+  if (disc_r2) *disc_r2 = r2max;
   if (found == 0) return 0;
   float sum = 0;
   for (int i = 0; i < found; ++i) {
     const Importon& imp = tree_.items()[heap[i].index];
-    if (imp.normal[0] * n.x + imp.normal[1] * n.y + imp.normal[2] * n.z > settings_.cos_agree) sum += imp.weight;
+    if (agrees(imp, n)) sum += imp.weight;
   }
   // The area is that of the disc holding the n nearest; with fewer found,
   // the search disc itself.
   float r2 = found == k ? heap[0].dist2 : r2max;
+  if (disc_r2) *disc_r2 = r2;
   return sum / (kPi * std::max(r2, 1e-12f));
 }
 

@@ -6,6 +6,14 @@
 // over the n nearest importons whose surface normal agrees with the photon's
 // (beyond the paper: no importance through thin walls), f = 1 / min W over
 // camera test rays, so p = 1 wherever the camera looks directly.
+// W is computed once at every importon; a photon within half the radius of
+// an importon's own estimate (and facing its way) reads that W instead of
+// summing its n nearest. Any p > 0 keeps the photon map unbiased (stored
+// photons carry 1/p), so the approximation costs at most variance, and it
+// makes photon tracing cheap enough to retrace (photon.retrace_spp): the
+// n-nearest sums were 97% of its time on door-slit. Photons farther from
+// every importon (the room next door) get the full estimate: the nearest
+// importon's W would ignore the distance to it.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -40,20 +48,32 @@ class ImportanceMap {
   ImportanceMap(const Scene& scene, const Camera& camera, int width, int height, const ImportanceSettings& s,
                 const std::atomic<bool>& cancel);
 
-  // Importance density W(x) at a point with normal n (facing the arrival side).
-  float density(Vec3 x, Vec3 n) const;
-  // Deposition probability min(1, f W(x)) (before eps handling).
-  float probability(Vec3 x, Vec3 n) const { return std::min(1.0f, scale_ * density(x, n)); }
+  // Importance density W(x) at a point with normal n (facing the arrival
+  // side), from the n nearest importons; disc_r2: the squared radius used.
+  float density(Vec3 x, Vec3 n, float* disc_r2 = nullptr) const;
+  // What deposition reads: W of the nearest importon facing the way n does
+  // if x is within its reach, else density(x, n).
+  float site_density(Vec3 x, Vec3 n) const;
+  // Deposition probability min(1, f W) (before eps handling).
+  float probability(Vec3 x, Vec3 n) const { return std::min(1.0f, scale_ * site_density(x, n)); }
 
   float scale() const { return scale_; }
   size_t size() const { return tree_.size(); }
-  size_t bytes() const { return tree_.bytes(); }
+  size_t bytes() const { return tree_.bytes() + sites_.capacity() * sizeof(Site); }
   const KdTree<Importon>& tree() const { return tree_; }
   // Test points (first diffuse hits of camera rays) with their normals, for checks.
   const std::vector<std::pair<Vec3, Vec3>>& test_points() const { return test_points_; }
 
  private:
+  bool agrees(const Importon& imp, Vec3 n) const;
+
   KdTree<Importon> tree_;
+  struct Site {
+    float W;       // density at the importon
+    float reach2;  // (r / 2)^2, r the radius of that estimate
+  };
+  std::vector<Site> sites_;  // one per importon, in the tree's order
+  float max_reach2_ = 0;
   ImportanceSettings settings_;
   float scale_ = 1;
   std::vector<std::pair<Vec3, Vec3>> test_points_;

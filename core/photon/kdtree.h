@@ -79,6 +79,28 @@ class KdTree {
     return found;
   }
 
+  // The nearest item within sqrt(max_dist2) of p that accept(index, dist2)
+  // takes, among its kMaxTried nearest; -1 if none. A lookup into
+  // precomputed sites (radiance cache, importance) wants the nearest site
+  // facing the same way: the nearest usually does, and a one-nearest search
+  // is cheaper (its bound shrinks at the first item found), so the wider
+  // search runs only when it does not.
+  template <typename Accept>
+  int nearest_accepted(Vec3 p, float max_dist2, Accept&& accept) const {
+    constexpr int kMaxTried = 4;
+    Neighbour heap[kMaxTried];
+    if (nearest(p, 1, max_dist2, heap) == 0) return -1;
+    if (accept(heap[0].index, heap[0].dist2)) return int(heap[0].index);
+    int found = nearest(p, kMaxTried, max_dist2, heap), pick = -1;
+    float best = 1e30f;
+    for (int i = 0; i < found; ++i)
+      if (heap[i].dist2 < best && accept(heap[i].index, heap[i].dist2)) {
+        best = heap[i].dist2;
+        pick = int(heap[i].index);
+      }
+    return pick;
+  }
+
   // Calls f(index, dist2) for every item within sqrt(r2) of p, in a fixed
   // order; an f that returns bool ends the search by returning false.
   template <typename F>

@@ -40,30 +40,13 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
 }
 
 bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene) const {
-  auto site = [&](const Neighbour& h) -> const CacheSite& { return sites_[tree_.items()[h.index].site]; };
-  auto qualifies = [&](const Neighbour& h) {
-    const CacheSite& s = site(h);
-    return s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z >= 0.9f && h.dist2 <= s.reach2;
-  };
-  // The answer is the nearest site that faces the same way and has x in its
-  // reach. The nearest site almost always does, and a one-nearest search is
-  // cheaper (its bound shrinks at the first site found): the four nearest
-  // are searched only when it does not.
-  constexpr int k = 4;
-  Neighbour heap[k];
-  if (tree_.nearest(x, 1, max_reach2_, heap) == 0) return false;
-  const CacheSite* pick = qualifies(heap[0]) ? &site(heap[0]) : nullptr;
-  if (!pick) {
-    int found = tree_.nearest(x, k, max_reach2_, heap);
-    float best = 1e30f;
-    for (int i = 0; i < found; ++i)
-      if (qualifies(heap[i]) && heap[i].dist2 < best) {
-        best = heap[i].dist2;
-        pick = &site(heap[i]);
-      }
-  }
-  if (!pick) return false;
-  const CacheSite& s = *pick;
+  // The nearest site that faces the same way and has x in its reach.
+  int pick = tree_.nearest_accepted(x, max_reach2_, [&](uint32_t i, float d2) {
+    const CacheSite& s = sites_[tree_.items()[i].site];
+    return s.normal[0] * n.x + s.normal[1] * n.y + s.normal[2] * n.z >= 0.9f && d2 <= s.reach2;
+  });
+  if (pick < 0) return false;
+  const CacheSite& s = sites_[tree_.items()[uint32_t(pick)].site];
   if (scene && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * 4)) return false;
   irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
   return true;

@@ -178,6 +178,29 @@ TEST(Deposition, ProbabilityIsOneWhereTheCameraLooks) {
   EXPECT_LT(imp.probability({2, 0, 2}, {0, 1, 0}), 0.05f);
 }
 
+// Deposition reads W at the nearest importon only within half its own
+// estimate's radius. Above the camera room's floor (where a table top would
+// be) the nearest importons facing up are the floor's, but their W is not
+// the density there, which falls off with the height.
+TEST(Deposition, SiteLookupKeepsTheFalloffAwayFromImportons) {
+  Fixture f;
+  auto scene = f.load("rooms-10x10.gltf");
+  ImportanceMap imp = importance_for(*scene, 3);
+  const Vec3 up(0, 1, 0);
+  ASSERT_GT(imp.density({18, 0, 18}, up), 0) << "no importons on the floor: the test would show nothing";
+  for (float h : {0.05f, 0.1f, 0.2f, 0.4f, 0.8f}) {
+    Vec3 x(18, h, 18);
+    EXPECT_LE(imp.site_density(x, up), 2 * imp.density(x, up)) << "at " << h << " m above the floor";
+  }
+  // On the camera's own surfaces the lookup and the full estimate agree.
+  size_t close = 0;
+  for (auto [x, n] : imp.test_points()) {
+    float a = imp.site_density(x, n), b = imp.density(x, n);
+    close += a <= 2 * b && b <= 2 * a;
+  }
+  EXPECT_GE(double(close), 0.9 * imp.test_points().size());
+}
+
 // With importance off, every photon lands: in a closed box of albedo a with a
 // point light inside, the stored power is Phi / (1 - a) (Russian roulette by
 // albedo keeps each photon's power and ends 1 - a of them per bounce).
