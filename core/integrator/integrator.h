@@ -70,6 +70,13 @@ class Integrator {
   void prepare_textures(const Scene& scene, const RenderSettings& settings);
   // Work before the first pixel (photon tracing); polls ctx.cancel.
   virtual void preprocess(const Scene&, const RenderSettings&, PreprocessContext&) {}
+  // Samples per pixel to render on one preprocess result before refresh()
+  // replaces it with an independent one (0: never). The renderer calls
+  // refresh between passes, at every multiple of this, with set = 1, 2, ...
+  // The image then averages the sets: noise a set freezes into the image
+  // (a photon map's) falls with samples instead of staying.
+  virtual int refresh_interval() const { return 0; }
+  virtual void refresh(const Scene&, const RenderSettings&, PreprocessContext&, uint32_t /*set*/) {}
   virtual Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const = 0;
   // Fills the integrator's own numbers; the base fills the direct-light ones.
   void statistics(IntegratorStats& out) const;

@@ -26,7 +26,8 @@ PhotonIntegrator::PhotonIntegrator(const RenderSettings& s)
     : gather_rays_(s.photon.gather_rays),
       visualize_(s.photon.visualize),
       precompute_(s.photon.precompute),
-      glossy_threshold_(s.photon.glossy_threshold) {
+      glossy_threshold_(s.photon.glossy_threshold),
+      retrace_spp_(s.photon.retrace_spp) {
   global_est_.neighbours = s.photon.global_neighbours;
   caustic_est_.neighbours = s.photon.caustic_neighbours;
 }
@@ -54,7 +55,19 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
     stats_.importon_bytes = importance_->bytes();
     stats_.importance_scale = importance_->scale();
   }
+  trace_maps(scene, s, ctx, 0);
+  bool any_diffuse = false;
+  for (uint32_t i = 0; i < scene.stats().materials && !any_diffuse; ++i)
+    any_diffuse = scene.material(i).holds_photons(glossy_threshold_);
+  if (!any_diffuse) ctx.warn("the scene has no diffuse surface: photon maps stay empty and only specular paths render");
+}
+
+// One set of photon maps and the radiance cache on them. Set k > 0 replaces
+// the last (photon.retrace_spp); the importance map stays, since it only
+// decides what is stored and each set is unbiased whatever it is.
+void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
   if (ctx.cancel.load()) return;
+  const PhotonParams& p = s.photon;
   PhotonSettings ps;
   ps.count = uint64_t(p.count);
   ps.q = p.q;
@@ -62,12 +75,15 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   ps.eps_discard = p.eps_discard;
   ps.guide_emission = p.guide_emission;
   ps.seed = s.seed;
+  ps.set = set;
   ps.glossy_threshold = p.glossy_threshold;
+  maps_ = PhotonMaps{};  // no render runs now: free the last set before tracing the next
+  cache_ = RadianceCache{};
   ctx.set_phase(Phase::Photons, ps.count + pilot_trajectories(ps, importance_ != nullptr));
   maps_ = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done);
-  stats_.photons_traced = maps_.traced;
-  stats_.photon_trace_seconds = maps_.trace_seconds;
-  stats_.photon_build_seconds = maps_.build_seconds;
+  stats_.photons_traced += maps_.traced;
+  stats_.photon_trace_seconds += maps_.trace_seconds;
+  stats_.photon_build_seconds += maps_.build_seconds;
   stats_.global_photons = maps_.global.size();
   stats_.caustic_photons = maps_.caustic.size();
   if (ctx.cancel.load()) return;
@@ -75,10 +91,10 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
   cache_ = RadianceCache(maps_.cache_sites, maps_.global, maps_.caustic, global_est_, caustic_est_, ctx.cancel);
   maps_.cache_sites = {};
   stats_.photon_bytes = maps_.global.bytes() + maps_.caustic.bytes() + cache_.bytes();
-  bool any_diffuse = false;
-  for (uint32_t i = 0; i < scene.stats().materials && !any_diffuse; ++i)
-    any_diffuse = scene.material(i).holds_photons(glossy_threshold_);
-  if (!any_diffuse) ctx.warn("the scene has no diffuse surface: photon maps stay empty and only specular paths render");
+}
+
+void PhotonIntegrator::refresh(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
+  if (!scene.lights().empty()) trace_maps(scene, s, ctx, set);
 }
 
 Vec3 PhotonIntegrator::map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const {

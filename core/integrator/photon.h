@@ -14,17 +14,21 @@ class PhotonIntegrator final : public Integrator {
   explicit PhotonIntegrator(const RenderSettings& settings);
   void preprocess(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx) override;
   Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const override;
+  int refresh_interval() const override { return retrace_spp_; }
+  void refresh(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set) override;
   void own_statistics(IntegratorStats& out) const override { out = stats_; }
   const PhotonMaps& maps() const { return maps_; }
   const ImportanceMap* importance() const { return importance_.get(); }
 
  private:
+  void trace_maps(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set);
   Vec3 map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const;
 
   int gather_rays_;
   bool visualize_;
   bool precompute_;
   float glossy_threshold_;
+  int retrace_spp_;
   EstimateSettings global_est_, caustic_est_, indirect_est_;
   std::unique_ptr<ImportanceMap> importance_;
   PhotonMaps maps_;

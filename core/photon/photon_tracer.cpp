@@ -98,7 +98,8 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
   tbb::parallel_for(uint64_t(0), (pilot + chunk - 1) / chunk, [&](uint64_t c) {
     for (uint64_t t = c * chunk; t < std::min(pilot, (c + 1) * chunk); ++t) {
       if (cancel.load(std::memory_order_relaxed)) return;
-      Sampler sampler(s.seed, kPilotStream, uint32_t(t >> 32), uint32_t(t));
+      const uint64_t i = s.set * pilot + t;
+      Sampler sampler(s.seed, kPilotStream, uint32_t(i >> 32), uint32_t(i));
       uint32_t li;
       Ray ray;
       Vec3 phi;
@@ -149,7 +150,8 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     out.global.reserve(s.primary_only ? chunk : both_maps > c * chunk ? chunk * 2 : 0);
     const uint64_t end = std::min(s.count, (c + 1) * chunk);
     for (uint64_t t = c * chunk; t < end; ++t) {
-      Sampler sampler(s.seed, kPhotonStream, uint32_t(t >> 32), uint32_t(t));
+      const uint64_t i = s.set * s.count + t;
+      Sampler sampler(s.seed, kPhotonStream, uint32_t(i >> 32), uint32_t(i));
       uint32_t li;
       Ray ray;
       Vec3 phi;

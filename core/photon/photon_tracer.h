@@ -18,6 +18,11 @@ struct PhotonSettings {
   float eps = 1e-4f;         // smallest deposition probability
   bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
   uint32_t seed = 0;
+  // Which set of maps this is, for a render that retraces them
+  // (photon.retrace_spp): set k's trajectories continue the sequence at k N
+  // (its pilot's at k times the pilot), so the sets are independent and
+  // together sample like one set of (k+1) N.
+  uint32_t set = 0;
   int max_depth = 32;
   // Keller-Wald 3's light-id photons: keep only first diffuse hits, all in
   // `global`, no importance, no caustic map.

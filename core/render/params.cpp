@@ -53,6 +53,9 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "photon trajectories traced to find which lights reach where (photon samplers only)"},
       {"photon.glossy_threshold", ParamType::Float, "0.3", 0, 1, "",
        "photons are stored on surfaces at least this rough (and on every diffuse one); smoother glossy surfaces pass them on as specular ones do, so caustics through them stay"},
+      {"photon.retrace_spp", ParamType::Int, "0", 0, 1e6, "",
+       "samples per pixel rendered with one set of photon maps before a new, independent set is traced; the image "
+       "averages the sets, so the maps' noise keeps falling with samples; 0 = one set for the whole render"},
       {"photon.visualize", ParamType::Bool, "0", 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
   };
   return specs;

@@ -70,9 +70,17 @@ void RenderJob::run() {
   // host sees the whole image early and a time limit stops close to on time.
   // The first pass always completes (unless cancelled), so a time limit spent
   // by the preprocess still leaves a whole image rather than a black one.
+  // Passes end where the integrator refreshes its preprocess (a new set of
+  // photon maps), so which samples see which set depends on spp alone.
+  const int every = integrator_->refresh_interval();
   for (int pass = 0; !cancelled() && (pass == 0 || !out_of_time()) && (settings_.spp == 0 || done < settings_.spp); ++pass) {
+    if (every > 0 && done > 0 && done % every == 0) {
+      refresh(uint32_t(done / every));
+      if (cancelled() || out_of_time()) break;
+    }
     int n = std::min(16, pass == 0 ? 1 : std::max(1, done));
     if (settings_.spp > 0) n = std::min(n, settings_.spp - done);
+    if (every > 0) n = std::min(n, every - done % every);
     int first = done;
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
@@ -118,6 +126,16 @@ void RenderJob::run() {
   }
   render_seconds_ = seconds_since(render_start_);
   phase_ = int(cancelled() ? Phase::Cancelled : Phase::Done);
+}
+
+// Between passes: the host keeps seeing the render phase (its progress is
+// samples and time), and the work counts as render time.
+void RenderJob::refresh(uint32_t set) {
+  std::atomic<int> phase{int(Phase::Render)};
+  PreprocessContext ctx(phase, cancel_);
+  ctx.warn_fn = pre_->warn_fn;
+  ctx.warn_user = pre_->warn_user;
+  integrator_->refresh(*scene_, settings_, ctx, set);
 }
 
 ProgressInfo RenderJob::progress() const {

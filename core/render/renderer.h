@@ -52,6 +52,7 @@ class RenderJob {
  private:
   bool out_of_time() const;
   double seconds_since(std::chrono::steady_clock::time_point t) const;
+  void refresh(uint32_t set);
 
   std::shared_ptr<const Scene> scene_;
   RenderSettings settings_;

@@ -42,6 +42,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.visualize = p.number("photon.visualize") != 0;
   ph.precompute = p.number("photon.precompute") != 0;
   ph.glossy_threshold = float(p.number("photon.glossy_threshold"));
+  ph.retrace_spp = int(p.number("photon.retrace_spp"));
   LightParams& l = s.light;
   for (int i = 0; i < 5; ++i)
     if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);

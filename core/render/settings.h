@@ -22,6 +22,7 @@ struct PhotonParams {
   bool visualize = false;
   bool precompute = true;
   float glossy_threshold = 0.3f;
+  int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: one set
 };
 
 // Direct light (Keller-Wald 3): how shading points choose lights.

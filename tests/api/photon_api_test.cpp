@@ -74,11 +74,12 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
   for (int i = 0; i < 2; ++i) {
     Renderer r(d);
     r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", 2).set("threads", i + 1);
-    r.set("photon.count", 20000).set("photon.gather_rays", 4).commit();
+    // A second set of maps for the second sample: retraced maps are the same at any thread count too.
+    r.set("photon.count", 20000).set("photon.gather_rays", 4).set("photon.retrace_spp", 1).commit();
     r.render(s);
     img[i] = r.framebuffer();
     LTNStatistics st = r.statistics();
-    EXPECT_EQ(st.photons_traced, 20000u);
+    EXPECT_EQ(st.photons_traced, 2 * 20000u);
     EXPECT_GT(st.global_photons, 0u);
     EXPECT_GT(st.caustic_photons, 0u);
     EXPECT_EQ(st.photon_record_bytes, 24u);
@@ -102,4 +103,45 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
   path_only.render(s);
   EXPECT_EQ(ltnWritePhotonTopView(path_only.get(), "/tmp/x.png", 64), LTN_ERROR_INVALID_OPERATION);
   take_error();
+}
+
+// photon.retrace_spp: a render that traces a new, independent set of maps
+// every few samples averages the sets, so the noise one set freezes into
+// the image falls with their number. photon.visualize shows the maps'
+// estimate alone, so most of the noise here is the maps' (64 camera samples
+// antialias the rest). Against the mean of 256 sets of the same size (the
+// same kernel bias), one set's squared error is its variance, and 16 sets'
+// a 16th of it plus the pixels' own noise; measured: 0.09 of one set's.
+TEST(PhotonRender, RetracedMapsAverageOutTheirNoise) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-box.gltf");
+  s.commit();
+  auto render = [&](int spp, int retrace, int seed, uint64_t* traced) {
+    Renderer r(d);
+    r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", spp).set("seed", seed);
+    // Importance off: where photons are stored, so the estimates' kernel bias, must not depend on the seed.
+    r.set("photon.visualize", true).set("photon.importance", false).set("photon.count", 2000);
+    r.set("photon.retrace_spp", retrace).commit();
+    r.render(s);
+    *traced = r.statistics().photons_traced;
+    return r.framebuffer();
+  };
+  uint64_t traced_one, traced_sixteen, traced_ref;
+  std::vector<float> one = render(64, 0, 1, &traced_one);
+  std::vector<float> sixteen = render(64, 4, 1, &traced_sixteen);
+  std::vector<float> ref = render(1024, 4, 2, &traced_ref);
+  EXPECT_EQ(traced_one, 2000u);
+  EXPECT_EQ(traced_sixteen, 16 * 2000u);
+  EXPECT_EQ(traced_ref, 256 * 2000u);
+  double se_one = 0, se_sixteen = 0;
+  for (size_t i = 0; i < ref.size(); i += 4) {
+    if (ref[i] + ref[i + 1] + ref[i + 2] > 3) continue;  // the lamp: its edge's noise is the pixel filter's
+    for (int c = 0; c < 3; ++c) {
+      se_one += (one[i + c] - ref[i + c]) * (one[i + c] - ref[i + c]);
+      se_sixteen += (sixteen[i + c] - ref[i + c]) * (sixteen[i + c] - ref[i + c]);
+    }
+  }
+  EXPECT_GT(se_one, 0);
+  EXPECT_LT(se_sixteen, 0.25 * se_one) << "one set " << se_one << ", sixteen sets " << se_sixteen;
 }
