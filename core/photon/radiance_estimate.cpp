@@ -6,8 +6,15 @@
 
 namespace lantern {
 
+// Both ends are lifted off the surface by a tenth of the estimate's radius
+// (plus the floating-point offset): on a convex surface of radius R the chord
+// between two points d apart sinks d^2 / (8 R) below them, and with a lift of
+// 0.01 r the chords across a sphere not much larger than r ran through it,
+// rejecting the photons at the disc's rim (measured: the materials scene's
+// spheres 3.3% dark in red against Cycles; with 0.1 r, within 0.1%, and the
+// other benchmark scenes' means unchanged within 0.1%).
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
-  Vec3 lift = n * (0.01f * radius + 1e-5f * (1 + max_component(vmax(x, -x))));
+  Vec3 lift = n * (0.1f * radius + 1e-5f * (1 + max_component(vmax(x, -x))));
   Vec3 a = x + lift, b = p + lift;
   Vec3 d = b - a;
   float len = length(d);

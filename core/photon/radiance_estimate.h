@@ -22,7 +22,7 @@ struct EstimateSettings {
 };
 
 // Whether a photon at p is visible from x across the surface (normal n): the
-// segment between them, lifted by a hair, hits nothing.
+// segment between them, lifted off the surface by 0.1 radius, hits nothing.
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius);
 
 struct ShadingPoint;
