@@ -105,6 +105,13 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
 }
 
+std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites() const {
+  std::vector<std::pair<Vec3, Vec3>> out;
+  out.reserve(tree_.size());
+  for (const Importon& imp : tree_.items()) out.push_back({imp.position(), {imp.normal[0], imp.normal[1], imp.normal[2]}});
+  return out;
+}
+
 bool ImportanceMap::agrees(const Importon& imp, Vec3 n) const {
   return imp.normal[0] * n.x + imp.normal[1] * n.y + imp.normal[2] * n.z > settings_.cos_agree;
 }

@@ -189,7 +189,8 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
           Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
           uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
           (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
-          if (!caustic && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
+          // With importance, the radiance cache sits at the importons instead (radiance_cache.h).
+          if (!caustic && !importance && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
         } else if (p > 0) {
           ++out.rejected;
         }

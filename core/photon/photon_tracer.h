@@ -37,7 +37,9 @@ struct PhotonMaps {
   KdTree<Photon> global, caustic;
   std::vector<Photon> primary;  // primary_only: the photons, no tree (the light-id map builds its own)
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
-  std::vector<std::pair<Vec3, Vec3>> cache_sites;    // every 2nd global photon (every one when primary_only): position, normal
+  // Every 2nd global photon (every one when primary_only; none with an
+  // importance map, whose importons are the cache's sites): position, normal.
+  std::vector<std::pair<Vec3, Vec3>> cache_sites;
   double trace_seconds = 0, build_seconds = 0;
 };
 

@@ -1,17 +1,23 @@
 // Precomputed photon map radiance (Christensen 1999, "Faster photon map global
 // illumination"): the full estimate (global + caustic maps) is computed once
-// at a subset of global photon sites; final gathering then reads the nearest
+// at a set of sites; final gathering then reads the nearest
 // site whose normal agrees instead of running two k-nearest queries per ray.
 // Stored without the albedo, so textured surfaces stay sharp.
-// Sites sit at photon positions, so they are densest where it is brightest:
-// the nearest site to a gather hit leans towards the bright side of every
-// gradient (measured: +6.7% on indirect-caustic). A site is therefore used
+// Where the sites sit matters. Christensen puts them at photon positions,
+// so they are densest where it is brightest: the nearest site to a gather
+// hit leans towards the bright side of every gradient. With an importance
+// map Lantern puts them at the importons instead, which sit where final
+// gathering looks and care nothing for brightness: against the full
+// estimate (photon.precompute off), image means at 32 spp, seeds 4 and 5,
+// went from +2.0% to 0.0% on indirect-caustic and from +2.2% to 0.0% on
+// door-slit, and glossy-interior (seed 3) from +1.8% to +1.0%. Without
+// importance the sites are every 2nd global photon. A site is used
 // only within r/sqrt(8) of itself, r its own estimate radius, which bounds
 // that bias by the irradiance change over that distance; elsewhere the caller
-// estimates from the maps. (At r/4 about 14% of lookups would find no site,
-// by estimate; at r/sqrt(8) 3.3% of rooms-10x10's missed, measured. r/sqrt(8)
-// renders glossy-interior 1.5x faster and brightens it by 0.7%, door-slit
-// by 1.5%, measured at 16 spp.)
+// estimates from the maps. (With photon sites: at r/4 about 14% of lookups
+// would find no site, by estimate; at r/sqrt(8) 3.3% of rooms-10x10's
+// missed, measured. r/sqrt(8) rendered glossy-interior 1.5x faster than r/4
+// and brightened it by 0.7%, door-slit by 1.5%, measured at 16 spp.)
 #pragma once
 #include <atomic>
 #include <vector>
