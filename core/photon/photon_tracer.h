@@ -15,7 +15,7 @@ class ImportanceMap;
 struct PhotonSettings {
   uint64_t count = 0;        // N trajectories
   float q = 0.25f;           // the first q N trajectories also fill the global map
-  float eps = 1e-4f;         // smallest deposition probability
+  float eps = 0.01f;         // smallest deposition probability
   bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
   uint32_t seed = 0;
   // Which set of maps this is, for a render that retraces them

@@ -30,7 +30,7 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "with importance on: emit from each light in proportion to the importance a pilot of its photons found, not by power alone (unbiased)"},
       {"photon.importons", ParamType::Int, "0", 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
       {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
-      {"photon.eps", ParamType::Float, "0.0001", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps)"},
+      {"photon.eps", ParamType::Float, "0.01", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps, so none carries more than 1/eps times its power)"},
       {"photon.eps_mode", ParamType::String, "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
       {"photon.gather_rays", ParamType::Int, "1", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit (1 is best at equal time: more camera samples); 0 = read indirect light from the global map there (faster, biased)"},
       {"photon.global_neighbours", ParamType::Int, "64", 1, 512, "", "photons in each global map radiance estimate"},

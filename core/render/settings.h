@@ -14,7 +14,7 @@ struct PhotonParams {
   bool guide_emission = true;
   int64_t importons = 0;  // 0: the pixel count
   int importon_neighbours = 32;
-  float eps = 1e-4f;
+  float eps = 0.01f;
   bool eps_discard = false;
   int gather_rays = 1;
   int global_neighbours = 64, caustic_neighbours = 48;
