@@ -41,15 +41,23 @@ class KdTree {
   int nearest(Vec3 p, int k, float max_dist2, Neighbour* heap) const {
     int found = 0;
     // A query far from every item (a photon in a room the camera never
-    // sees) ends here: the split planes alone would not prune it.
-    if (box_distance2(p) >= max_dist2) return 0;
+    // sees) ends here.
+    Vec3 box_off = box_offset(p);
+    float box_d2 = dot(box_off, box_off);
+    if (box_d2 >= max_dist2) return 0;
     float bound = max_dist2;
+    // Each cell carries p's offset from it per axis and the squared distance
+    // they make (Arya and Mount's incremental distance): a far cell is
+    // pruned by its whole distance, not only by the last split plane's,
+    // which matters for queries whose nearest items are far (the importons
+    // a photon in the next room looks for).
     struct Entry {
       uint32_t lo, hi;
       float d2;
+      Vec3 off;
     } stack[64];
     int sp = 0;
-    stack[sp++] = {0, uint32_t(items_.size()), 0};
+    stack[sp++] = {0, uint32_t(items_.size()), box_d2, box_off};
     while (sp) {
       Entry e = stack[--sp];
       if (e.d2 >= bound || e.lo >= e.hi) continue;
@@ -71,8 +79,10 @@ class KdTree {
       }
       int a = axis_[mid];
       float delta = p[a] - q[a];
-      Entry near_side = delta < 0 ? Entry{e.lo, mid, e.d2} : Entry{mid + 1, e.hi, e.d2};
-      Entry far_side = delta < 0 ? Entry{mid + 1, e.hi, delta * delta} : Entry{e.lo, mid, delta * delta};
+      Entry near_side = delta < 0 ? Entry{e.lo, mid, e.d2, e.off} : Entry{mid + 1, e.hi, e.d2, e.off};
+      Entry far_side = delta < 0 ? Entry{mid + 1, e.hi, 0, e.off} : Entry{e.lo, mid, 0, e.off};
+      far_side.d2 = e.d2 - e.off[a] * e.off[a] + delta * delta;
+      far_side.off[a] = delta;
       if (far_side.d2 < bound && sp < 63) stack[sp++] = far_side;
       stack[sp++] = near_side;
     }
@@ -162,9 +172,13 @@ class KdTree {
   }
 
   // Squared distance from p to the items' bounding box (0 inside).
+  // p's offset from the bounding box per axis (0 inside it along that axis).
+  Vec3 box_offset(Vec3 p) const {
+    if (items_.empty()) return Vec3(1e19f);
+    return vmax(vmax(bounds_min_ - p, p - bounds_max_), Vec3(0.0f));
+  }
   float box_distance2(Vec3 p) const {
-    if (items_.empty()) return 1e38f;
-    Vec3 d = vmax(vmax(bounds_min_ - p, p - bounds_max_), Vec3(0.0f));
+    Vec3 d = box_offset(p);
     return dot(d, d);
   }
 
