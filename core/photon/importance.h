@@ -39,7 +39,7 @@ struct ImportanceSettings {
   float cos_agree = 0.866f;  // normals within 30 degrees agree
   uint32_t seed = 0;
   int max_depth = 8;
-  float glossy_threshold = 0.3f;  // photon.glossy_threshold: importons land where photons are stored
+  float glossy_threshold = 0.5f;  // photon.glossy_threshold: importons land where photons are stored
 };
 
 class ImportanceMap {

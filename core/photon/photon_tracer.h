@@ -27,7 +27,7 @@ struct PhotonSettings {
   // Keller-Wald 3's light-id photons: keep only first diffuse hits, all in
   // `global`, no importance, no caustic map.
   bool primary_only = false;
-  float glossy_threshold = 0.3f;  // photon.glossy_threshold: where photons are stored
+  float glossy_threshold = 0.5f;  // photon.glossy_threshold: where photons are stored
   // photon.guide_emission: with an importance map, choose lights by the
   // importance a pilot of their photons met rather than by power alone.
   bool guide_emission = true;

@@ -51,7 +51,7 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "radius around a shading point in which photons tell which lights reach it; 0 = automatic from the photon density"},
       {"light.photons", ParamType::Int, "200000", 0, 1e10, "",
        "photon trajectories traced to find which lights reach where (photon samplers only)"},
-      {"photon.glossy_threshold", ParamType::Float, "0.3", 0, 1, "",
+      {"photon.glossy_threshold", ParamType::Float, "0.5", 0, 1, "",
        "photons are stored on surfaces at least this rough (and on every diffuse one); smoother glossy surfaces pass them on as specular ones do, so caustics through them stay"},
       {"photon.retrace_spp", ParamType::Int, "0", 0, 1e6, "",
        "samples per pixel rendered with one set of photon maps before a new, independent set is traced; the image "

@@ -21,7 +21,7 @@ struct PhotonParams {
   float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
   bool visualize = false;
   bool precompute = true;
-  float glossy_threshold = 0.3f;
+  float glossy_threshold = 0.5f;
   int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: one set
 };
 
