@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   }
   std::string path = argv[1];
   uint64_t n = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000000;
-  float eps = argc > 3 ? float(std::atof(argv[3])) : 1e-4f;  // the product default
+  float eps = argc > 3 ? float(std::atof(argv[3])) : 0.01f;  // the product default (photon.eps)
   bool discard = argc > 4 && std::string(argv[4]) == "discard";
   const int width = 256, height = 192;
   RTCDevice dev = rtcNewDevice("verbose=0");

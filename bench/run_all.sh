@@ -42,6 +42,8 @@ bin="$root/build/bin"
   echo "| scene | deposition | eps | trajectories | stored | memory | global in region | caustic in region |"
   echo "|---|---|---|---|---|---|---|---|"
   for s in rooms-10x10 door-slit; do "$bin/photon_share" "$root/scenes/$s.gltf" 1000000; done
+  # the old default eps, at which the paper's power-chosen lights keep their share too
+  for s in rooms-10x10 door-slit; do "$bin/photon_share" "$root/scenes/$s.gltf" 1000000 0.0001; done
 } > "$results/photon_share.md"
 /usr/bin/python3 "$root/bench/photon_memory.py"
 /usr/bin/python3 "$root/bench/photon_scaling.py"
