@@ -25,8 +25,15 @@ std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
     // about two 24-byte records per trajectory while tracing (chunk buffers
     // and the final arrays overlap once), plus cache sites and kd-tree axes.
     items.push_back({"photon maps", "photon.count", double(p.count) * 64});
-    if (p.importance)
-      items.push_back({"importon map", "photon.importons", (p.importons > 0 ? double(p.importons) : pixels) * 48});
+    if (p.importance) {
+      // Per importon path: door-slit deposits 3.4 importons (the most of the
+      // benchmark scenes), 124 B of importon map per path, measured; the
+      // radiance cache sits at every importon: 57 B each, and 24 B each
+      // while its sites are gathered.
+      const double paths = p.importons > 0 ? double(p.importons) : pixels;
+      items.push_back({"importon map", "photon.importons", paths * 128});
+      items.push_back({"radiance cache", "photon.importons", paths * 288});
+    }
   }
   if (s.light.uses_photons())
     items.push_back({"light-id photons", "light.photons", double(s.light.photons) * 72});  // record + site + decoded copy
