@@ -137,7 +137,9 @@ TEST(RenderControl, CancelInEveryPreprocessPhaseStopsPromptly) {
     Renderer r(d);
     r.set("integrator", c.integrator).set("width", 32).set("height", 24).set("spp", 4);
     r.set("light.photons", c.light_photons);
-    if (c.importons) r.set("photon.importons", c.importons).set("photon.count", c.photons);
+    // 50M importons would need about 20 GiB if they all landed; the render is
+    // cancelled long before, so the plan's limit is lifted for this check.
+    if (c.importons) r.set("photon.importons", c.importons).set("photon.count", c.photons).set("memory_limit", 1e14);
     r.commit();
     r.render_async(s);
     LTNProgress p = r.progress();
