@@ -87,10 +87,11 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   stats_.global_photons = maps_.global.size();
   stats_.caustic_photons = maps_.caustic.size();
   if (ctx.cancel.load()) return;
-  if (importance_) maps_.cache_sites = importance_->sites();  // no lean to the bright side (radiance_cache.h)
-  ctx.set_phase(Phase::Build, maps_.cache_sites.size());
-  cache_ = RadianceCache(maps_.cache_sites, maps_.global, maps_.caustic, global_est_, caustic_est_, ctx.cancel);
+  // With importance the sites are the importons: no lean to the bright side (radiance_cache.h).
+  const std::vector<std::pair<Vec3, Vec3>> sites = importance_ ? importance_->sites() : std::move(maps_.cache_sites);
   maps_.cache_sites = {};
+  ctx.set_phase(Phase::Build, sites.size());
+  cache_ = RadianceCache(sites, maps_.global, maps_.caustic, global_est_, caustic_est_, ctx.cancel);
   stats_.photon_bytes = maps_.global.bytes() + maps_.caustic.bytes() + cache_.bytes();
 }
 
