@@ -74,8 +74,11 @@ class Integrator {
   // replaces it with an independent one (0: never). The renderer calls
   // refresh between passes, at every multiple of this, with set = 1, 2, ...
   // The image then averages the sets: noise a set freezes into the image
-  // (a photon map's) falls with samples instead of staying.
-  virtual int refresh_interval() const { return 0; }
+  // (a photon map's) falls with samples instead of staying. Asked once, after
+  // the first pass: `rays_per_spp` is what one sample per pixel traced, so an
+  // integrator can put a set's cost against the rendering it serves in rays,
+  // which (unlike seconds) give the same schedule on any machine.
+  virtual int refresh_interval(double /*rays_per_spp*/) const { return 0; }
   virtual void refresh(const Scene&, const RenderSettings&, PreprocessContext&, uint32_t /*set*/) {}
   virtual Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const = 0;
   // Fills the integrator's own numbers; the base fills the direct-light ones.

@@ -12,6 +12,9 @@
 //               photons by the surface's BSDF.
 #include "integrator/photon.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "light/direct_light.h"
 #include "light/light_sampler.h"
 #include "material/bsdf.h"
@@ -27,7 +30,8 @@ PhotonIntegrator::PhotonIntegrator(const RenderSettings& s)
       visualize_(s.photon.visualize),
       precompute_(s.photon.precompute),
       glossy_threshold_(s.photon.glossy_threshold),
-      retrace_spp_(s.photon.retrace_spp) {
+      retrace_spp_(s.photon.retrace_spp),
+      retrace_maps_(s.photon.retrace_maps) {
   global_est_.neighbours = s.photon.global_neighbours;
   caustic_est_.neighbours = s.photon.caustic_neighbours;
 }
@@ -56,17 +60,14 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
     stats_.importance_scale = importance_->scale();
   }
   trace_maps(scene, s, ctx, 0);
+  set_rays_ = maps_.rays;
   bool any_diffuse = false;
   for (uint32_t i = 0; i < scene.stats().materials && !any_diffuse; ++i)
     any_diffuse = scene.material(i).holds_photons(glossy_threshold_);
   if (!any_diffuse) ctx.warn("the scene has no diffuse surface: photon maps stay empty and only specular paths render");
 }
 
-// One set of photon maps and the radiance cache on them. Set k > 0 replaces
-// the last (photon.retrace_spp); the importance map stays, since it only
-// decides what is stored and each set is unbiased whatever it is.
-void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
-  if (ctx.cancel.load()) return;
+PhotonSettings PhotonIntegrator::photon_settings(const RenderSettings& s, uint32_t set) const {
   const PhotonParams& p = s.photon;
   PhotonSettings ps;
   ps.count = uint64_t(p.count);
@@ -77,6 +78,15 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   ps.seed = s.seed;
   ps.set = set;
   ps.glossy_threshold = p.glossy_threshold;
+  return ps;
+}
+
+// One set of photon maps and the radiance cache on them. Set k > 0 replaces
+// the last (photon.retrace_spp); the importance map stays, since it only
+// decides what is stored and each set is unbiased whatever it is.
+void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
+  if (ctx.cancel.load()) return;
+  PhotonSettings ps = photon_settings(s, set);
   maps_ = PhotonMaps{};  // no render runs now: free the last set before tracing the next
   cache_ = RadianceCache{};
   ctx.set_phase(Phase::Photons, ps.count + pilot_trajectories(ps, importance_ != nullptr));
@@ -95,8 +105,52 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   stats_.photon_bytes = maps_.global.bytes() + maps_.caustic.bytes() + cache_.bytes();
 }
 
+// photon.retrace_maps = caustic: a new, independent caustic map; the global
+// map and the radiance cache stay. A caustic seen directly (the bright spot
+// under a glass ball) is read from the caustic map at the camera path's first
+// diffuse hit, so the frozen noise and blur of one set of photons is what is
+// left of its error once the pixels have converged: at 16 s on cornell-glass
+// the caustic region's MSE stopped falling at 256 spp (bench/results). The
+// cache keeps set 0's caustic term at gathering hits, where it is one of
+// many gathered contributions and its error averages out. Caustic-only
+// trajectories reuse set 0's light choice rather than run a pilot, and skip
+// the global map's deposition tests: on cornell-glass a set costs well under
+// the 0.25 s of the first.
+void PhotonIntegrator::retrace_caustic_map(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
+  if (ctx.cancel.load()) return;
+  PhotonSettings ps = photon_settings(s, set);
+  ps.caustic_only = true;
+  Distribution1D emission = std::move(maps_.emission);
+  maps_.caustic = KdTree<Photon>{};
+  ctx.set_phase(Phase::Photons, ps.count);
+  PhotonMaps fresh = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done, &emission);
+  maps_.caustic = std::move(fresh.caustic);
+  maps_.emission = std::move(emission);
+  stats_.photons_traced += fresh.traced;
+  stats_.photon_trace_seconds += fresh.trace_seconds;
+  stats_.photon_build_seconds += fresh.build_seconds;
+  stats_.caustic_photons = maps_.caustic.size();
+  stats_.photon_bytes = maps_.global.bytes() + maps_.caustic.bytes() + cache_.bytes();
+}
+
+// photon.retrace_spp = 0: a new set once the rendering since the last has
+// traced kRetraceCost times the rays of the first set (a caustic-only set
+// costs less than that). Counted in rays, not seconds, so the schedule, and
+// with it the image, is the same on every machine at a given seed.
+int PhotonIntegrator::refresh_interval(double rays_per_spp) const {
+  constexpr double kRetraceCost = 6;
+  if (retrace_maps_ == RetraceMaps::None || (retrace_maps_ == RetraceMaps::Caustic && maps_.caustic.size() == 0)) return 0;
+  if (retrace_spp_ > 0) return retrace_spp_;
+  if (!(rays_per_spp > 0) || set_rays_ == 0) return 0;
+  return int(std::min(1e6, std::ceil(kRetraceCost * double(set_rays_) / rays_per_spp)));
+}
+
 void PhotonIntegrator::refresh(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx, uint32_t set) {
-  if (!scene.lights().empty()) trace_maps(scene, s, ctx, set);
+  if (scene.lights().empty()) return;
+  if (retrace_maps_ == RetraceMaps::All)
+    trace_maps(scene, s, ctx, set);
+  else
+    retrace_caustic_map(scene, s, ctx, set);
 }
 
 Vec3 PhotonIntegrator::map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const {

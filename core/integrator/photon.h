@@ -6,6 +6,7 @@
 #include "photon/photon_tracer.h"
 #include "photon/radiance_cache.h"
 #include "photon/radiance_estimate.h"
+#include "render/settings.h"
 
 namespace lantern {
 
@@ -14,7 +15,7 @@ class PhotonIntegrator final : public Integrator {
   explicit PhotonIntegrator(const RenderSettings& settings);
   void preprocess(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx) override;
   Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const override;
-  int refresh_interval() const override { return retrace_spp_; }
+  int refresh_interval(double rays_per_spp) const override;
   void refresh(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set) override;
   void own_statistics(IntegratorStats& out) const override { out = stats_; }
   const PhotonMaps& maps() const { return maps_; }
@@ -22,6 +23,8 @@ class PhotonIntegrator final : public Integrator {
 
  private:
   void trace_maps(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set);
+  void retrace_caustic_map(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set);
+  PhotonSettings photon_settings(const RenderSettings& settings, uint32_t set) const;
   Vec3 map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const;
 
   int gather_rays_;
@@ -29,6 +32,8 @@ class PhotonIntegrator final : public Integrator {
   bool precompute_;
   float glossy_threshold_;
   int retrace_spp_;
+  RetraceMaps retrace_maps_;
+  uint64_t set_rays_ = 0;  // rays the first set of maps cost
   EstimateSettings global_est_, caustic_est_, indirect_est_;
   std::unique_ptr<ImportanceMap> importance_;
   PhotonMaps maps_;

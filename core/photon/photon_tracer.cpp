@@ -29,7 +29,7 @@ constexpr uint64_t kPilotDivisor = 16, kMinPilot = 4096;
 struct ChunkOutput {
   std::vector<Photon> global, caustic;
   std::vector<std::pair<Vec3, Vec3>> sites;
-  uint64_t rejected = 0, discarded = 0;
+  uint64_t rejected = 0, discarded = 0, rays = 0;
 };
 
 // A photon leaves a light chosen by `lights`: the light, its first ray and
@@ -51,11 +51,14 @@ bool emit(const Scene& scene, const Distribution1D& lights, Sampler& sampler, ui
 // depth, caustic, phi)` sees each surface that holds photons before the photon
 // scatters there; `caustic` is the last-event classification (L S+ D and
 // L D S+ D are caustic).
+// `rays` counts the rays it traces.
 template <class AtSurface>
-void walk(const Scene& scene, const PhotonSettings& s, Sampler& sampler, Ray ray, Vec3 phi, AtSurface&& at_surface) {
+void walk(const Scene& scene, const PhotonSettings& s, Sampler& sampler, Ray ray, Vec3 phi, uint64_t& rays,
+          AtSurface&& at_surface) {
   bool after_specular = false;
   for (int depth = 0; depth < s.max_depth; ++depth) {
     SurfaceHit hit;
+    ++rays;
     if (!scene.intersect(ray, hit) || hit.is_area_light) return;
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
@@ -90,12 +93,13 @@ void walk(const Scene& scene, const PhotonSettings& s, Sampler& sampler, Ray ray
 // the guided choice, so estimates stay unbiased. Integer tallies keep the
 // choice the same at any thread count.
 Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importance, const PhotonSettings& s,
-                               const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
+                               const std::atomic<bool>& cancel, std::atomic<uint64_t>& done, std::atomic<uint64_t>& rays) {
   const Distribution1D& power = scene.light_power();
   const uint64_t pilot = pilot_trajectories(s, true);
   std::vector<std::atomic<uint64_t>> tally(scene.lights().size());
   const uint64_t chunk = 4096;
   tbb::parallel_for(uint64_t(0), (pilot + chunk - 1) / chunk, [&](uint64_t c) {
+    uint64_t chunk_rays = 0;
     for (uint64_t t = c * chunk; t < std::min(pilot, (c + 1) * chunk); ++t) {
       if (cancel.load(std::memory_order_relaxed)) return;
       const uint64_t i = s.set * pilot + t;
@@ -105,12 +109,13 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
       Vec3 phi;
       if (!emit(scene, power, sampler, li, ray, phi)) continue;
       uint64_t found = 0;  // in units of 2^-16
-      walk(scene, s, sampler, ray, phi, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int, bool, Vec3) {
+      walk(scene, s, sampler, ray, phi, chunk_rays, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int, bool, Vec3) {
         if (max_component(sp.base_color) > 0)
           found += uint64_t(65536.0f * importance.probability(hit.p, facing(hit.ng, wo)));
       });
       if (found) tally[li].fetch_add(found, std::memory_order_relaxed);
     }
+    rays.fetch_add(chunk_rays, std::memory_order_relaxed);
     done.fetch_add(std::min(pilot, (c + 1) * chunk) - c * chunk, std::memory_order_relaxed);
   });
   double total = 0;
@@ -125,19 +130,24 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
 }  // namespace
 
 uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance) {
-  if (!has_importance || !s.guide_emission || s.primary_only || s.count == 0) return 0;
+  if (!has_importance || s.caustic_only || !s.guide_emission || s.primary_only || s.count == 0) return 0;
   return std::max(kMinPilot, s.count / kPilotDivisor);
 }
 
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
-                         const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
+                         const std::atomic<bool>& cancel, std::atomic<uint64_t>& done, const Distribution1D* emission) {
   PhotonMaps maps;
   auto t0 = std::chrono::steady_clock::now();
   if (scene.light_power().empty() || s.count == 0) return maps;
-  const Distribution1D lights = pilot_trajectories(s, importance != nullptr) > 0
-                                    ? guided_emission(scene, *importance, s, cancel, done)
-                                    : scene.light_power();
-  const uint64_t both_maps = uint64_t(double(s.q) * double(s.count) + 0.5);  // Keller-Wald 2.4: first qN fill both maps
+  std::atomic<uint64_t> pilot_rays{0};
+  maps.emission = emission ? *emission
+                  : pilot_trajectories(s, importance != nullptr) > 0
+                      ? guided_emission(scene, *importance, s, cancel, done, pilot_rays)
+                      : scene.light_power();
+  maps.rays = pilot_rays.load();
+  const Distribution1D& lights = maps.emission;
+  // Keller-Wald 2.4: the first qN trajectories fill both maps.
+  const uint64_t both_maps = s.caustic_only ? 0 : uint64_t(double(s.q) * double(s.count) + 0.5);
   const float inv_n = 1.0f / float(s.count);
   const float inv_q = 1.0f / s.q;
   const uint64_t chunk = 4096;
@@ -160,6 +170,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
       if (s.primary_only) {
         // Keller-Wald 3's light-id photons: the first surface hit, any non-delta one.
         SurfaceHit hit;
+        ++out.rays;
         if (!scene.intersect(ray, hit) || hit.is_area_light) continue;
         ShadingPoint sp = shading_point(scene, hit);
         if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
@@ -169,7 +180,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         continue;
       }
       const bool fills_global = t < both_maps;
-      walk(scene, s, sampler, ray, phi, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int depth, bool caustic, Vec3 phi) {
+      walk(scene, s, sampler, ray, phi, out.rays, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int depth, bool caustic, Vec3 phi) {
         // A black surface reflects nothing: a photon there would only cost memory.
         if (!(caustic || fills_global) || max_component(sp.base_color) <= 0) return;
         float p = 1;
@@ -209,6 +220,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
     nc += p.caustic.size();
     maps.rejected += p.rejected;
     maps.discarded += p.discarded;
+    maps.rays += p.rays;
   }
   global.reserve(ng);
   caustic.reserve(nc);

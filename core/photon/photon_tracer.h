@@ -6,6 +6,7 @@
 
 #include "photon/kdtree.h"
 #include "photon/photon.h"
+#include "sample/distribution.h"
 
 namespace lantern {
 
@@ -31,16 +32,21 @@ struct PhotonSettings {
   // photon.guide_emission: with an importance map, choose lights by the
   // importance a pilot of their photons met rather than by power alone.
   bool guide_emission = true;
+  // A caustic map alone (photon.retrace_maps = caustic): no trajectory fills
+  // the global map, and `emission`, if given, replaces the pilot.
+  bool caustic_only = false;
 };
 
 struct PhotonMaps {
   KdTree<Photon> global, caustic;
   std::vector<Photon> primary;  // primary_only: the photons, no tree (the light-id map builds its own)
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
+  uint64_t rays = 0;  // traced for these maps, pilot included: what a set costs, whatever the machine
   // Every 2nd global photon (every one when primary_only; none with an
   // importance map, whose importons are the cache's sites): position, normal.
   std::vector<std::pair<Vec3, Vec3>> cache_sites;
   double trace_seconds = 0, build_seconds = 0;
+  Distribution1D emission;  // how trajectories chose their light (for a later caustic-only set)
 };
 
 // Pilot trajectories trace_photons traces before the N proper to choose
@@ -49,7 +55,9 @@ uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance);
 
 // `importance` may be null: the standard photon map (p = 1 everywhere).
 // `done` counts finished trajectories, pilot ones included, for progress.
+// `emission` (optional): the light choice to use instead of a new pilot's.
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
-                         const std::atomic<bool>& cancel, std::atomic<uint64_t>& done);
+                         const std::atomic<bool>& cancel, std::atomic<uint64_t>& done,
+                         const Distribution1D* emission = nullptr);
 
 }  // namespace lantern

@@ -72,8 +72,9 @@ void RenderJob::run() {
   // by the preprocess still leaves a whole image rather than a black one.
   // Passes end where the integrator refreshes its preprocess (a new set of
   // photon maps), so which samples see which set depends on spp alone.
-  const int every = integrator_->refresh_interval();
+  int every = 0;  // refresh interval in samples per pixel, known after the first pass
   for (int pass = 0; !cancelled() && (pass == 0 || !out_of_time()) && (settings_.spp == 0 || done < settings_.spp); ++pass) {
+    if (pass == 1) every = integrator_->refresh_interval(double(rays_.load()));
     if (every > 0 && done > 0 && done % every == 0) {
       refresh(uint32_t(done / every));
       if (cancelled() || out_of_time()) break;

@@ -43,6 +43,8 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   ph.precompute = p.number("photon.precompute") != 0;
   ph.glossy_threshold = float(p.number("photon.glossy_threshold"));
   ph.retrace_spp = int(p.number("photon.retrace_spp"));
+  const std::string retrace = p.text("photon.retrace_maps");
+  ph.retrace_maps = retrace == "all" ? RetraceMaps::All : retrace == "none" ? RetraceMaps::None : RetraceMaps::Caustic;
   LightParams& l = s.light;
   for (int i = 0; i < 5; ++i)
     if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);

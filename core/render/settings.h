@@ -7,6 +7,9 @@
 
 namespace lantern {
 
+// photon.retrace_maps: which maps a render retraces as it goes.
+enum class RetraceMaps { None, Caustic, All };
+
 struct PhotonParams {
   int64_t count = 500000;
   float q = 0.25f;
@@ -22,7 +25,8 @@ struct PhotonParams {
   bool visualize = false;
   bool precompute = true;
   float glossy_threshold = 0.5f;
-  int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: one set
+  int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: automatic
+  RetraceMaps retrace_maps = RetraceMaps::Caustic;
 };
 
 // Direct light (Keller-Wald 3): how shading points choose lights.

@@ -111,37 +111,72 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
 // estimate alone, so most of the noise here is the maps' (64 camera samples
 // antialias the rest). Against the mean of 256 sets of the same size (the
 // same kernel bias), one set's squared error is its variance, and 16 sets'
-// a 16th of it plus the pixels' own noise; measured: 0.09 of one set's.
+// a 16th of it plus the pixels' own noise; measured: 0.09 of one set's
+// (photon.retrace_maps = all).
+namespace {
+struct RetraceRender {
+  std::vector<float> image;
+  uint64_t traced = 0, global = 0;
+};
+RetraceRender render_retraced(Device& d, Scene& s, int spp, int retrace_spp, const char* maps, int seed, int count) {
+  Renderer r(d);
+  r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", spp).set("seed", seed);
+  // Importance off: where photons are stored, so the estimates' kernel bias, must not depend on the seed.
+  r.set("photon.visualize", true).set("photon.importance", false).set("photon.count", count);
+  r.set("photon.retrace_spp", retrace_spp).set("photon.retrace_maps", maps).commit();
+  r.render(s);
+  return {r.framebuffer(), r.statistics().photons_traced, r.statistics().global_photons};
+}
+// Squared error against `ref`, the lamp left out (its edge's noise is the pixel filter's).
+double squared_error(const std::vector<float>& img, const std::vector<float>& ref) {
+  double se = 0;
+  for (size_t i = 0; i < ref.size(); i += 4) {
+    if (ref[i] + ref[i + 1] + ref[i + 2] > 3) continue;
+    for (int c = 0; c < 3; ++c) se += (img[i + c] - ref[i + c]) * (img[i + c] - ref[i + c]);
+  }
+  return se;
+}
+}  // namespace
+
 TEST(PhotonRender, RetracedMapsAverageOutTheirNoise) {
   Device d;
   Scene s(d);
   s.load_gltf(scenes_dir() + "/cornell-box.gltf");
   s.commit();
-  auto render = [&](int spp, int retrace, int seed, uint64_t* traced) {
-    Renderer r(d);
-    r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", spp).set("seed", seed);
-    // Importance off: where photons are stored, so the estimates' kernel bias, must not depend on the seed.
-    r.set("photon.visualize", true).set("photon.importance", false).set("photon.count", 2000);
-    r.set("photon.retrace_spp", retrace).commit();
-    r.render(s);
-    *traced = r.statistics().photons_traced;
-    return r.framebuffer();
-  };
-  uint64_t traced_one, traced_sixteen, traced_ref;
-  std::vector<float> one = render(64, 0, 1, &traced_one);
-  std::vector<float> sixteen = render(64, 4, 1, &traced_sixteen);
-  std::vector<float> ref = render(1024, 4, 2, &traced_ref);
-  EXPECT_EQ(traced_one, 2000u);
-  EXPECT_EQ(traced_sixteen, 16 * 2000u);
-  EXPECT_EQ(traced_ref, 256 * 2000u);
-  double se_one = 0, se_sixteen = 0;
-  for (size_t i = 0; i < ref.size(); i += 4) {
-    if (ref[i] + ref[i + 1] + ref[i + 2] > 3) continue;  // the lamp: its edge's noise is the pixel filter's
-    for (int c = 0; c < 3; ++c) {
-      se_one += (one[i + c] - ref[i + c]) * (one[i + c] - ref[i + c]);
-      se_sixteen += (sixteen[i + c] - ref[i + c]) * (sixteen[i + c] - ref[i + c]);
-    }
-  }
+  RetraceRender one = render_retraced(d, s, 64, 0, "none", 1, 2000);
+  RetraceRender sixteen = render_retraced(d, s, 64, 4, "all", 1, 2000);
+  RetraceRender ref = render_retraced(d, s, 1024, 4, "all", 2, 2000);
+  EXPECT_EQ(one.traced, 2000u);
+  EXPECT_EQ(sixteen.traced, 16 * 2000u);
+  EXPECT_EQ(ref.traced, 256 * 2000u);
+  double se_one = squared_error(one.image, ref.image), se_sixteen = squared_error(sixteen.image, ref.image);
+  EXPECT_GT(se_one, 0);
+  EXPECT_LT(se_sixteen, 0.25 * se_one) << "one set " << se_one << ", sixteen sets " << se_sixteen;
+  // The caustic map alone has nothing to retrace in a box without glass:
+  // the automatic schedule traces one set.
+  EXPECT_EQ(render_retraced(d, s, 64, 0, "caustic", 1, 2000).traced, 2000u);
+}
+
+// photon.retrace_maps = caustic (the default): the global map stays, the
+// caustic map is retraced. The three renders share seed 1's global map and
+// camera paths (visualize reads the maps where a path first meets a diffuse
+// surface, so the paths do not depend on them); only the caustic sets
+// differ: one, 16 (every 16 spp) and 256 (every sample, the reference). So
+// the error left is the caustic map's frozen noise alone, and 16 sets must
+// show at most a quarter of one set's squared error (a 16th is expected;
+// measured: 0.107).
+TEST(PhotonRender, RetracedCausticMapsAverageOutTheirNoise) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  RetraceRender one = render_retraced(d, s, 256, 0, "none", 1, 20000);
+  RetraceRender sixteen = render_retraced(d, s, 256, 16, "caustic", 1, 20000);
+  RetraceRender ref = render_retraced(d, s, 256, 1, "caustic", 1, 20000);
+  EXPECT_EQ(one.traced, 20000u);
+  EXPECT_EQ(sixteen.traced, 16 * 20000u);
+  EXPECT_EQ(sixteen.global, one.global) << "the global map is not retraced";
+  double se_one = squared_error(one.image, ref.image), se_sixteen = squared_error(sixteen.image, ref.image);
   EXPECT_GT(se_one, 0);
   EXPECT_LT(se_sixteen, 0.25 * se_one) << "one set " << se_one << ", sixteen sets " << se_sixteen;
 }
