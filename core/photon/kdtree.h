@@ -21,6 +21,22 @@ struct Neighbour {
   bool operator<(const Neighbour& o) const { return dist2 < o.dist2; }  // max-heap on distance
 };
 
+// Puts n in place of the farthest of a full max-heap of k and restores the
+// heap: one sift down, where pop_heap + push_heap would sift twice (the
+// heap was a fifth of a 32-nearest query).
+inline void replace_farthest(Neighbour* heap, int k, Neighbour n) {
+  int i = 0;
+  for (;;) {
+    int child = 2 * i + 1;
+    if (child >= k) break;
+    if (child + 1 < k && heap[child + 1].dist2 > heap[child].dist2) ++child;
+    if (heap[child].dist2 <= n.dist2) break;
+    heap[i] = heap[child];
+    i = child;
+  }
+  heap[i] = n;
+}
+
 template <typename T>  // T has Vec3 position() const
 class KdTree {
  public:
@@ -71,9 +87,7 @@ class KdTree {
           std::push_heap(heap, heap + found);
           if (found == k) bound = heap[0].dist2;
         } else {
-          std::pop_heap(heap, heap + k);
-          heap[k - 1] = {d2, mid};
-          std::push_heap(heap, heap + k);
+          replace_farthest(heap, k, {d2, mid});
           bound = heap[0].dist2;
         }
       }
