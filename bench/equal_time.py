@@ -29,7 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from benchlib import RESULTS, TMP, cycles_reference, read_rgb, render_cycles, render_lantern  # noqa: E402
+from benchlib import RESULTS, ROOT, TMP, cycles_reference, read_rgb, render_cycles, render_lantern  # noqa: E402
 
 
 # Where each scene's caustic lives (pixel boxes x0, x1, y0, y1 at 256x192),
@@ -44,6 +44,18 @@ def region_mse(img, ref, scene):
         return float("nan")
     x0, x1, y0, y1 = CAUSTIC_REGION[scene]
     return float(np.mean((img[y0:y1, x0:x1] - ref[y0:y1, x0:x1]) ** 2))
+
+
+def region_ref_noise(scene):
+    """The reference's own noise MSE in the caustic region: the MSE of half the
+    two references' difference, which is what the noise of their mean adds
+    (in expectation) to every error measured against it there."""
+    if scene not in CAUSTIC_REGION:
+        return float("nan")
+    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
+    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
+    x0, x1, y0, y1 = CAUSTIC_REGION[scene]
+    return float(np.mean(((a - b)[y0:y1, x0:x1] / 2) ** 2))
 
 
 def errors(img, ref):
@@ -121,18 +133,26 @@ def main():
              "256x192, seed%s %s, both renderers on all cores of this machine in one run. " % (
                  "s" if len(args.seeds) > 1 else "", ", ".join(map(str, args.seeds))) +
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
-             "'overhead' is start-up and scene load outside the render budget.", "",
-             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "'overhead' is start-up and scene load outside the render budget. "
+             "The last column takes the reference's own noise MSE in the caustic region (%s) out of both "
+             "renderers' caustic MSE before the ratio: each error against the reference holds it "
+             "in expectation, and it hides how far apart the renderers are." % (
+                 ", ".join("%s %.6f" % (sc, region_ref_noise(sc)) for sc in args.scenes if sc in CAUSTIC_REGION) or "none here"), "",
+             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     cyc = {(r[0], r[1], r[10]): r[6] for r in rows if r[2] == "cycles"}
     cyc_region = {(r[0], r[1], r[10]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
         ratio = r[6] / cyc[(r[0], r[1], r[10])]
         region = "-" if np.isnan(r[9]) else "%.6f" % r[9]
         region_ratio = "-" if np.isnan(r[9]) else "%.1fx" % (cyc_region[(r[0], r[1], r[10])] / r[9])
+        noise = region_ref_noise(r[0])
+        less_noise = "-" if np.isnan(r[9]) or r[9] <= noise else "%.1fx" % (
+            (cyc_region[(r[0], r[1], r[10])] - noise) / (r[9] - noise))
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s |" % (
-            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio))
+        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s | %s |" % (
+            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio,
+            less_noise))
     if len(args.seeds) > 1:
         lines += ["", "Over the %d seeds: RMSE from the MSE averaged over the seeds, and the range of the per-seed ratios." % len(args.seeds), "",
                   "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios |",

@@ -157,6 +157,30 @@ TEST(PhotonRender, RetracedMapsAverageOutTheirNoise) {
   EXPECT_EQ(render_retraced(d, s, 64, 0, "caustic", 1, 2000).traced, 2000u);
 }
 
+// photon.retrace_spp = 0 (the default) schedules new caustic sets by the
+// rays rendering has traced, counted over all threads: the schedule and the
+// image are the same at any thread count. At 32x24 with 20,000 trajectories
+// a set costs about 100 samples per pixel's rays, so 240 spp retrace it.
+TEST(PhotonRender, AutomaticRetraceIsTheSameAtAnyThreadCount) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  std::vector<float> img[2];
+  uint64_t traced[2];
+  for (int i = 0; i < 2; ++i) {
+    Renderer r(d);
+    r.set("integrator", "photon").set("width", 32).set("height", 24).set("spp", 240).set("threads", i + 1);
+    r.set("photon.count", 20000).commit();
+    r.render(s);
+    img[i] = r.framebuffer();
+    traced[i] = r.statistics().photons_traced;
+  }
+  EXPECT_GT(traced[0], 20000u) << "no caustic set was retraced";
+  EXPECT_EQ(traced[0], traced[1]);
+  EXPECT_EQ(img[0], img[1]);
+}
+
 // photon.retrace_maps = caustic (the default): the global map stays, the
 // caustic map is retraced. The three renders share seed 1's global map and
 // camera paths (visualize reads the maps where a path first meets a diffuse
