@@ -155,8 +155,8 @@ def main():
             less_noise))
     if len(args.seeds) > 1:
         lines += ["", "Over the %d seeds: RMSE from the MSE averaged over the seeds, and the range of the per-seed ratios." % len(args.seeds), "",
-                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios |",
-                  "|---|---|---|---|---|---|---|"]
+                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         groups = {}
         for r in rows:
             groups.setdefault((r[0], r[1], r[2]), []).append(r)
@@ -165,8 +165,17 @@ def main():
             cycles_rmse = np.sqrt(np.mean([cyc[(scene, budget, r[10])] ** 2 for r in rs]))
             per_seed = [r[6] / cyc[(scene, budget, r[10])] for r in rs]
             spp = "-" if rs[0][5] < 0 else "%.0f" % np.mean([r[5] for r in rs])
-            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f |" % (
-                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed)))
+            region, region_ratio, less_noise = "-", "-", "-"
+            if not np.isnan(rs[0][9]):
+                mse = np.mean([r[9] for r in rs])
+                cycles_mse = np.mean([cyc_region[(scene, budget, r[10])] for r in rs])
+                noise = region_ref_noise(scene)
+                region, region_ratio = "%.6f" % mse, "%.1fx" % (cycles_mse / mse)
+                if mse > noise:
+                    less_noise = "%.1fx" % ((cycles_mse - noise) / (mse - noise))
+            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f | %s | %s | %s |" % (
+                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed), region, region_ratio,
+                less_noise))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
         f.write(text)

@@ -29,10 +29,10 @@ bin="$root/build/bin"
 # issue 2: path vs Cycles; issue 3: photon vs path vs Cycles on the photon scenes
 /usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-box cornell-glass --budgets 1 2 4 8 --integrators path photon --seeds 3 4 5 \
   --name equal_time
-/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-glass indirect-caustic door-slit --budgets 2 4 8 16 \
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes cornell-glass indirect-caustic door-slit --budgets 2 4 8 16 --seeds 3 4 5 \
   --integrators path photon --name equal_time_photon_scenes
 # issue 7: glossy and rough materials
-/usr/bin/python3 "$root/bench/equal_time.py" --scenes glossy-interior --budgets 4 8 16 --integrators photon path --name equal_time_glossy
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes glossy-interior --budgets 4 8 16 --seeds 3 4 5 --integrators photon path --name equal_time_glossy
 /usr/bin/python3 "$root/bench/texture_filter.py"
 {
   echo "# Stored photons in the regions the camera sees or gathers from"
