@@ -13,7 +13,6 @@
 #include "integrator/photon.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "light/direct_light.h"
 #include "light/light_sampler.h"

@@ -55,8 +55,8 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "photons are stored on surfaces at least this rough (and on every diffuse one); smoother glossy surfaces pass them on as specular ones do, so caustics through them stay"},
       {"photon.retrace_spp", ParamType::Int, "0", 0, 1e6, "",
        "samples per pixel rendered with one set of photon maps before photon.retrace_maps traces a new, independent "
-       "one; the image averages the sets, so the maps' noise keeps falling with samples; 0 = automatic (a set's "
-       "rays at most an eighth of the rendering's)"},
+       "one; the image averages the sets, so the maps' noise keeps falling with samples; 0 = automatic (a new set "
+       "once rendering has traced 6 times the first set's rays)"},
       {"photon.retrace_maps", ParamType::String, "caustic", 0, 0, "none|caustic|all",
        "which maps are retraced during the render: none (one set for the whole render), the caustic map alone "
        "(nothing to do in a scene without caustics), or both maps and the radiance cache"},
