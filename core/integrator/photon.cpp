@@ -88,7 +88,7 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   PhotonSettings ps = photon_settings(s, set);
   maps_ = PhotonMaps{};  // no render runs now: free the last set before tracing the next
   cache_ = RadianceCache{};
-  ctx.set_phase(Phase::Photons, ps.count + pilot_trajectories(ps, importance_ != nullptr));
+  ctx.set_phase(Phase::Photons, ps.count + pilot_trajectories(ps, importance_ != nullptr, scene.lights().size()));
   maps_ = trace_photons(scene, importance_.get(), ps, ctx.cancel, ctx.done);
   stats_.photons_traced += maps_.traced;
   stats_.photon_trace_seconds += maps_.trace_seconds;

@@ -95,7 +95,7 @@ void walk(const Scene& scene, const PhotonSettings& s, Sampler& sampler, Ray ray
 Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importance, const PhotonSettings& s,
                                const std::atomic<bool>& cancel, std::atomic<uint64_t>& done, std::atomic<uint64_t>& rays) {
   const Distribution1D& power = scene.light_power();
-  const uint64_t pilot = pilot_trajectories(s, true);
+  const uint64_t pilot = pilot_trajectories(s, true, scene.lights().size());
   std::vector<std::atomic<uint64_t>> tally(scene.lights().size());
   const uint64_t chunk = 4096;
   tbb::parallel_for(uint64_t(0), (pilot + chunk - 1) / chunk, [&](uint64_t c) {
@@ -129,8 +129,8 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
 
 }  // namespace
 
-uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance) {
-  if (!has_importance || s.caustic_only || !s.guide_emission || s.primary_only || s.count == 0) return 0;
+uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance, size_t lights) {
+  if (!has_importance || lights < 2 || s.caustic_only || !s.guide_emission || s.primary_only || s.count == 0) return 0;
   return std::max(kMinPilot, s.count / kPilotDivisor);
 }
 
@@ -141,7 +141,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
   if (scene.light_power().empty() || s.count == 0) return maps;
   std::atomic<uint64_t> pilot_rays{0};
   maps.emission = emission ? *emission
-                  : pilot_trajectories(s, importance != nullptr) > 0
+                  : pilot_trajectories(s, importance != nullptr, scene.lights().size()) > 0
                       ? guided_emission(scene, *importance, s, cancel, done, pilot_rays)
                       : scene.light_power();
   maps.rays = pilot_rays.load();

@@ -50,8 +50,9 @@ struct PhotonMaps {
 };
 
 // Pilot trajectories trace_photons traces before the N proper to choose
-// lights by importance (0 without importance or with guide_emission off).
-uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance);
+// lights by importance (0 without importance, with guide_emission off, or
+// with a single light: there is nothing to choose).
+uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance, size_t lights);
 
 // `importance` may be null: the standard photon map (p = 1 everywhere).
 // `done` counts finished trajectories, pilot ones included, for progress.
