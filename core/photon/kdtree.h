@@ -1,7 +1,9 @@
 // A balanced kd-tree over points, stored as the points themselves reordered:
 // the node of range [lo, hi) is the median element at (lo + hi) / 2, split on
 // the axis recorded for it. No pointers, no per-query allocation (the k
-// nearest go into a caller-provided heap). Used for importons and photons.
+// nearest go into a caller-provided heap). A k-nearest query scans ranges of
+// kLeafSize items or fewer instead of descending them. Used for importons
+// and photons.
 #pragma once
 #include <tbb/parallel_invoke.h>
 
@@ -40,6 +42,7 @@ inline void replace_farthest(Neighbour* heap, int k, Neighbour n) {
 template <typename T>  // T has Vec3 position() const
 class KdTree {
  public:
+  static constexpr uint32_t kLeafSize = 16;  // ranges this small are scanned, not descended
   KdTree() = default;
   // `cancel` set stops the build (checked at large nodes): the tree is then
   // not to be queried, as happens only when a render is being cancelled.
@@ -74,23 +77,33 @@ class KdTree {
     } stack[64];
     int sp = 0;
     stack[sp++] = {0, uint32_t(items_.size()), box_d2, box_off};
+    auto offer = [&](uint32_t i) {
+      Vec3 d = items_[i].position() - p;
+      float d2 = dot(d, d);
+      if (d2 >= bound) return;
+      if (found < k) {
+        heap[found++] = {d2, i};
+        std::push_heap(heap, heap + found);
+        if (found == k) bound = heap[0].dist2;
+      } else {
+        replace_farthest(heap, k, {d2, i});
+        bound = heap[0].dist2;
+      }
+    };
     while (sp) {
       Entry e = stack[--sp];
       if (e.d2 >= bound || e.lo >= e.hi) continue;
+      // A small subtree's items lie side by side: testing them all in order
+      // costs less than descending to each (a stack entry and a hard-to-
+      // predict branch per item). Its whole range is tested, so the result
+      // is what the descent finds.
+      if (e.hi - e.lo <= kLeafSize) {
+        for (uint32_t i = e.lo; i < e.hi; ++i) offer(i);
+        continue;
+      }
       uint32_t mid = (e.lo + e.hi) / 2;
       Vec3 q = items_[mid].position();
-      Vec3 d = q - p;
-      float d2 = dot(d, d);
-      if (d2 < bound) {
-        if (found < k) {
-          heap[found++] = {d2, mid};
-          std::push_heap(heap, heap + found);
-          if (found == k) bound = heap[0].dist2;
-        } else {
-          replace_farthest(heap, k, {d2, mid});
-          bound = heap[0].dist2;
-        }
-      }
+      offer(mid);
       int a = axis_[mid];
       float delta = p[a] - q[a];
       Entry near_side = delta < 0 ? Entry{e.lo, mid, e.d2, e.off} : Entry{mid + 1, e.hi, e.d2, e.off};

@@ -1,5 +1,6 @@
 // The kd-tree's k-nearest and radius queries equal brute force, on random,
-// clustered and duplicate-heavy points.
+// clustered and duplicate-heavy points, in trees smaller and larger than the
+// ranges it scans rather than descends (KdTree::kLeafSize).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +42,9 @@ class KdTreeVsBruteForce : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(KdTreeVsBruteForce, NearestAndWithin) {
   std::mt19937 rng(99);
-  std::vector<P> pts = make_points(GetParam(), 5000, rng);
+  const int leaf = int(KdTree<P>::kLeafSize);
+  for (int n : {1, leaf - 1, leaf, leaf + 1, 3 * leaf + 2, 5000}) {
+  std::vector<P> pts = make_points(GetParam(), n, rng);
   KdTree<P> tree(pts);
   std::uniform_real_distribution<float> U(-0.1f, 1.1f);
   for (int q = 0; q < 200; ++q) {
@@ -58,7 +61,7 @@ TEST_P(KdTreeVsBruteForce, NearestAndWithin) {
         if (brute.size() > size_t(k)) brute.resize(size_t(k));
         Neighbour heap[64];
         int found = tree.nearest(x, k, r * r, heap);
-        ASSERT_EQ(size_t(found), brute.size()) << GetParam() << " k " << k << " r " << r;
+        ASSERT_EQ(size_t(found), brute.size()) << GetParam() << " n " << n << " k " << k << " r " << r;
         std::vector<float> got;
         for (int i = 0; i < found; ++i) got.push_back(heap[i].dist2);
         std::sort(got.begin(), got.end());
@@ -70,6 +73,7 @@ TEST_P(KdTreeVsBruteForce, NearestAndWithin) {
     for (const P& p : pts) brute += dot(p.p - x, p.p - x) <= r * r;
     tree.within(x, r * r, [&](uint32_t, float) { ++got; });
     ASSERT_EQ(got, brute);
+  }
   }
 }
 
