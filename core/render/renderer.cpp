@@ -51,7 +51,16 @@ bool RenderJob::out_of_time() const {
   return settings_.time_limit > 0 && seconds_since(start_) >= settings_.time_limit;
 }
 
+// All of the job runs in one arena of `threads` workers: the preprocess
+// (photons, importons, caches) is as parallel as the passes, and a host that
+// asked for one thread gets one thread in every phase.
 void RenderJob::run() {
+  int threads = settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic;
+  tbb::task_arena arena(threads);
+  arena.execute([&] { preprocess_and_render(); });
+}
+
+void RenderJob::preprocess_and_render() {
   start_ = render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Preprocess);
   integrator_->prepare_textures(*scene_, settings_);
@@ -63,8 +72,6 @@ void RenderJob::run() {
   Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
   const int tile = 16;
   const int tiles_x = (settings_.width + tile - 1) / tile, tiles_y = (settings_.height + tile - 1) / tile;
-  int threads = settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic;
-  tbb::task_arena arena(threads);
   int done = 0;
   // Progressive passes: 1, 1, 2, 4, ... up to 16 samples per pixel each, so a
   // host sees the whole image early and a time limit stops close to on time.
@@ -83,40 +90,38 @@ void RenderJob::run() {
     if (settings_.spp > 0) n = std::min(n, settings_.spp - done);
     if (every > 0) n = std::min(n, every - done % every);
     int first = done;
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
-        for (int t = r.begin(); t != r.end(); ++t) {
-          if (cancelled() || (pass > 0 && out_of_time())) return;
-          int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-          int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
-          RayCounter counter;
-          uint64_t invalid = 0, samples = 0;
-          for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) {
-              if (cancelled()) break;
-              Vec3 sum(0.0f);
-              for (int s = first; s < first + n; ++s) {
-                Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s));
-                Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
-                Ray ray;
-                camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
-                Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
-                if (!is_finite(L) || min_component(L) < 0) {
-                  ++invalid;  // counted and reported; never allowed to poison a pixel
-                  L = Vec3(0.0f);
-                }
-                sum += L;
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
+      for (int t = r.begin(); t != r.end(); ++t) {
+        if (cancelled() || (pass > 0 && out_of_time())) return;
+        int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+        int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
+        RayCounter counter;
+        uint64_t invalid = 0, samples = 0;
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            if (cancelled()) break;
+            Vec3 sum(0.0f);
+            for (int s = first; s < first + n; ++s) {
+              Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s));
+              Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
+              Ray ray;
+              camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
+              Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
+              if (!is_finite(L) || min_component(L) < 0) {
+                ++invalid;  // counted and reported; never allowed to poison a pixel
+                L = Vec3(0.0f);
               }
-              film_.add(x, y, sum, uint32_t(n));
-              samples += n;
+              sum += L;
             }
-          rays_.fetch_add(counter.rays, std::memory_order_relaxed);
-          shading_points_.fetch_add(counter.shading_points, std::memory_order_relaxed);
-          lights_on_.fetch_add(counter.lights_on, std::memory_order_relaxed);
-          invalid_.fetch_add(invalid, std::memory_order_relaxed);
-          samples_done_.fetch_add(samples, std::memory_order_relaxed);
-        }
-      });
+            film_.add(x, y, sum, uint32_t(n));
+            samples += n;
+          }
+        rays_.fetch_add(counter.rays, std::memory_order_relaxed);
+        shading_points_.fetch_add(counter.shading_points, std::memory_order_relaxed);
+        lights_on_.fetch_add(counter.lights_on, std::memory_order_relaxed);
+        invalid_.fetch_add(invalid, std::memory_order_relaxed);
+        samples_done_.fetch_add(samples, std::memory_order_relaxed);
+      }
     });
     if (!cancelled() && (pass == 0 || !out_of_time())) {
       done += n;

@@ -53,6 +53,7 @@ class RenderJob {
   bool out_of_time() const;
   double seconds_since(std::chrono::steady_clock::time_point t) const;
   void refresh(uint32_t set);
+  void preprocess_and_render();
 
   std::shared_ptr<const Scene> scene_;
   RenderSettings settings_;
