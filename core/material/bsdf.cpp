@@ -254,13 +254,23 @@ bool reflects(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) 
 
 float dielectric_eta(const LocalFrame& f, float ior) { return f.outside ? ior : 1 / ior; }
 
+// What a BSDF evaluation needs of wo alone: the frame, wo in it, the lobes.
+struct FixedWo {
+  LocalFrame f;
+  Vec3 wo, lo;
+  Lobes l;
+  FixedWo(const ShadingPoint& sp, Vec3 wo_) : f(sp, wo_), wo(wo_), lo(f.frame.to_local(wo_)) {
+    if (lo.z > 0) l = lobes_of(sp, lo.z);
+  }
+};
+
 // f cos and pdf of the non-delta lobes.
-Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
+Vec3 eval_lobes(const ShadingPoint& sp, const FixedWo& o, Vec3 wi, float& pdf) {
   pdf = 0;
-  LocalFrame f(sp, wo);
-  Vec3 lo = f.frame.to_local(wo), li = f.frame.to_local(wi);
+  const LocalFrame& f = o.f;
+  const Vec3 wo = o.wo, lo = o.lo, li = f.frame.to_local(wi);
   if (lo.z <= 0) return Vec3(0.0f);
-  Lobes l = lobes_of(sp, lo.z);
+  const Lobes& l = o.l;
   bool same = reflects(sp, wo, wi);
   Vec3 value(0.0f);
   if (l.p_diffuse > 0 && same && li.z > 0) {
@@ -282,7 +292,15 @@ Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
   return value;
 }
 
+Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, FixedWo(sp, wo), wi, pdf); }
+
 }  // namespace
+
+void bsdf_eval_directions(const ShadingPoint& sp, Vec3 wo, const Vec3* wi, int count, Vec3* f) {
+  const FixedWo o(sp, wo);
+  float pdf;
+  for (int i = 0; i < count; ++i) f[i] = eval_lobes(sp, o, wi[i], pdf);
+}
 
 float glossiness(const ShadingPoint& sp, Vec3 wo) {
   if (sp.material->kind == MaterialKind::Diffuse) return 0;
@@ -304,10 +322,11 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, wo, wi, pdf); }
 
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
-  LocalFrame f(sp, wo);
-  Vec3 lo = f.frame.to_local(wo);
+  const FixedWo o(sp, wo);
+  const LocalFrame& f = o.f;
+  const Vec3 lo = o.lo;
   if (lo.z <= 0) return false;
-  Lobes l = lobes_of(sp, lo.z);
+  const Lobes& l = o.l;
   s.delta = false;
   s.transmitted = false;
   // Pick a lobe with uc, then reuse uc's remainder within it.
@@ -376,7 +395,7 @@ bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& 
   }
   // A non-delta direction: weigh it by every non-delta lobe (the mixture's
   // density), so that sampling agrees with bsdf_eval and bsdf_pdf.
-  Vec3 value = eval_lobes(sp, wo, s.wi, s.pdf);
+  Vec3 value = eval_lobes(sp, o, s.wi, s.pdf);
   if (!(s.pdf > 0)) return false;
   s.weight = value / s.pdf;
   return true;

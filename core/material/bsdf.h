@@ -57,6 +57,11 @@ struct ShadingPoint {
 
 // f(wo, wi) * |cos(ns, wi)| of the non-delta lobes; 0 for delta lobes.
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
+// bsdf_eval for many directions against one wo, into f[0..count): the frame
+// and the lobes, which depend on wo alone, are set up once (a radiance
+// estimate weighs each of its photons by the BSDF; set up per photon, that
+// was a quarter of glossy-interior's render).
+void bsdf_eval_directions(const ShadingPoint& sp, Vec3 wo, const Vec3* wi, int count, Vec3* f);
 // Whether photons are stored at this point (Material::holds_photons with the
 // point's textured roughness, metallic and transmission).
 inline bool holds_photons(const ShadingPoint& sp, float glossy_threshold) {

@@ -24,40 +24,49 @@ bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
 
 namespace {
 
-// The cone-filtered sum over the k nearest photons around x (Jensen 2001,
-// eq. 7.6, k = 1): sum of weight(photon) x power x (1 - d / r), divided by
-// (1 - 2/3) pi r^2. `weight` is 1 for irradiance, the BSDF for radiance.
-template <class Weight>
-Vec3 photon_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2, Weight weight) {
-  constexpr int kMax = 512;
-  Neighbour heap[kMax];
-  int k = std::min(s.neighbours, kMax);
+constexpr int kMaxNeighbours = 512;
+
+// The photons around x that count (Jensen 2001, eq. 7.6, with the cone
+// filter, k = 1): the k nearest that lie near x's tangent plane and arrived
+// on its side, each with its power x (1 - d / r). The estimate is the sum of
+// weight(photon) x that, divided by (1 - 2/3) pi r^2 (`scale`); `weight` is 1
+// for irradiance, the BSDF for radiance. Returns how many there are.
+int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2,
+                    Vec3* wi, Vec3* flux, float& scale) {
+  Neighbour heap[kMaxNeighbours];
+  int k = std::min(s.neighbours, kMaxNeighbours);
   float r2max = s.max_radius * s.max_radius;
-  if (map.size() == 0) return Vec3(0.0f);
+  if (map.size() == 0) return 0;
   int found = map.nearest(x, k, r2max, heap);
-  if (found == 0) return Vec3(0.0f);
+  if (found == 0) return 0;
   float r2 = found == k ? heap[0].dist2 : r2max;
   if (radius2) *radius2 = r2;
   float r = std::sqrt(r2);
-  Vec3 sum(0.0f);
+  int counted = 0;
   for (int i = 0; i < found; ++i) {
     const Photon& ph = map.items()[heap[i].index];
     Vec3 d = ph.position() - x;
     if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface
-    Vec3 wi = ph.incoming();
-    if (dot(wi, n) <= 0) continue;                   // arrived on the other side
+    Vec3 in = ph.incoming();
+    if (dot(in, n) <= 0) continue;                   // arrived on the other side
     if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
     if (s.visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
-    float w = 1 - std::sqrt(heap[i].dist2) / r;     // cone filter
-    sum += ph.power() * weight(wi) * w;
+    wi[counted] = in;
+    flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }
-  return sum * (3.0f * kInvPi / std::max(r2, 1e-20f));
+  scale = 3.0f * kInvPi / std::max(r2, 1e-20f);
+  return counted;
 }
 
 }  // namespace
 
 Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2) {
-  return photon_estimate(map, x, n, s, radius2, [](Vec3) { return 1.0f; });
+  Vec3 wi[kMaxNeighbours], flux[kMaxNeighbours];
+  float scale;
+  int c = counted_photons(map, x, n, s, radius2, wi, flux, scale);
+  Vec3 sum(0.0f);
+  for (int i = 0; i < c; ++i) sum += flux[i];
+  return c ? sum * scale : sum;
 }
 
 Vec3 radiance_estimate(const KdTree<Photon>& map, const ShadingPoint& sp, Vec3 x, Vec3 wo, const EstimateSettings& s) {
@@ -66,10 +75,17 @@ Vec3 radiance_estimate(const KdTree<Photon>& map, const ShadingPoint& sp, Vec3 x
     return sp.base_color * irradiance_estimate(map, x, n, s) * kInvPi;
   // Any other BSDF: each photon weighted by f(wo, wi), its cosine taken out
   // (the photon's power is flux through the surface already).
-  return photon_estimate(map, x, n, s, nullptr, [&](Vec3 wi) {
-    float c = std::abs(dot(wi, sp.ns));
-    return c > 1e-4f ? bsdf_eval(sp, wo, wi) / c : Vec3(0.0f);
-  });
+  Vec3 wi[kMaxNeighbours], flux[kMaxNeighbours], f[kMaxNeighbours];
+  float scale;
+  int c = counted_photons(map, x, n, s, nullptr, wi, flux, scale);
+  if (c == 0) return Vec3(0.0f);
+  bsdf_eval_directions(sp, wo, wi, c, f);
+  Vec3 sum(0.0f);
+  for (int i = 0; i < c; ++i) {
+    float cos = std::abs(dot(wi[i], sp.ns));
+    if (cos > 1e-4f) sum += flux[i] * f[i] / cos;
+  }
+  return sum * scale;
 }
 
 }  // namespace lantern
