@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "integrator/integrator.h"
 #include "material/bsdf.h"
 #include "sample/sampler.h"
@@ -105,10 +107,14 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
 }
 
-std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites() const {
+std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites(size_t stride) const {
   std::vector<std::pair<Vec3, Vec3>> out;
-  out.reserve(tree_.size());
-  for (const Importon& imp : tree_.items()) out.push_back({imp.position(), {imp.normal[0], imp.normal[1], imp.normal[2]}});
+  stride = std::max<size_t>(1, stride);
+  out.reserve(tree_.size() / stride + 1);
+  for (size_t i = 0; i < tree_.size(); i += stride) {
+    const Importon& imp = tree_.items()[i];
+    out.push_back({imp.position(), {imp.normal[0], imp.normal[1], imp.normal[2]}});
+  }
   return out;
 }
 

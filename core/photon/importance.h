@@ -61,9 +61,10 @@ class ImportanceMap {
   size_t size() const { return tree_.size(); }
   size_t bytes() const { return tree_.bytes() + sites_.capacity() * sizeof(Site); }
   const KdTree<Importon>& tree() const { return tree_; }
-  // Every importon's position and normal: where final gathering will look
+  // Every `stride`-th importon's position and normal (in the tree's order,
+  // so evenly thinned everywhere): where final gathering will look
   // (importons continue diffusely as gathering rays do).
-  std::vector<std::pair<Vec3, Vec3>> sites() const;
+  std::vector<std::pair<Vec3, Vec3>> sites(size_t stride = 1) const;
   // Test points (first diffuse hits of camera rays) with their normals, for checks.
   const std::vector<std::pair<Vec3, Vec3>>& test_points() const { return test_points_; }
 
