@@ -96,17 +96,13 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   stats_.global_photons = maps_.global.size();
   stats_.caustic_photons = maps_.caustic.size();
   if (ctx.cancel.load()) return;
-  // With importance the sites are the importons: no lean to the bright side
-  // (radiance_cache.h). Every second one: importons lie far closer together
-  // than irradiance changes (one per pixel at the first hit, more behind),
-  // and a site costs two k-nearest estimates and a visibility ray per
-  // photon. At 16 spp, seeds 3 and 4, half the sites took the preprocess
-  // 25-35% down on six scenes (indirect-caustic 1.25 -> 0.92 s, rooms-10x10
-  // 2.8 -> 1.9 s) with RMSE within 1% and image means within 0.1%; a
-  // quarter saved little more and door-slit's RMSE rose 2.6%.
-  constexpr size_t kImportonsPerSite = 2;
-  const std::vector<std::pair<Vec3, Vec3>> sites =
-      importance_ ? importance_->sites(kImportonsPerSite) : std::move(maps_.cache_sites);
+  // With importance the sites are the importance map's (every second
+  // importon): no lean to the bright side (radiance_cache.h). Half the
+  // importons as sites, at 16 spp, seeds 3 and 4, took the preprocess 25-35%
+  // down on six scenes (indirect-caustic 1.25 -> 0.92 s, rooms-10x10 2.8 ->
+  // 1.9 s) with RMSE within 1% and image means within 0.1%; a quarter saved
+  // little more and door-slit's RMSE rose 2.6%.
+  const std::vector<std::pair<Vec3, Vec3>> sites = importance_ ? importance_->sites() : std::move(maps_.cache_sites);
   maps_.cache_sites = {};
   ctx.set_phase(Phase::Build, sites.size());
   cache_ = RadianceCache(sites, maps_.global, maps_.caustic, global_est_, caustic_est_, ctx.cancel);

@@ -77,16 +77,25 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
   tree_ = KdTree<Importon>(std::move(all), &cancel);
   if (cancel.load()) return;
-  // W at every importon, once: photons near one then read it there.
-  sites_.resize(tree_.size());
-  tbb::parallel_for(size_t(0), tree_.size(), [&](size_t i) {
+  // W at every second importon, once: photons near one then read it there,
+  // and the radiance cache computes irradiance at the same sites. Importons
+  // lie far closer together than W or irradiance change (one per pixel at
+  // the first hit, more behind), and each site costs k-nearest searches: W
+  // at every importon was a third of door-slit's preprocess, and a cache
+  // site at every one (two estimates and a visibility ray per photon) up to
+  // half of indirect-caustic's.
+  constexpr size_t kImportonsPerSite = 2;
+  std::vector<Site> sites((tree_.size() + kImportonsPerSite - 1) / kImportonsPerSite);
+  tbb::parallel_for(size_t(0), sites.size(), [&](size_t i) {
     if (cancel.load(std::memory_order_relaxed)) return;
-    const Importon& imp = tree_.items()[i];
+    const Importon& imp = tree_.items()[i * kImportonsPerSite];
     float r2 = 0;
     float W = density(imp.position(), Vec3(imp.normal[0], imp.normal[1], imp.normal[2]), &r2);
-    sites_[i] = {W, r2 / 4};
+    sites[i] = {{imp.pos[0], imp.pos[1], imp.pos[2]}, {imp.normal[0], imp.normal[1], imp.normal[2]}, W, r2 / 4};
   });
-  for (const Site& site : sites_) max_reach2_ = std::max(max_reach2_, site.reach2);
+  if (cancel.load()) return;
+  for (const Site& site : sites) max_reach2_ = std::max(max_reach2_, site.reach2);
+  sites_ = KdTree<Site>(std::move(sites), &cancel);
   if (cancel.load()) return;
 
   // f = 1 / min W over the first diffuse hits of a few hundred camera rays.
@@ -107,26 +116,24 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
 }
 
-std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites(size_t stride) const {
+std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites() const {
   std::vector<std::pair<Vec3, Vec3>> out;
-  stride = std::max<size_t>(1, stride);
-  out.reserve(tree_.size() / stride + 1);
-  for (size_t i = 0; i < tree_.size(); i += stride) {
-    const Importon& imp = tree_.items()[i];
-    out.push_back({imp.position(), {imp.normal[0], imp.normal[1], imp.normal[2]}});
-  }
+  out.reserve(sites_.size());
+  for (const Site& site : sites_.items())
+    out.push_back({site.position(), {site.normal[0], site.normal[1], site.normal[2]}});
   return out;
 }
 
-bool ImportanceMap::agrees(const Importon& imp, Vec3 n) const {
-  return imp.normal[0] * n.x + imp.normal[1] * n.y + imp.normal[2] * n.z > settings_.cos_agree;
+bool ImportanceMap::agrees(const float* normal, Vec3 n) const {
+  return normal[0] * n.x + normal[1] * n.y + normal[2] * n.z > settings_.cos_agree;
 }
 
 float ImportanceMap::site_density(Vec3 x, Vec3 n) const {
-  int i = tree_.nearest_accepted(x, max_reach2_, [&](uint32_t j, float d2) {
-    return d2 <= sites_[j].reach2 && agrees(tree_.items()[j], n);
+  int i = sites_.nearest_accepted(x, max_reach2_, [&](uint32_t j, float d2) {
+    const Site& site = sites_.items()[j];
+    return d2 <= site.reach2 && agrees(site.normal, n);
   });
-  return i >= 0 ? sites_[uint32_t(i)].W : density(x, n);
+  return i >= 0 ? sites_.items()[uint32_t(i)].W : density(x, n);
 }
 
 float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
@@ -140,7 +147,7 @@ float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
   float sum = 0;
   for (int i = 0; i < found; ++i) {
     const Importon& imp = tree_.items()[heap[i].index];
-    if (agrees(imp, n)) sum += imp.weight;
+    if (agrees(imp.normal, n)) sum += imp.weight;
   }
   // The area is that of the disc holding the n nearest; with fewer found,
   // the search disc itself.

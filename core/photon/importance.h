@@ -59,24 +59,26 @@ class ImportanceMap {
 
   float scale() const { return scale_; }
   size_t size() const { return tree_.size(); }
-  size_t bytes() const { return tree_.bytes() + sites_.capacity() * sizeof(Site); }
+  size_t bytes() const { return tree_.bytes() + sites_.bytes(); }
   const KdTree<Importon>& tree() const { return tree_; }
-  // Every `stride`-th importon's position and normal (in the tree's order,
-  // so evenly thinned everywhere): where final gathering will look
-  // (importons continue diffusely as gathering rays do).
-  std::vector<std::pair<Vec3, Vec3>> sites(size_t stride = 1) const;
+  // The sites' positions and normals (every second importon, evenly
+  // thinned everywhere): where final gathering will look (importons
+  // continue diffusely as gathering rays do).
+  std::vector<std::pair<Vec3, Vec3>> sites() const;
   // Test points (first diffuse hits of camera rays) with their normals, for checks.
   const std::vector<std::pair<Vec3, Vec3>>& test_points() const { return test_points_; }
 
  private:
-  bool agrees(const Importon& imp, Vec3 n) const;
+  bool agrees(const float* normal, Vec3 n) const;
 
   KdTree<Importon> tree_;
   struct Site {
-    float W;       // density at the importon
-    float reach2;  // (r / 2)^2, r the radius of that estimate
+    float pos[3], normal[3];  // those of the importon it sits at
+    float W;                  // density at the importon
+    float reach2;             // (r / 2)^2, r the radius of that estimate
+    Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
   };
-  std::vector<Site> sites_;  // one per importon, in the tree's order
+  KdTree<Site> sites_;  // at every kImportonsPerSite-th importon (importance.cpp)
   float max_reach2_ = 0;
   ImportanceSettings settings_;
   float scale_ = 1;
