@@ -20,7 +20,11 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
       Vec3 x = sites[i].first, n = sites[i].second;
       float r2 = 0;
       Vec3 e = irradiance_estimate(global, x, n, global_est, &r2) + irradiance_estimate(caustic, x, n, caustic_est);
-      parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 8});
+      // A site serves lookups within half its estimate's radius. (With a
+      // site at every importon it served r / sqrt(8); at every second one,
+      // that left glossy-interior's gathering hits without a site twice as
+      // often, and their full estimates made the render 16-35% slower.)
+      parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 4});
     }
   });
   if (cancel.load()) return;  // cancelled: an empty cache (the render is stopping)

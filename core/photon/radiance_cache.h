@@ -32,7 +32,7 @@ struct CacheSite {
   float pos[3];
   float normal[3];       // on the side the photon arrived from
   float irradiance[3];   // sum(phi w) / (norm pi r^2): times albedo/pi gives radiance
-  float reach2;          // (r / sqrt 8)^2, r the estimate's radius: about 4 sites in reach of any point
+  float reach2;          // (r / 2)^2, r the estimate's radius
   Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
 };
 

@@ -15,7 +15,7 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"spp", ParamType::Int, "16", 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},
       {"time_limit", ParamType::Float, "0", 0, 1e7, "", "stop after this many seconds of rendering; 0 = no limit"},
       {"seed", ParamType::Int, "0", 0, 4294967295.0, "", "random seed; the same seed gives the same image at any thread count"},
-      {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads; 0 = all cores"},
+      {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads for the whole render, preprocess included; 0 = all cores"},
       {"memory_limit", ParamType::Float, "0", 0, 1e15, "",
        "bytes a render may allocate (image, photon maps); renders that would need more are refused; 0 = 3/4 of this machine's memory"},
       {"texture.filter", ParamType::Bool, "1", 0, 1, "",
