@@ -28,11 +28,13 @@ constexpr int kMaxNeighbours = 512;
 
 // The photons around x that count (Jensen 2001, eq. 7.6, with the cone
 // filter, k = 1): the k nearest that lie near x's tangent plane and arrived
-// on its side, each with its power x (1 - d / r). The estimate is the sum of
-// weight(photon) x that, divided by (1 - 2/3) pi r^2 (`scale`); `weight` is 1
-// for irradiance, the BSDF for radiance. Returns how many there are.
+// on its side, each with its power x (1 - d / r) in `flux` and its incoming
+// direction in `wi` (unless null). The estimate is the sum of their flux,
+// weighted by the BSDF for radiance, times `scale` = 1 / ((1 - 2/3) pi r^2)
+// (0 when no photon is near). Returns how many there are.
 int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2,
                     Vec3* wi, Vec3* flux, float& scale) {
+  scale = 0;
   Neighbour heap[kMaxNeighbours];
   int k = std::min(s.neighbours, kMaxNeighbours);
   float r2max = s.max_radius * s.max_radius;
@@ -51,7 +53,7 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     if (dot(in, n) <= 0) continue;                   // arrived on the other side
     if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
     if (s.visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
-    wi[counted] = in;
+    if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }
   scale = 3.0f * kInvPi / std::max(r2, 1e-20f);
@@ -61,12 +63,12 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
 }  // namespace
 
 Vec3 irradiance_estimate(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2) {
-  Vec3 wi[kMaxNeighbours], flux[kMaxNeighbours];
+  Vec3 flux[kMaxNeighbours];
   float scale;
-  int c = counted_photons(map, x, n, s, radius2, wi, flux, scale);
+  int c = counted_photons(map, x, n, s, radius2, nullptr, flux, scale);
   Vec3 sum(0.0f);
   for (int i = 0; i < c; ++i) sum += flux[i];
-  return c ? sum * scale : sum;
+  return sum * scale;
 }
 
 Vec3 radiance_estimate(const KdTree<Photon>& map, const ShadingPoint& sp, Vec3 x, Vec3 wo, const EstimateSettings& s) {
