@@ -7,10 +7,10 @@ from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, Po
 class LanternRenderSettings(bpy.types.PropertyGroup):
     integrator: EnumProperty(
         name="Integrator",
-        items=[("path", "Path Tracing", "Unbiased path tracing: the reference, slower on caustics"),
-               ("photon", "Photon Mapping", "Importance-driven photon maps (Keller & Wald): fast caustics, "
-                                            "light through glass and small openings")],
-        default="path")
+        items=[("photon", "Photon Mapping", "Importance-driven photon maps (Keller & Wald): fast caustics, "
+                                            "light through glass and small openings"),
+               ("path", "Path Tracing", "Unbiased path tracing: the reference, slower on caustics")],
+        default="photon")
     samples: IntProperty(name="Samples", description="Samples per pixel; 0 renders until the time limit",
                          default=64, min=0, soft_max=4096)
     time_limit: FloatProperty(name="Time Limit", description="Stop after this many seconds (0: no limit). "

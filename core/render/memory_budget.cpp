@@ -30,9 +30,12 @@ std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
       // benchmark scenes), 124 B of importon map per path, measured; the
       // radiance cache sits at every importon: 57 B each, and 24 B each
       // while its sites are gathered.
+      // Automatic importons follow the pixel count, so then the image size is
+      // what the user should lower.
       const double paths = p.importons > 0 ? double(p.importons) : pixels;
-      items.push_back({"importon map", "photon.importons", paths * 128});
-      items.push_back({"radiance cache", "photon.importons", paths * 288});
+      const std::string lower = p.importons > 0 ? "photon.importons" : "width and height (photon.importons follows them)";
+      items.push_back({"importon map", lower, paths * 128});
+      items.push_back({"radiance cache", lower, paths * 288});
     }
   }
   if (s.light.uses_photons())

@@ -8,8 +8,8 @@ namespace lantern {
 
 const std::vector<ParamSpec>& renderer_param_specs() {
   static const std::vector<ParamSpec> specs = {
-      {"integrator", ParamType::String, "path", 0, 0, "path|photon",
-       "light transport algorithm: path (unbiased path tracing) or photon (importance-driven photon maps)"},
+      {"integrator", ParamType::String, "photon", 0, 0, "path|photon",
+       "light transport algorithm: photon (importance-driven photon maps, the default) or path (unbiased path tracing, the reference)"},
       {"width", ParamType::Int, "640", 1, 1 << 20, "", "image width in pixels"},
       {"height", ParamType::Int, "480", 1, 1 << 20, "", "image height in pixels"},
       {"spp", ParamType::Int, "16", 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},

@@ -44,7 +44,7 @@ struct LightParams {
 };
 
 struct RenderSettings {
-  std::string integrator = "path";
+  std::string integrator = "photon";
   int width = 640, height = 480;
   int spp = 16;             // 0: until time_limit
   double time_limit = 0;    // seconds; 0: none

@@ -65,6 +65,24 @@ TEST(PhotonScene, NoDiffuseSurfaceWarnsAndRenders) {
   for (float v : r.framebuffer()) ASSERT_TRUE(std::isfinite(v));
 }
 
+// Issue 3: once photon won its benchmarks it became the default, so a host
+// that names no integrator gets photon maps, and path only when it asks.
+TEST(PhotonRender, IsTheDefaultIntegrator) {
+  Device d;
+  Scene s(d);
+  s.load_gltf(scenes_dir() + "/cornell-glass.gltf");
+  s.commit();
+  Renderer unnamed(d);
+  unnamed.set("width", 16).set("height", 12).set("spp", 1).set("photon.count", 5000).commit();
+  unnamed.render(s);
+  EXPECT_EQ(unnamed.statistics().photons_traced, 5000u);
+  EXPECT_GT(unnamed.statistics().caustic_photons, 0u);
+  Renderer path(d);
+  path.set("integrator", "path").set("width", 16).set("height", 12).set("spp", 1).set("photon.count", 5000).commit();
+  path.render(s);
+  EXPECT_EQ(path.statistics().photons_traced, 0u);
+}
+
 TEST(PhotonRender, StatisticsDeterminismAndTopView) {
   Device d;
   Scene s(d);
@@ -99,7 +117,7 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
   }
   EXPECT_EQ(img[0], img[1]) << "photon renders are the same at any thread count";
   Renderer path_only(d);
-  path_only.set("width", 8).set("height", 8).set("spp", 1).commit();
+  path_only.set("integrator", "path").set("width", 8).set("height", 8).set("spp", 1).commit();
   path_only.render(s);
   EXPECT_EQ(ltnWritePhotonTopView(path_only.get(), "/tmp/x.png", 64), LTN_ERROR_INVALID_OPERATION);
   take_error();

@@ -58,7 +58,9 @@ TEST(RenderControl, TimeLimitStopsTheRender) {
   Device d;
   Scene s = cornell(d);
   Renderer r(d);
-  r.set("width", 64).set("height", 48).set("spp", 0).set("time_limit", 0.5).commit();
+  // The default integrator (photon), with few enough photons that even a
+  // sanitizer build's preprocess fits well inside the limit.
+  r.set("width", 64).set("height", 48).set("spp", 0).set("time_limit", 0.5).set("photon.count", 50000).commit();
   auto t0 = Clock::now();
   r.render(s);
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();

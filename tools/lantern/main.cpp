@@ -328,7 +328,7 @@ int main(int argc, char** argv) {
   render->add_option("--time", ro.time, "render for this many seconds (samples unlimited unless --spp)")->check(CLI::NonNegativeNumber);
   render->add_option("--width", ro.width, "image width (default 640, or from --height and the camera aspect)")->check(CLI::PositiveNumber);
   render->add_option("--height", ro.height, "image height (default from the width and the camera aspect)")->check(CLI::PositiveNumber);
-  render->add_option("--integrator", ro.integrator, "light transport algorithm: path or photon");
+  render->add_option("--integrator", ro.integrator, "light transport algorithm: photon (default) or path");
   render->add_option("--seed", ro.seed, "random seed")->check(CLI::NonNegativeNumber);
   render->add_option("--threads", ro.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   render->add_option("--camera", ro.camera, "camera node or camera name in the file (default: the first)");
