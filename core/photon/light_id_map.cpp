@@ -134,8 +134,11 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
   // With a scene, a light's photons count only once one of them is in
   // sight of p: photons on the floor beyond a wall (or inside a closed
   // fixture standing on it) lie within the radius but not in p's room. A
-  // light gets a few tries, so the cost stays a few rays per light.
-  constexpr int kTries = 3;
+  // light gets up to 32 tries: beside a box, the first few photons a site
+  // meets (in tree order) often lie behind it; with 3 tries occluded-lights
+  // lost lights that reach p (direct-light MSE at 64 spp 1.7e-5 -> 8.5e-6
+  // with 32, no change beyond). Only lights whose photons hide cost rays.
+  constexpr int kTries = 32;
   int count = 0, seen = 0;
   uint8_t tries[LightSet::kCapacity];
   bool visible[LightSet::kCapacity];
