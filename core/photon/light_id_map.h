@@ -5,9 +5,10 @@
 // occluded lamps are left out without a single shadow ray.
 //
 // Gathering ~150 photons per shading point would cost more than the shadow
-// rays it saves, so the sets are precomputed at sites (one photon position
+// rays it saves, so the sets are precomputed at sites (a photon position
 // and normal per grid cell a third of the radius wide, as Christensen
-// precomputes radiance) and a shading point takes its cell's set.
+// precomputes radiance; one more for each part of the cell a wall hides
+// from the others) and a shading point takes its cell's sets.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -40,8 +41,9 @@ class LightIdMap {
              const std::atomic<bool>* cancel = nullptr);
 
   // L_on at p (normal n): up to `capacity` distinct light ids with the summed
-  // power (luminance) of their photons near p: the set of the site of p's
-  // grid cell (and normal direction), or of a face neighbour's; none: empty.
+  // power (luminance) of their photons near p: the union of the sets of the
+  // sites of p's grid cell (and normal direction), or of a face neighbour's;
+  // none: empty.
   int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
   // The gather itself: primary photons within the radius that arrived from
   // n's side (and, with a scene, lights with a photon in sight of p).
@@ -70,7 +72,9 @@ class LightIdMap {
     uint32_t first;   // into ids_ / power_
   };
   KdTree<IdPhoton> photons_;
-  const Site* find_site(Vec3 p, Vec3 n) const;
+  // The sites [first, end) of p's cell; false when none faces n.
+  bool find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const;
+  static bool faces(const Site& site, Vec3 n);
 
   std::vector<uint64_t> site_keys_;  // ascending: cell keys of the sites
   std::vector<Site> sites_;          // in key order

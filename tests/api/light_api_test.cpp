@@ -97,11 +97,13 @@ TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
       double share = rooms.visible_share(p, j);
       bool same_room = (p[0] < 4) == (rooms.lamps[j][0] < 4);
       if (!same_room && share > 0.5) ++through_door;
-      if (share > 0.5)
+      if (share > 0.5) {
         EXPECT_TRUE(found.count(uint32_t(j))) << "lamp " << j << " lights (" << p[0] << ", " << p[2] << "), "
                                               << int(100 * share) << "% visible";
-      if (share == 0)
+      }
+      if (share == 0) {
         EXPECT_FALSE(found.count(uint32_t(j))) << "lamp " << j << " is hidden from (" << p[0] << ", " << p[2] << ")";
+      }
     }
   }
   EXPECT_GE(through_door, 1) << "the scene must test a lamp seen through the door";
@@ -111,6 +113,34 @@ TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
   EXPECT_GT(st.light_query_radius, 0.0f);
   EXPECT_GT(st.average_lights_on, 0.5);
   EXPECT_LE(st.average_lights_on, 5.0);
+}
+
+// Light-id sets live at sites, a few per grid cell (LightIdMap). The
+// dividing wall crosses the cells beside it: a point on either side, a
+// hand's width from the wall, must still find its own room's lamps, not
+// take the set of a site in the other room.
+TEST(LightIds, PointsBesideAWallFindTheirOwnRoomsLamps) {
+  TwoRooms rooms;
+  Renderer r(rooms.d);
+  r.set("integrator", "path").set("width", 32).set("height", 24).set("spp", 1).set("path.max_depth", 1);
+  r.set("light.sampler", "photon").set("light.photons", 400000).commit();
+  r.render(rooms.s);
+  const float up[3] = {0, 1, 0};
+  int checked = 0;
+  for (float z : {0.3f, 0.6f, 0.9f, 3.1f, 3.4f, 3.7f})
+    for (float x : {3.97f, 4.03f}) {
+      const float p[3] = {x, 0, z};
+      uint32_t ids[64];
+      size_t count = 0;
+      ASSERT_EQ(ltnQueryLights(r.get(), p, up, ids, 64, &count), LTN_ERROR_NONE) << take_error();
+      std::set<uint32_t> found(ids, ids + std::min<size_t>(count, 64));
+      for (int j = 0; j < 5; ++j) {
+        if (rooms.visible_share(p, j) < 0.99) continue;  // only the own room's lamps, in full view
+        ++checked;
+        EXPECT_TRUE(found.count(uint32_t(j))) << "lamp " << j << " lights (" << x << ", " << z << ") beside the wall";
+      }
+    }
+  EXPECT_GE(checked, 20);
 }
 
 TEST(LightIds, LightInfoAndIdRange) {
