@@ -60,7 +60,7 @@ void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness
   if (!params_.uses_photons()) return;
 
   float found_power[LightSet::kCapacity];
-  int c = ids_->query(p, n, set.id, found_power, LightSet::kCapacity);
+  int c = ids_->query(p, n, set.id, found_power, LightSet::kCapacity, &scene_);
   if (c == 0) return;  // no photon here: every ray samples all lights by power
   // Ascending ids (insertion sort, c is small) for the L_off sampling and lookups.
   for (int i = 1; i < c; ++i)

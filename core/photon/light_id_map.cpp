@@ -160,9 +160,50 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
     uint32_t b = f.begin[i % chunk], e = f.begin[i % chunk + 1];
     site_keys_.push_back(key);
     sites_.push_back(Site{Photon::encode_direction(kept[i].second), uint16_t(e - b), uint32_t(ids_.size())});
+    site_points_.push_back(kept[i].first);
     ids_.insert(ids_.end(), f.ids.begin() + b, f.ids.begin() + e);
     power_.insert(power_.end(), f.power.begin() + b, f.power.begin() + e);
   }
+  if (scene && !cancelled()) mark_split_cells(*scene);
+}
+
+namespace {
+// The two axes of the grid that a surface of normal n lies along.
+void tangent_axes(Vec3 n, int& u, int& v) {
+  Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
+  const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  u = (axis + 1) % 3;
+  v = (axis + 2) % 3;
+}
+}  // namespace
+
+void LightIdMap::mark_split_cells(const Scene& scene) {
+  // A site's cell is split when a point one cell away from it in its
+  // surface's plane is hidden from it: a wall runs through or beside the
+  // cell. (Points, not the neighbours' sites: where photons are sparse, a
+  // cell has no site.) Only in split cells does a query pay for rays.
+  split_.assign(sites_.size(), 0);
+  const float lift = 1e-3f * radius_;
+  tbb::parallel_for(size_t(0), sites_.size(), [&](size_t s) {
+    const Vec3 n = sites_[s].direction(), from = site_points_[s] + n * lift;
+    int u, v;
+    tangent_axes(n, u, v);
+    bool split = false;
+    for (int k = 0; k < 4 && !split; ++k) {
+      Vec3 d(0.0f);
+      d[k < 2 ? u : v] = k % 2 ? -cell_ : cell_;
+      const float len = length(d);
+      split = scene.occluded(from, d / len, len);
+    }
+    split_[s] = split;
+  });
+}
+
+bool LightIdMap::sees(const Scene& scene, Vec3 p, Vec3 n, size_t site) const {
+  const float lift = 1e-3f * radius_;
+  const Vec3 from = p + n * lift, to = site_points_[site] + sites_[site].direction() * lift, d = to - from;
+  const float len = length(d);
+  return !(len > 0) || !scene.occluded(from, d / len, len);
 }
 
 int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const {
@@ -215,22 +256,17 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
   return kept;
 }
 
-int LightIdMap::query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const {
+int LightIdMap::query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const {
   // The union of the sets of the sites of p's cell (more than one where a
   // wall crosses it), else of a face neighbour's (a cell few photons
   // reached, in a fixture's shadow): binary searches, no tree walk.
-  size_t first = 0, end = 0;
-  bool found = find_sites(p, n, first, end);
-  for (int k = 0; !found && k < 6; ++k) {
-    Vec3 d(0.0f);
-    d[k / 2] = k % 2 ? -cell_ : cell_;
-    found = find_sites(p + d, n, first, end);
-  }
-  if (!found) return 0;  // no photon landed near: hardly any direct light here
+  // In a split cell (a wall through or beside it) and with a scene, only
+  // the sites p sees count; where p sees none of its cell's (a strip of
+  // the cell beside a wall that no photon landed on), the union of the
+  // neighbouring cells' sites that p sees.
   int c = 0;
-  for (size_t i = first; i < end; ++i) {
-    if (!faces(sites_[i], n)) continue;
-    for (uint32_t s = sites_[i].first; s < sites_[i].first + sites_[i].count; ++s) {
+  auto add = [&](size_t site) {
+    for (uint32_t s = sites_[site].first; s < sites_[site].first + sites_[site].count; ++s) {
       int j = 0;
       while (j < c && ids[j] != ids_[s]) ++j;
       if (j == c) {
@@ -240,12 +276,46 @@ int LightIdMap::query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity)
       }
       power[j] += power_[s];
     }
+  };
+  size_t first = 0, end = 0;
+  bool found = find_sites(p, n, first, end);
+  if (found && scene && !split_.empty()) {
+    bool split = false;
+    for (size_t i = first; i < end; ++i) split |= faces(sites_[i], n) && split_[i];
+    if (split) {
+      for (size_t i = first; i < end; ++i)
+        if (faces(sites_[i], n) && sees(*scene, p, n, i)) add(i);
+      // p sees none of its cell's sites: the sites p sees in the cells
+      // around (the eight, then four two cells away).
+      static constexpr int kRing[12][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1}, {1, 1}, {1, -1},
+                                           {-1, 1}, {-1, -1}, {2, 0}, {-2, 0}, {0, 2}, {0, -2}};
+      int u, v;
+      tangent_axes(n, u, v);
+      for (int k = 0; k < 12 && c == 0; ++k) {
+        Vec3 d(0.0f);
+        d[u] = float(kRing[k][0]) * cell_;
+        d[v] = float(kRing[k][1]) * cell_;
+        size_t f2, e2;
+        if (!find_sites(p + d, n, f2, e2)) continue;
+        for (size_t i = f2; i < e2; ++i)
+          if (faces(sites_[i], n) && sees(*scene, p, n, i)) add(i);
+      }
+      if (c > 0) return c;
+    }
   }
+  for (int k = 0; !found && k < 6; ++k) {
+    Vec3 d(0.0f);
+    d[k / 2] = k % 2 ? -cell_ : cell_;
+    found = find_sites(p + d, n, first, end);
+  }
+  if (!found) return 0;  // no photon landed near: hardly any direct light here
+  for (size_t i = first; i < end; ++i)
+    if (faces(sites_[i], n)) add(i);
   return c;
 }
 
 bool LightIdMap::faces(const Site& site, Vec3 n) {
-  return dot(Photon{{0, 0, 0}, 0, site.normal, 0, 0}.incoming(), n) >= 0.5f;  // else another surface's set
+  return dot(site.direction(), n) >= 0.5f;  // else another surface's set
 }
 
 bool LightIdMap::find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const {
@@ -260,7 +330,8 @@ bool LightIdMap::find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const {
 
 size_t LightIdMap::bytes() const {
   return photons_.bytes() + site_keys_.capacity() * sizeof(uint64_t) + sites_.capacity() * sizeof(Site) +
-         ids_.capacity() * sizeof(uint32_t) + power_.capacity() * sizeof(float);
+         ids_.capacity() * sizeof(uint32_t) + power_.capacity() * sizeof(float) +
+         site_points_.capacity() * sizeof(Vec3) + split_.capacity();
 }
 
 std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParams& params, uint32_t seed,

@@ -44,7 +44,9 @@ class LightIdMap {
   // power (luminance) of their photons near p: the union of the sets of the
   // sites of p's grid cell (and normal direction), or of a face neighbour's;
   // none: empty.
-  int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity) const;
+  // With `scene`, a point in a cell that a wall splits takes only the sets
+  // of the sites it sees (a ray to each).
+  int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene = nullptr) const;
   // The gather itself: primary photons within the radius that arrived from
   // n's side (and, with a scene, lights with a photon in sight of p).
   int gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const;
@@ -70,14 +72,20 @@ class LightIdMap {
     uint16_t normal;  // octahedral, as photon directions
     uint16_t count;   // ids in the set
     uint32_t first;   // into ids_ / power_
+    Vec3 direction() const { return Photon{{0, 0, 0}, 0, normal, 0, 0}.incoming(); }
   };
   KdTree<IdPhoton> photons_;
   // The sites [first, end) of p's cell; false when none faces n.
   bool find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const;
   static bool faces(const Site& site, Vec3 n);
+  // Whether p (normal n) sees site `site`, both lifted off their surfaces.
+  bool sees(const Scene& scene, Vec3 p, Vec3 n, size_t site) const;
+  void mark_split_cells(const Scene& scene);
 
   std::vector<uint64_t> site_keys_;  // ascending: cell keys of the sites
   std::vector<Site> sites_;          // in key order
+  std::vector<Vec3> site_points_;    // the sites' positions
+  std::vector<uint8_t> split_;       // per site: its cell is split (mark_split_cells); empty without a scene
   float cell_ = 1e29f;
   std::vector<uint32_t> ids_;
   std::vector<float> power_;

@@ -117,8 +117,9 @@ TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
 
 // Light-id sets live at sites, a few per grid cell (LightIdMap). The
 // dividing wall crosses the cells beside it: a point on either side, a
-// hand's width from the wall, must still find its own room's lamps, not
-// take the set of a site in the other room.
+// hand's width or 2 mm from the wall (where often no photon lands in the
+// cell's part on its side), must still find its own room's lamps, not take the
+// set of a site in the other room.
 TEST(LightIds, PointsBesideAWallFindTheirOwnRoomsLamps) {
   TwoRooms rooms;
   Renderer r(rooms.d);
@@ -127,8 +128,9 @@ TEST(LightIds, PointsBesideAWallFindTheirOwnRoomsLamps) {
   r.render(rooms.s);
   const float up[3] = {0, 1, 0};
   int checked = 0;
-  for (float z : {0.3f, 0.6f, 0.9f, 3.1f, 3.4f, 3.7f})
-    for (float x : {3.97f, 4.03f}) {
+  for (int iz = 0; iz < 24; ++iz)
+    for (float x : {3.97f, 3.998f, 4.002f, 4.03f}) {
+      const float z = iz < 12 ? 0.2f + 0.1f * float(iz) : 2.7f + 0.1f * float(iz - 12);  // away from the door
       const float p[3] = {x, 0, z};
       uint32_t ids[64];
       size_t count = 0;
@@ -140,7 +142,7 @@ TEST(LightIds, PointsBesideAWallFindTheirOwnRoomsLamps) {
         EXPECT_TRUE(found.count(uint32_t(j))) << "lamp " << j << " lights (" << x << ", " << z << ") beside the wall";
       }
     }
-  EXPECT_GE(checked, 20);
+  EXPECT_GE(checked, 200);
 }
 
 TEST(LightIds, LightInfoAndIdRange) {
