@@ -15,6 +15,19 @@ namespace lantern {
 
 namespace {
 
+// Whether nothing lies between two points (each already lifted off its surface).
+bool in_sight(const Scene& scene, Vec3 from, Vec3 to) {
+  const Vec3 d = to - from;
+  const float len = length(d);
+  return !(len > 0) || !scene.occluded(from, d / len, len);
+}
+
+// The axis nearest to n, which names a surface's side in the cell keys.
+int dominant_axis(Vec3 n) {
+  Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
+  return a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+}
+
 // One site per grid cell of width `cell` and per dominant normal direction;
 // with a scene, up to kSitesPerCell: a point of the cell that none of its
 // sites sees becomes one more. A cell that a wall crosses then has a site on
@@ -46,9 +59,7 @@ std::vector<std::pair<Vec3, Vec3>> thin_sites(const std::vector<std::pair<Vec3, 
       bool seen = false;
       for (int k = 0; k < n && !seen; ++k) {
         const auto& site = sites[c[k]];
-        Vec3 from = site.first + site.second * lift, to = cand.first + cand.second * lift, d = to - from;
-        float len = length(d);
-        seen = !(len > 0) || !scene->occluded(from, d / len, len);
+        seen = in_sight(*scene, site.first + site.second * lift, cand.first + cand.second * lift);
       }
       if (!seen) c[n++] = by_key[i].second;
     }
@@ -63,8 +74,7 @@ std::vector<std::pair<Vec3, Vec3>> thin_sites(const std::vector<std::pair<Vec3, 
 
 uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
   Vec3 q = p / cell;
-  Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
-  int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  const int axis = dominant_axis(n);
   uint64_t side = uint64_t(axis * 2 + (n[axis] < 0));
   // Clamped, NaN to 0: a float beyond int64's range, or NaN (0 / 0 when a
   // user's query radius underflows the cell to 0; found by fuzz_capi), would
@@ -170,8 +180,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
 namespace {
 // The two axes of the grid that a surface of normal n lies along.
 void tangent_axes(Vec3 n, int& u, int& v) {
-  Vec3 a(std::abs(n.x), std::abs(n.y), std::abs(n.z));
-  const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  const int axis = dominant_axis(n);
   u = (axis + 1) % 3;
   v = (axis + 2) % 3;
 }
@@ -192,8 +201,7 @@ void LightIdMap::mark_split_cells(const Scene& scene) {
     for (int k = 0; k < 4 && !split; ++k) {
       Vec3 d(0.0f);
       d[k < 2 ? u : v] = k % 2 ? -cell_ : cell_;
-      const float len = length(d);
-      split = scene.occluded(from, d / len, len);
+      split = !in_sight(scene, from, from + d);
     }
     split_[s] = split;
   });
@@ -201,9 +209,7 @@ void LightIdMap::mark_split_cells(const Scene& scene) {
 
 bool LightIdMap::sees(const Scene& scene, Vec3 p, Vec3 n, size_t site) const {
   const float lift = 1e-3f * radius_;
-  const Vec3 from = p + n * lift, to = site_points_[site] + sites_[site].direction() * lift, d = to - from;
-  const float len = length(d);
-  return !(len > 0) || !scene.occluded(from, d / len, len);
+  return in_sight(scene, p + n * lift, site_points_[site] + sites_[site].direction() * lift);
 }
 
 int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const {
@@ -239,9 +245,7 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
       // towards where it came from (a photon on the inside of a fixture's
       // wall is then inside the fixture, not on the wall).
       Vec3 in(ph.incoming[0] / 127.0f, ph.incoming[1] / 127.0f, ph.incoming[2] / 127.0f);
-      Vec3 from = p + n * lift, to = ph.position() + in * lift, d = to - from;
-      float len = length(d);
-      visible[j] = len <= 0 || !scene->occluded(from, d / len, len);
+      visible[j] = in_sight(*scene, p + n * lift, ph.position() + in * lift);
     }
     power[j] += ph.power;
     return ++seen < kMaxPhotonsPerQuery;
