@@ -57,6 +57,24 @@ struct TwoRooms {
     s.commit();
   }
 
+  // A direct-light render that traced the light-id photons, for queries.
+  Renderer light_id_render() {
+    Renderer r(d);
+    r.set("integrator", "path").set("width", 32).set("height", 24).set("spp", 1).set("path.max_depth", 1);
+    r.set("light.sampler", "photon").set("light.photons", 400000).commit();
+    r.render(s);
+    return r;
+  }
+
+  // The light ids L_on holds at floor point p (normal up).
+  static std::set<uint32_t> lights_at(const Renderer& r, const float p[3]) {
+    const float up[3] = {0, 1, 0};
+    uint32_t ids[64];
+    size_t count = 0;
+    EXPECT_EQ(ltnQueryLights(r.get(), p, up, ids, 64, &count), LTN_ERROR_NONE) << take_error();
+    return std::set<uint32_t>(ids, ids + std::min<size_t>(count, 64));
+  }
+
   // Share of lamp j that a floor point p sees (the only occluder is the wall
   // at x = 4; the rooms are otherwise convex).
   double visible_share(const float p[3], int j) const {
@@ -80,19 +98,12 @@ struct TwoRooms {
 
 TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
   TwoRooms rooms;
-  Renderer r(rooms.d);
-  r.set("integrator", "path").set("width", 32).set("height", 24).set("spp", 1).set("path.max_depth", 1);
-  r.set("light.sampler", "photon").set("light.photons", 400000).commit();
-  r.render(rooms.s);
+  Renderer r = rooms.light_id_render();
   // Floor points: A far from the door, A in front of it, B far from it, B by it.
   const float points[][3] = {{1.0f, 0, 2.0f}, {3.2f, 0, 2.0f}, {6.8f, 0, 1.0f}, {4.8f, 0, 2.0f}, {2.0f, 0, 0.6f}};
-  const float up[3] = {0, 1, 0};
   int through_door = 0;
   for (const auto& p : points) {
-    uint32_t ids[64];
-    size_t count = 0;
-    ASSERT_EQ(ltnQueryLights(r.get(), p, up, ids, 64, &count), LTN_ERROR_NONE) << take_error();
-    std::set<uint32_t> found(ids, ids + std::min<size_t>(count, 64));
+    const std::set<uint32_t> found = TwoRooms::lights_at(r, p);
     for (int j = 0; j < 5; ++j) {
       double share = rooms.visible_share(p, j);
       bool same_room = (p[0] < 4) == (rooms.lamps[j][0] < 4);
@@ -122,20 +133,13 @@ TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
 // set of a site in the other room.
 TEST(LightIds, PointsBesideAWallFindTheirOwnRoomsLamps) {
   TwoRooms rooms;
-  Renderer r(rooms.d);
-  r.set("integrator", "path").set("width", 32).set("height", 24).set("spp", 1).set("path.max_depth", 1);
-  r.set("light.sampler", "photon").set("light.photons", 400000).commit();
-  r.render(rooms.s);
-  const float up[3] = {0, 1, 0};
+  Renderer r = rooms.light_id_render();
   int checked = 0;
   for (int iz = 0; iz < 24; ++iz)
     for (float x : {3.97f, 3.998f, 4.002f, 4.03f}) {
       const float z = iz < 12 ? 0.2f + 0.1f * float(iz) : 2.7f + 0.1f * float(iz - 12);  // away from the door
       const float p[3] = {x, 0, z};
-      uint32_t ids[64];
-      size_t count = 0;
-      ASSERT_EQ(ltnQueryLights(r.get(), p, up, ids, 64, &count), LTN_ERROR_NONE) << take_error();
-      std::set<uint32_t> found(ids, ids + std::min<size_t>(count, 64));
+      const std::set<uint32_t> found = TwoRooms::lights_at(r, p);
       for (int j = 0; j < 5; ++j) {
         if (rooms.visible_share(p, j) < 0.99) continue;  // only the own room's lamps, in full view
         ++checked;
