@@ -132,7 +132,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   // One site per cell a third of the radius wide: as dense as a shading point needs.
   if (cancelled()) return;
   cell_ = radius_ < 1e29f ? std::max(radius_ / 3, 1e-30f) : 1e29f;  // a denormal radius must not make the cell 0
-  const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_, scene, 1e-3f * radius_);
+  const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_, scene, lift());
   // Precompute the sets at the sites, in parallel, then pack them in key
   // order. Each chunk of sites keeps only the ids it found, in arrays its
   // own thread allocates: one zeroed array of capacity ids for every site
@@ -192,7 +192,7 @@ void LightIdMap::mark_split_cells(const Scene& scene) {
   // cell. (Points, not the neighbours' sites: where photons are sparse, a
   // cell has no site.) Only in split cells does a query pay for rays.
   split_.assign(sites_.size(), 0);
-  const float lift = 1e-3f * radius_;
+  const float lift = this->lift();
   tbb::parallel_for(size_t(0), sites_.size(), [&](size_t s) {
     const Vec3 n = sites_[s].direction(), from = site_points_[s] + n * lift;
     int u, v;
@@ -208,7 +208,7 @@ void LightIdMap::mark_split_cells(const Scene& scene) {
 }
 
 bool LightIdMap::sees(const Scene& scene, Vec3 p, Vec3 n, size_t site) const {
-  const float lift = 1e-3f * radius_;
+  const float lift = this->lift();
   return in_sight(scene, p + n * lift, site_points_[site] + sites_[site].direction() * lift);
 }
 
@@ -225,7 +225,7 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
   uint8_t tries[LightSet::kCapacity];
   bool visible[LightSet::kCapacity];
   const auto& items = photons_.items();
-  const float lift = 1e-3f * radius_;
+  const float lift = this->lift();
   photons_.within(p, radius_ * radius_, [&](uint32_t i, float) {
     const IdPhoton& ph = items[i];
     // arrived at the other side of x's tangent plane: not a light of x's

@@ -78,6 +78,9 @@ class LightIdMap {
   // The sites [first, end) of p's cell; false when none faces n.
   bool find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const;
   static bool faces(const Site& site, Vec3 n);
+  // How far every visibility test here lifts its ends off their surfaces,
+  // so that a ray does not hit the surface it starts or ends on.
+  float lift() const { return 1e-3f * radius_; }
   // Whether p (normal n) sees site `site`, both lifted off their surfaces.
   bool sees(const Scene& scene, Vec3 p, Vec3 n, size_t site) const;
   void mark_split_cells(const Scene& scene);
