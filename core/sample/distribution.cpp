@@ -27,20 +27,8 @@ Distribution1D::Distribution1D(const std::vector<double>& weights) {
 }
 
 uint32_t Distribution1D::sample(float& u) const {
-  // first index whose cdf exceeds u: a scan for the few-entry case (one light,
-  // a quad's two triangles), bisection otherwise
-  uint32_t i;
-  if (cdf_.size() <= 8) {
-    i = 0;
-    while (i + 1 < cdf_.size() && cdf_[i] <= u) ++i;
-  } else {
-    auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-    i = uint32_t(std::min<std::ptrdiff_t>(it - cdf_.begin(), std::ptrdiff_t(cdf_.size()) - 1));
-  }
-  while (pmf_[i] == 0 && i > 0) --i;  // never return a zero-probability entry
-  float lo = i == 0 ? 0.0f : cdf_[i - 1];
-  u = std::min((u - lo) / std::max(pmf_[i], 1e-30f), 0x1.fffffep-1f);
-  return i;
+  return invert_cdf(uint32_t(cdf_.size()), [this](uint32_t i) { return cdf_[i]; },
+                    [this](uint32_t i) { return pmf_[i]; }, u);
 }
 
 bool Distribution1D::sample_excluding(float u, const uint32_t* excluded, int count, double excluded_mass,

@@ -2,10 +2,37 @@
 // power-proportional light selection and area-proportional triangle choice.
 #pragma once
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace lantern {
+
+// The first index whose cumulative probability cdf(i) exceeds u, stepping
+// back over zero-probability entries, with u rescaled in place to [0,1)
+// within the entry; cdf(n-1) == 1. One routine for every layout that keeps
+// a CDF: Distribution1D's arrays, and the shares a mesh light keeps beside
+// its triangles' geometry (Scene::sample_mesh_light).
+template <class Cdf, class Pmf>
+uint32_t invert_cdf(uint32_t n, const Cdf& cdf, const Pmf& pmf, float& u) {
+  uint32_t i = 0;
+  if (n <= 8) {  // a scan for the few-entry case (one light, a quad's two triangles)
+    while (i + 1 < n && cdf(i) <= u) ++i;
+  } else {  // bisection: the first of [lo, hi) with cdf > u, the last entry at most
+    uint32_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+      uint32_t mid = lo + (hi - lo) / 2;
+      if (cdf(mid) <= u) lo = mid + 1;
+      else hi = mid;
+    }
+    i = lo;
+  }
+  while (pmf(i) == 0 && i > 0) --i;  // never return a zero-probability entry
+  float below = i == 0 ? 0.0f : cdf(i - 1);
+  float p = pmf(i);
+  u = std::min((u - below) / (p > 1e-30f ? p : 1e-30f), 0x1.fffffep-1f);
+  return i;
+}
 
 class Distribution1D {
  public:
@@ -16,6 +43,7 @@ class Distribution1D {
   size_t size() const { return pmf_.size(); }
   double total() const { return total_; }
   float pmf(uint32_t i) const { return pmf_[i]; }
+  float cdf(uint32_t i) const { return cdf_[i]; }
 
   // Picks an index with probability pmf(i); `u` in [0,1) is rescaled in place so
   // the same number can drive a second, independent decision.

@@ -48,3 +48,24 @@ TEST(Distribution1D, AllZeroIsEmpty) {
   Distribution1D d({0, 0});
   EXPECT_TRUE(d.empty());
 }
+
+// Past 8 entries the inversion bisects; it must pick the entry a plain scan
+// of the CDF picks (the first whose cdf exceeds u, stepped back over
+// zero-probability entries), with u rescaled into that entry.
+TEST(Distribution1D, BisectionPicksWhatAScanPicks) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> U(0, 1);
+  std::vector<double> w(1000);
+  for (size_t i = 0; i < w.size(); ++i) w[i] = (i / 37) % 3 == 1 ? 0.0 : double(U(rng));  // runs of zeros
+  Distribution1D d(w);
+  for (int n = 0; n < 100000; ++n) {
+    const float u0 = U(rng);
+    uint32_t scan = 0;
+    while (scan + 1 < d.size() && d.cdf(scan) <= u0) ++scan;
+    while (d.pmf(scan) == 0 && scan > 0) --scan;
+    float u = u0;
+    ASSERT_EQ(d.sample(u), scan) << "u = " << u0;
+    ASSERT_GE(u, 0.0f);
+    ASSERT_LT(u, 1.0f);
+  }
+}
