@@ -408,7 +408,6 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       l.material = mat;
       l.tri_begin = uint32_t(light_tri_geometry_.size());
       l.tri_count = uint32_t(tris.size());
-      l.mesh_index = uint32_t(mesh_light_area_.size());
       std::vector<double> areas;
       double total = 0;
       for (uint32_t t : tris) {
@@ -417,7 +416,12 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
         areas.push_back(area);
         total += area;
         tri_light_[t] = int32_t(lights_.size());
-        light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a)), t});
+        light_tri_geometry_.push_back({a, b - a, c - a, normalize(cross(b - a, c - a)), t, 0, 0});
+      }
+      const Distribution1D by_area(areas);
+      for (uint32_t k = 0; k < l.tri_count; ++k) {
+        light_tri_geometry_[l.tri_begin + k].cdf = by_area.cdf(k);
+        light_tri_geometry_[l.tri_begin + k].pmf = by_area.pmf(k);
       }
       l.area = float(total);
       // Power only steers light selection: a texture counts by its mean.
@@ -438,7 +442,6 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
       }
       l.cos_theta_o = flat ? 1.0f : -1.0f;
       l.two_sided = true;
-      mesh_light_area_.emplace_back(areas);
       lights_.push_back(l);
       ++stats_.lights_by_kind[int(LightKind::Mesh)];
     }
@@ -471,7 +474,10 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
     ++stats_.lights_by_kind[int(d.kind)];
   }
   std::vector<double> power;
-  for (const Light& l : lights_) power.push_back(l.power);
+  for (const Light& l : lights_) {
+    power.push_back(l.power);
+    light_first_triangle_.push_back(l.kind == LightKind::Mesh ? l.tri_begin : 0);
+  }
   light_power_ = Distribution1D(power);
   if (lights_.empty() && is_black(desc.world_color))
     warnings.warn("the scene has no lights and a black world: the image will be black");
@@ -517,10 +523,9 @@ void Scene::build_bvh() {
                 "Embree failed to build the scene (error " + std::to_string(int(e)) + ")");
   stats_.bytes = (positions_.capacity() * 2 + tangents_.capacity()) * sizeof(Vec3) + (uvs_.capacity() + uvs1_.capacity()) * sizeof(Vec2) +
                  triangles_.capacity() * 4 + tri_material_.capacity() * 4 + tri_light_.capacity() * 4 +
-                 light_tri_geometry_.capacity() * sizeof(LightTriangle) +
+                 light_tri_geometry_.capacity() * sizeof(LightTriangle) + light_first_triangle_.capacity() * sizeof(uint32_t) +
                  lights_.capacity() * sizeof(Light);
   stats_.bytes += textures_->bytes();
-  for (const Distribution1D& d : mesh_light_area_) stats_.bytes += d.bytes();
 }
 
 Vec3 Scene::offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
@@ -616,8 +621,10 @@ bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
 
 Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const {
   float ux = u.x;
-  uint32_t k = mesh_light_area_[l.mesh_index].sample(ux);
-  const LightTriangle& t = light_tri_geometry_[l.tri_begin + k];
+  const LightTriangle* tris = &light_tri_geometry_[l.tri_begin];
+  uint32_t k = invert_cdf(l.tri_count, [tris](uint32_t i) { return tris[i].cdf; },
+                          [tris](uint32_t i) { return tris[i].pmf; }, ux);
+  const LightTriangle& t = tris[k];
   Vec2 bc = uniform_triangle({ux, u.y});
   n = t.n;
   Le = l.emission;

@@ -72,6 +72,13 @@ class Scene {
 
   const Material& material(uint32_t i) const { return materials_[i]; }
   const std::vector<Light>& lights() const { return lights_; }
+  // Asks the memory for what sampling light i will read, ahead of use: its
+  // record and a mesh light's first triangle, both at once (the triangle's
+  // index comes from a small array that stays in cache, not from the record).
+  void prefetch_light(uint32_t i) const {
+    __builtin_prefetch(&lights_[i]);
+    __builtin_prefetch(light_tri_geometry_.data() + light_first_triangle_[i]);  // no triangles: null, harmless
+  }
   const Distribution1D& light_power() const { return light_power_; }
   // Indices of the sun lights: escaped rays check these, not every light.
   const std::vector<uint32_t>& suns() const { return suns_; }
@@ -119,12 +126,18 @@ class Scene {
   std::vector<uint32_t> triangles_;  // 3 per triangle
   std::vector<uint32_t> tri_material_;
   std::vector<int32_t> tri_light_;
+  // A mesh light's triangle with its share of the light's area: choosing
+  // the triangle reads the cache lines that sampling a point on it reads.
+  // (A separate distribution per light cost three dependent cache misses
+  // per sample of a far lamp: rooms-lights-10000, direct light, 18% of the
+  // render time in one line.)
   struct LightTriangle {
     Vec3 a, e1, e2, n;  // corner, edges, unit normal: what sampling a point needs
     uint32_t tri;       // the scene triangle (its uvs, for emission textures)
+    float cdf, pmf;     // within its light, by area (as Distribution1D keeps them)
   };
   std::vector<LightTriangle> light_tri_geometry_;  // mesh lights' triangles, grouped per light (Light::tri_begin)
-  std::vector<Distribution1D> mesh_light_area_;  // per mesh light, over its triangles
+  std::vector<uint32_t> light_first_triangle_;     // per light: its Light::tri_begin (0 if not a mesh), for prefetch_light
   std::vector<uint32_t> area_light_ids_;         // Embree user prim -> light index
   std::vector<size_t> mesh_tri_begin_;           // first kept triangle of each mesh (+ end)
 
