@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """Cost per shading point against the number of lights (issue 4).
 
-  bench/light_scaling.py [--counts 10 100 1000 10000] [--spp 8]
+  bench/light_scaling.py [--counts 10 100 1000 10000] [--spp 16] [--runs 5]
 
 rooms-lights-N (scenes/generate.py --scaling): the rooms-10x10 building, the
 camera's room keeps 4 lamps and the other N - 4 hang in rooms that share no
 door with it, so what the camera sees is lit the same at every N. Direct
 light only (path.max_depth=1), 256x192, default light.shadow_rays. The cost
 per shading point is render seconds (pixels only; the light-id photons are
-the preprocess, reported apart) / shading points, best of 3 runs.
+the preprocess, reported apart) / shading points, best of 5 runs.
 
 Writes bench/results/light_scaling.md and light_scaling.png.
 """
@@ -29,7 +29,8 @@ SAMPLERS = ["uniform", "power", "bvh", "photon", "photon-guided"]
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--counts", nargs="+", type=int, default=[10, 100, 1000, 10000])
-    ap.add_argument("--spp", type=int, default=8)
+    ap.add_argument("--spp", type=int, default=16)
+    ap.add_argument("--runs", type=int, default=5, help="runs per point; the fastest counts (this machine is shared)")
     args = ap.parse_args()
     scenes = os.path.join(ROOT, "build", "bench_scenes")
     os.makedirs(scenes, exist_ok=True)
@@ -42,7 +43,7 @@ def main():
         path = os.path.join(scenes, "rooms-lights-%d.gltf" % n)
         for s in SAMPLERS:
             best = None
-            for _ in range(3):
+            for _ in range(args.runs):
                 st = render_lantern(path, os.path.join(TMP, "scaling.exr"), spp=args.spp,
                                     sets=["path.max_depth=1", "light.sampler=" + s])
                 ns = 1e9 * st["render_seconds"] / max(1, st["shading_points"])
@@ -66,8 +67,8 @@ def main():
     plt.savefig(os.path.join(RESULTS, "light_scaling.png"), dpi=110)
     plt.close()
     lines = ["# Cost per shading point against the number of lights", "",
-             "rooms-lights-N, direct light only, 256x192, %d spp, default light.shadow_rays, best of 3; "
-             "render seconds / shading points on this 2-core machine (the light-id photons are preprocess)." % args.spp,
+             "rooms-lights-N, direct light only, 256x192, %d spp, default light.shadow_rays, best of %d; "
+             "render seconds / shading points on this 2-core machine (the light-id photons are preprocess)." % (args.spp, args.runs),
              "", "| lights | sampler | ns / shading point | x cost at %d lights | preprocess s | mean L_on |" % args.counts[0],
              "|---|---|---|---|---|---|"]
     for n, s, ns, pre, lon, _ in rows:
