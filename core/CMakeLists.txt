@@ -17,6 +17,7 @@ add_library(lantern_core STATIC
   render/settings.cpp
   render/film.cpp
   render/renderer.cpp
+  render/seen_emission.cpp
   render/memory_budget.cpp
   integrator/integrator.cpp
   integrator/path.cpp

@@ -21,6 +21,9 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"texture.filter", ParamType::Bool, "1", 0, 1, "",
        "filter textures over a pixel's footprint from their MIP pyramids (max(1/8, 1/sqrt(spp)) pixels wide, as pbrt-v4); "
        "off: read full resolution bilinearly, as Cycles"},
+      {"camera.edge_paths", ParamType::Int, "8", 1, 4096, "",
+       "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
+       "sky), found by 4 rays per pixel before rendering; 1 = every pixel alike"},
       {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
       {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
       {"photon.count", ParamType::Int, "500000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "render/seen_emission.h"
 #include "scene/scene.h"
 
 namespace lantern {
@@ -66,10 +67,15 @@ void RenderJob::preprocess_and_render() {
   integrator_->prepare_textures(*scene_, settings_);
   integrator_->prepare_lights(*scene_, settings_, *pre_);
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
+  Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
+  // The pixels where the seen emission varies get camera.edge_paths paths per sample.
+  std::vector<uint8_t> edges;
+  RayCounter edge_rays;  // counted once rendering ends: the first pass's rays set the refresh interval
+  if (settings_.edge_paths > 1 && !cancelled())
+    edges = seen_emission_edges(*scene_, camera, settings_.width, settings_.height, cancel_, edge_rays);
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
-  Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
   const int tile = 16;
   const int tiles_x = (settings_.width + tile - 1) / tile, tiles_y = (settings_.height + tile - 1) / tile;
   int done = 0;
@@ -101,17 +107,24 @@ void RenderJob::preprocess_and_render() {
           for (int x = x0; x < x1; ++x) {
             if (cancelled()) break;
             Vec3 sum(0.0f);
+            // Sample s is the mean of `sub` paths, sample indices s * sub ...:
+            // one (0,2)-sequence over the pixel, stratified across samples.
+            const int sub = !edges.empty() && edges[size_t(y) * settings_.width + x] ? settings_.edge_paths : 1;
             for (int s = first; s < first + n; ++s) {
-              Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s));
-              Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
-              Ray ray;
-              camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
-              Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
-              if (!is_finite(L) || min_component(L) < 0) {
-                ++invalid;  // counted and reported; never allowed to poison a pixel
-                L = Vec3(0.0f);
+              Vec3 sample(0.0f);
+              for (int j = 0; j < sub; ++j) {
+                Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s) * uint32_t(sub) + uint32_t(j));
+                Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
+                Ray ray;
+                camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
+                Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
+                if (!is_finite(L) || min_component(L) < 0) {
+                  ++invalid;  // counted and reported; never allowed to poison a pixel
+                  L = Vec3(0.0f);
+                }
+                sample += L;
               }
-              sum += L;
+              sum += sample / float(sub);
             }
             film_.add(x, y, sum, uint32_t(n));
             samples += n;
@@ -130,6 +143,7 @@ void RenderJob::preprocess_and_render() {
       break;
     }
   }
+  rays_.fetch_add(edge_rays.rays, std::memory_order_relaxed);
   render_seconds_ = seconds_since(render_start_);
   phase_ = int(cancelled() ? Phase::Cancelled : Phase::Done);
 }

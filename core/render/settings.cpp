@@ -23,6 +23,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   s.seed = uint32_t(p.number("seed"));
   s.threads = int(p.number("threads"));
   s.memory_limit = p.number("memory_limit");
+  s.edge_paths = int(p.number("camera.edge_paths"));
   s.max_depth = int(p.number("path.max_depth"));
   s.rr_depth = int(p.number("path.rr_depth"));
   s.texture_filter = p.number("texture.filter") != 0;

@@ -51,6 +51,7 @@ struct RenderSettings {
   uint32_t seed = 0;
   int threads = 0;
   double memory_limit = 0;  // bytes; 0: 3/4 of physical memory
+  int edge_paths = 8;    // camera.edge_paths
   int max_depth = 32;
   int rr_depth = 3;
   bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)

@@ -87,7 +87,7 @@ TEST(MaterialTextures, DistantDetailIsFilteredFromMipLevelsNotAliased) {
     s.set_camera(look_at(d, eye, at, 1.1f, 0));  // the quad fills the view
     s.commit();
     Renderer r = renderer(d, 24, 24, 1);
-    r.set("texture.filter", filter).commit();
+    r.set("texture.filter", filter).set("camera.edge_paths", 1).commit();  // one path per pixel: the texture's own spread
     r.render(s);
     std::vector<float> img = r.framebuffer();
     double sum = 0, sum2 = 0;
