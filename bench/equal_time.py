@@ -58,6 +58,11 @@ def region_ref_noise(scene):
     return float(np.mean(((a - b)[y0:y1, x0:x1] / 2) ** 2))
 
 
+def less_ref_noise(cycles_mse, mse, noise_mse):
+    """Cycles' MSE over this one's, the reference's own noise MSE taken out of both."""
+    return "-" if mse <= noise_mse else "%.1fx" % ((cycles_mse - noise_mse) / (mse - noise_mse))
+
+
 def errors(img, ref):
     rmse = float(np.sqrt(np.mean((img - ref) ** 2)))
     rel = float(np.mean((img - ref) ** 2 / (ref ** 2 + 0.01)))
@@ -134,12 +139,15 @@ def main():
                  "s" if len(args.seeds) > 1 else "", ", ".join(map(str, args.seeds))) +
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
              "'overhead' is start-up and scene load outside the render budget. "
-             "The last column takes the reference's own noise MSE in the caustic region (%s) out of both "
+             "'Cycles MSE / this, less ref noise' takes the reference's own noise MSE (ref noise squared) out of both "
+             "renderers' MSE before the ratio, as the last column does in the caustic region (%s): each error against the "
+             "reference holds it in expectation, and where it is half of the error it hides how far apart the renderers are. "
+             "The last column takes the reference's own noise MSE in the caustic region out of both "
              "renderers' caustic MSE before the ratio: each error against the reference holds it "
              "in expectation, and it hides how far apart the renderers are." % (
                  ", ".join("%s %.6f" % (sc, region_ref_noise(sc)) for sc in args.scenes if sc in CAUSTIC_REGION) or "none here"), "",
-             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     cyc = {(r[0], r[1], r[10]): r[6] for r in rows if r[2] == "cycles"}
     cyc_region = {(r[0], r[1], r[10]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
@@ -150,13 +158,13 @@ def main():
         less_noise = "-" if np.isnan(r[9]) or r[9] <= noise else "%.1fx" % (
             (cyc_region[(r[0], r[1], r[10])] - noise) / (r[9] - noise))
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s | %s |" % (
-            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2, region, region_ratio,
-            less_noise))
+        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s | %s | %s |" % (
+            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2,
+            less_ref_noise(cyc[(r[0], r[1], r[10])] ** 2, r[6] ** 2, r[8] ** 2), region, region_ratio, less_noise))
     if len(args.seeds) > 1:
         lines += ["", "Over the %d seeds: RMSE from the MSE averaged over the seeds, and the range of the per-seed ratios." % len(args.seeds), "",
-                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         groups = {}
         for r in rows:
             groups.setdefault((r[0], r[1], r[2]), []).append(r)
@@ -173,9 +181,9 @@ def main():
                 region, region_ratio = "%.6f" % mse, "%.1fx" % (cycles_mse / mse)
                 if mse > noise:
                     less_noise = "%.1fx" % ((cycles_mse - noise) / (mse - noise))
-            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f | %s | %s | %s |" % (
-                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed), region, region_ratio,
-                less_noise))
+            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f | %s | %s | %s | %s |" % (
+                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed),
+                less_ref_noise(cycles_rmse ** 2, rmse ** 2, rs[0][8] ** 2), region, region_ratio, less_noise))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
         f.write(text)
