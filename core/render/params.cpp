@@ -23,7 +23,8 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "off: read full resolution bilinearly, as Cycles"},
       {"camera.edge_paths", ParamType::Int, "8", 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
-       "sky), found by 4 rays per pixel before rendering; 1 = every pixel alike"},
+       "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "
+       "their extra paths would exceed 35% of the image's; 1 = every pixel alike"},
       {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
       {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
       {"photon.count", ParamType::Int, "500000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},

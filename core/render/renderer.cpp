@@ -71,8 +71,11 @@ void RenderJob::preprocess_and_render() {
   // The pixels where the seen emission varies get camera.edge_paths paths per sample.
   std::vector<uint8_t> edges;
   RayCounter edge_rays;  // counted once rendering ends: the first pass's rays set the refresh interval
-  if (settings_.edge_paths > 1 && !cancelled())
+  int edge_paths = 1;
+  if (settings_.edge_paths > 1 && !cancelled()) {
     edges = seen_emission_edges(*scene_, camera, settings_.width, settings_.height, cancel_, edge_rays);
+    edge_paths = paths_per_edge_pixel(edges, settings_.edge_paths);
+  }
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
@@ -109,7 +112,7 @@ void RenderJob::preprocess_and_render() {
             Vec3 sum(0.0f);
             // Sample s is the mean of `sub` paths, sample indices s * sub ...:
             // one (0,2)-sequence over the pixel, stratified across samples.
-            const int sub = !edges.empty() && edges[size_t(y) * settings_.width + x] ? settings_.edge_paths : 1;
+            const int sub = !edges.empty() && edges[size_t(y) * settings_.width + x] ? edge_paths : 1;
             for (int s = first; s < first + n; ++s) {
               Vec3 sample(0.0f);
               for (int j = 0; j < sub; ++j) {

@@ -69,4 +69,12 @@ std::vector<uint8_t> seen_emission_edges(const Scene& scene, const Camera& camer
   return out;
 }
 
+int paths_per_edge_pixel(const std::vector<uint8_t>& edges, int most) {
+  size_t count = 0;
+  for (uint8_t e : edges) count += e;
+  if (count == 0 || most <= 1) return 1;
+  const double afford = 1 + kEdgeShare * double(edges.size()) / double(count);
+  return int(std::max(2.0, std::min(double(most), std::floor(afford))));
+}
+
 }  // namespace lantern

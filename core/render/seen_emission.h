@@ -34,4 +34,11 @@ Vec3 seen_emission(const Scene& scene, const Ray& ray, RayCounter& counter);
 std::vector<uint8_t> seen_emission_edges(const Scene& scene, const Camera& camera, int width, int height,
                                          const std::atomic<bool>& cancel, RayCounter& counter);
 
+// Paths per sample in the edge pixels: `most`, or fewer where edges cover
+// much of the image (foliage against the sky), so that their extra paths
+// stay within kEdgeShare of the image's pixels and a sample per pixel costs
+// at most that much more. At least 2 while there are any.
+constexpr double kEdgeShare = 0.35;
+int paths_per_edge_pixel(const std::vector<uint8_t>& edges, int most);
+
 }  // namespace lantern

@@ -31,7 +31,7 @@ void lamp_scene(Device& d, Scene& s) {
 std::vector<float> render(Device& d, Scene& s, const char* integrator, int spp, int max_depth, int edge_paths,
                           uint32_t seed = 3) {
   Renderer r(d);
-  r.set("integrator", integrator).set("width", 32).set("height", 24).set("spp", spp).set("path.max_depth", max_depth);
+  r.set("integrator", integrator).set("width", 64).set("height", 48).set("spp", spp).set("path.max_depth", max_depth);
   r.set("seed", int64_t(seed)).set("camera.edge_paths", edge_paths).set("photon.count", 20000);
   r.commit();
   r.render(s);
