@@ -16,6 +16,9 @@ class LanternRenderSettings(bpy.types.PropertyGroup):
     time_limit: FloatProperty(name="Time Limit", description="Stop after this many seconds (0: no limit). "
                               "With Samples 0 the render runs for exactly this long", default=0.0, min=0.0,
                               subtype="TIME_ABSOLUTE", unit="TIME_ABSOLUTE")
+    edge_paths: IntProperty(name="Lamp Edge Paths", description="Paths per sample in the pixels where a lamp "
+                            "or the sky seen directly has an edge: smooth lamp outlines for a few percent more "
+                            "time. 1 treats every pixel alike", default=8, min=1, soft_max=32)
     photon_count: IntProperty(name="Photons", description="Photon paths traced from the lights. More: less "
                               "blotchy caustics and indirect light, more memory", default=500000, min=1000,
                               soft_max=20000000)
@@ -45,7 +48,7 @@ class LanternRenderSettings(bpy.types.PropertyGroup):
         """name -> value for the C API."""
         p = {"integrator": self.integrator, "spp": self.samples, "time_limit": float(self.time_limit),
              "seed": self.seed, "threads": self.threads, "light.shadow_rays": self.shadow_rays,
-             "light.sampler": self.light_sampler, "light.biased": self.biased}
+             "light.sampler": self.light_sampler, "light.biased": self.biased, "camera.edge_paths": self.edge_paths}
         if self.light_sampler.startswith("photon") and not self.biased and self.shadow_rays < 2:
             p["light.shadow_rays"] = 2  # one ray for the lamps photons found, one for the rest
         if self.integrator == "photon":

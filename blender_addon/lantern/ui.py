@@ -29,6 +29,7 @@ class LANTERN_PT_render(bpy.types.Panel):
         col = layout.column(align=True)
         col.prop(s, "samples")
         col.prop(s, "time_limit")
+        col.prop(s, "edge_paths")
         if s.integrator == "photon":
             col = layout.column(align=True, heading="Photons")
             col.prop(s, "photon_count")
