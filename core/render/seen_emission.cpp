@@ -53,7 +53,7 @@ std::vector<uint8_t> seen_emission_edges(const Scene& scene, const Camera& camer
   counter.rays += rays.load();
   if (cancel.load()) return {};
   std::vector<uint8_t> out(edge);
-  for (int y = 0; y < height; ++y)
+  tbb::parallel_for(0, height, [&](int y) {  // rows apart: a 4K frame has 8M pixels
     for (int x = 0; x < width; ++x) {
       const float m = mean[size_t(y) * width + x];
       for (int dy = -1; dy <= 1 && !out[size_t(y) * width + x]; ++dy)
@@ -66,6 +66,7 @@ std::vector<uint8_t> seen_emission_edges(const Scene& scene, const Camera& camer
           }
         }
     }
+  });
   return out;
 }
 
