@@ -6,6 +6,10 @@
 
 namespace lantern {
 
+// A lookup's visibility test lifts its segment as an estimate of this many
+// times the site's reach would.
+constexpr float kLookupLift = 4;
+
 RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, const KdTree<Photon>& global,
                              const KdTree<Photon>& caustic, const EstimateSettings& global_est,
                              const EstimateSettings& caustic_est, const std::atomic<bool>& cancel) {
@@ -24,7 +28,9 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
       // site at every importon it served r / sqrt(8); at every second one,
       // that left glossy-interior's gathering hits without a site twice as
       // often, and their full estimates made the render 16-35% slower.)
-      parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, r2 / 4});
+      const float reach2 = r2 / 4, reach = std::sqrt(reach2);
+      const bool clear = global_est.visibility && visible_without_rays(*global_est.visibility, x, n, reach, kLookupLift * reach);
+      parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, reach2, clear});
     }
   });
   if (cancel.load()) return;  // cancelled: an empty cache (the render is stopping)
@@ -51,7 +57,7 @@ bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene)
   });
   if (pick < 0) return false;
   const CacheSite& s = sites_[tree_.items()[uint32_t(pick)].site];
-  if (scene && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * 4)) return false;
+  if (scene && !s.clear && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * kLookupLift)) return false;
   irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
   return true;
 }

@@ -33,6 +33,7 @@ struct CacheSite {
   float normal[3];       // on the side the photon arrived from
   float irradiance[3];   // sum(phi w) / (norm pi r^2): times albedo/pi gives radiance
   float reach2;          // (r / 2)^2, r the estimate's radius
+  bool clear;            // only its own plane lies within reach: a lookup here needs no visibility ray
   Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
 };
 

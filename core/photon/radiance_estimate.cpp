@@ -13,13 +13,23 @@ namespace lantern {
 // rejecting the photons at the disc's rim (measured: the materials scene's
 // spheres 3.3% dark in red against Cycles; with 0.1 r, within 0.1%, and the
 // other benchmark scenes' means unchanged within 0.1%).
+float visibility_lift(Vec3 x, float radius) { return 0.1f * radius + 1e-5f * (1 + max_component(vmax(x, -x))); }
+
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
-  Vec3 lift = n * (0.1f * radius + 1e-5f * (1 + max_component(vmax(x, -x))));
+  Vec3 lift = n * visibility_lift(x, radius);
   Vec3 a = x + lift, b = p + lift;
   Vec3 d = b - a;
   float len = length(d);
   if (len < 1e-7f) return true;
   return !scene.occluded(a, d / len, len);
+}
+
+// A segment between points within `reach` of x, lifted by at most the lift
+// (the 1e-5 term differs between its ends; 1% covers it), stays within
+// reach + lift of x, and sits above x's plane by the lift: if nothing but
+// that plane is that near, nothing blocks it.
+bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach, float radius) {
+  return scene.only_plane_near(x, n, 1.01f * (reach + visibility_lift(x, radius)));
 }
 
 namespace {
@@ -44,6 +54,10 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
   float r2 = found == k ? heap[0].dist2 : r2max;
   if (radius2) *radius2 = r2;
   float r = std::sqrt(r2);
+  // Photons on x's plane away from any edge are all visible: one point query
+  // instead of a ray per photon (on occluded-lights, 40% of building the
+  // radiance cache).
+  const bool trace_visibility = s.visibility && !visible_without_rays(*s.visibility, x, n, r, r);
   int counted = 0;
   for (int i = 0; i < found; ++i) {
     const Photon& ph = map.items()[heap[i].index];
@@ -52,7 +66,7 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     Vec3 in = ph.incoming();
     if (dot(in, n) <= 0) continue;                   // arrived on the other side
     if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
-    if (s.visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
+    if (trace_visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
     if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }

@@ -24,6 +24,13 @@ struct EstimateSettings {
 // Whether a photon at p is visible from x across the surface (normal n): the
 // segment between them, lifted off the surface by 0.1 radius, hits nothing.
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius);
+// How far photon_visible lifts a segment's ends off the surface at x.
+float visibility_lift(Vec3 x, float radius);
+// True when photon_visible(scene, x', p, n, radius) holds, without a ray, for
+// any x' and p within `reach` of x on its plane: nothing but that plane lies
+// within reach of x (one BVH point query). Queries in the open middle of a
+// floor or wall skip their rays; near an edge or another object they trace.
+bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach, float radius);
 
 struct ShadingPoint;
 

@@ -101,6 +101,17 @@ struct AlphaCoverage {
   }
 };
 
+// The box around a rect or disk light's four corners (a disk's square).
+static void area_light_box(const Light& l, Vec3& lo, Vec3& hi) {
+  lo = Vec3(1e30f);
+  hi = Vec3(-1e30f);
+  for (int i = 0; i < 4; ++i) {
+    Vec3 c = l.position + l.axis_x * ((i & 1) ? 1.f : -1.f) + l.axis_y * ((i & 2) ? 1.f : -1.f);
+    lo = vmin(lo, c);
+    hi = vmax(hi, c);
+  }
+}
+
 // Rect and disk lights are Embree user geometry: exact shapes that rays can
 // hit (so mirrors and glass show them, and MIS can weigh BSDF samples).
 struct AreaLightGeometry {
@@ -117,13 +128,8 @@ struct AreaLightGeometry {
   }
   static void bounds(const RTCBoundsFunctionArguments* args) {
     const Scene* s = static_cast<const Scene*>(args->geometryUserPtr);
-    const Light& l = s->lights_[s->area_light_ids_[args->primID]];
-    Vec3 lo(1e30f), hi(-1e30f);
-    for (int i = 0; i < 4; ++i) {
-      Vec3 c = l.position + l.axis_x * ((i & 1) ? 1.f : -1.f) + l.axis_y * ((i & 2) ? 1.f : -1.f);
-      lo = vmin(lo, c);
-      hi = vmax(hi, c);
-    }
+    Vec3 lo, hi;
+    area_light_box(s->lights_[s->area_light_ids_[args->primID]], lo, hi);
     args->bounds_o->lower_x = lo.x - 1e-4f;
     args->bounds_o->lower_y = lo.y - 1e-4f;
     args->bounds_o->lower_z = lo.z - 1e-4f;
@@ -617,6 +623,59 @@ bool Scene::occluded(Vec3 o, Vec3 d, float tmax) const {
   r.flags = 0;
   rtcOccluded1(rtc_scene_, &ctx, &r);
   return r.tfar < 0;
+}
+
+namespace {
+struct PlaneQuery {
+  const Scene* scene;
+  Vec3 x, n;
+  float radius, tol;
+  bool other = false;  // found something off the plane
+};
+}  // namespace
+
+bool Scene::plane_query(RTCPointQueryFunctionArguments* args) {
+  PlaneQuery& q = *static_cast<PlaneQuery*>(args->userPtr);
+  auto found_other = [&] {
+    q.other = true;
+    args->query->radius = 0;  // the answer is known: prune the rest of the traversal
+    return true;
+  };
+  const Scene& s = *q.scene;
+  // Embree offers whole leaves; a primitive beyond the radius is no
+  // obstacle (conservative tests: what passes them is treated as near).
+  auto box_beyond = [&](Vec3 lo, Vec3 hi) {
+    const Vec3 off = vmax(vmax(lo - q.x, q.x - hi), Vec3(0.0f));
+    return dot(off, off) > q.radius * q.radius;
+  };
+  if (args->geomID != 0) {  // a rect or disk light: its box
+    Vec3 lo, hi;
+    area_light_box(s.lights_[s.area_light_ids_[args->primID]], lo, hi);
+    return box_beyond(lo, hi) ? false : found_other();
+  }
+  const uint32_t* t = &s.triangles_[3 * size_t(args->primID)];
+  const Vec3 a = s.positions_[t[0]], b = s.positions_[t[1]], c = s.positions_[t[2]];
+  if (std::abs(dot(a - q.x, q.n)) <= q.tol && std::abs(dot(b - q.x, q.n)) <= q.tol && std::abs(dot(c - q.x, q.n)) <= q.tol)
+    return false;  // in the plane
+  // A triangle is beyond the radius by its own plane or by its box.
+  const Vec3 tn = cross(b - a, c - a);
+  if (std::abs(dot(q.x - a, tn)) > q.radius * length(tn)) return false;
+  return box_beyond(vmin(a, vmin(b, c)), vmax(a, vmax(b, c))) ? false : found_other();
+}
+
+bool Scene::only_plane_near(Vec3 x, Vec3 n, float radius) const {
+  if (!is_finite(x) || !is_finite(n) || !(radius >= 0) || !rtc_scene_) return false;
+  RTCPointQuery query;
+  query.x = x.x;
+  query.y = x.y;
+  query.z = x.z;
+  query.radius = radius;
+  query.time = 0;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  PlaneQuery q{this, x, n, radius, 1e-3f * radius + 1e-6f * (1 + max_component(vmax(x, -x)))};
+  rtcPointQuery(rtc_scene_, &query, &ctx, &Scene::plane_query, &q);
+  return !q.other;
 }
 
 Vec3 Scene::sample_mesh_light(const Light& l, Vec2 u, Vec3& n, Vec3& Le) const {

@@ -67,6 +67,12 @@ class Scene {
 
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
   bool occluded(Vec3 o, Vec3 d, float tmax) const;
+  // True when every triangle and area light within `radius` of x lies in the
+  // plane through x with normal n (to a thousandth of the radius): a segment
+  // raised off that plane near x meets nothing, so it needs no ray. One BVH
+  // point query, where a photon estimate's visibility tests take up to 64
+  // rays.
+  bool only_plane_near(Vec3 x, Vec3 n, float radius) const;
   // Moves a ray origin off the surface to the side `d` leaves towards.
   static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d);
 
@@ -111,6 +117,7 @@ class Scene {
   void build_lights(const SceneDesc& desc, const Warnings& warnings);
   void build_bvh();
   void build_tangents();
+  static bool plane_query(RTCPointQueryFunctionArguments* args);  // only_plane_near's callback
   Vec3 mean_texture_value(const TextureRef& ref) const;  // (1,1,1) without a texture
   // Where a texture reads at barycentrics (u, w) of triangle `tri`: its own
   // uv set interpolated (only that one), then its transform.
