@@ -75,6 +75,7 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   std::vector<Importon> all;
   all.reserve(total);
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  near_ = NearGrid(all, s.max_radius);
   tree_ = KdTree<Importon>(std::move(all), &cancel);
   if (cancel.load()) return;
   // W at every second importon, once: photons near one then read it there,
@@ -129,6 +130,9 @@ bool ImportanceMap::agrees(const float* normal, Vec3 n) const {
 }
 
 float ImportanceMap::site_density(Vec3 x, Vec3 n) const {
+  // A site is an importon and serves only within half its radius, which is
+  // at most max_radius: with no importon that near, none serves x either.
+  if (!near_.maybe_near(x)) return 0;
   int i = sites_.nearest_accepted(x, max_reach2_, [&](uint32_t j, float d2) {
     const Site& site = sites_.items()[j];
     return d2 <= site.reach2 && agrees(site.normal, n);
@@ -141,8 +145,9 @@ float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
   Neighbour heap[kMax];
   int k = std::min(settings_.neighbours, kMax);
   float r2max = settings_.max_radius * settings_.max_radius;
-  int found = tree_.nearest(x, k, r2max, heap);
   if (disc_r2) *disc_r2 = r2max;
+  if (!near_.maybe_near(x)) return 0;  // what the search would find: no importon within max_radius
+  int found = tree_.nearest(x, k, r2max, heap);
   if (found == 0) return 0;
   float sum = 0;
   for (int i = 0; i < found; ++i) {

@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "photon/kdtree.h"
+#include "photon/near_grid.h"
 
 namespace lantern {
 
@@ -59,7 +60,7 @@ class ImportanceMap {
 
   float scale() const { return scale_; }
   size_t size() const { return tree_.size(); }
-  size_t bytes() const { return tree_.bytes() + sites_.bytes(); }
+  size_t bytes() const { return tree_.bytes() + sites_.bytes() + near_.bytes(); }
   const KdTree<Importon>& tree() const { return tree_; }
   // The sites' positions and normals (every second importon, evenly
   // thinned everywhere): where final gathering will look (importons
@@ -72,6 +73,11 @@ class ImportanceMap {
   bool agrees(const float* normal, Vec3 n) const;
 
   KdTree<Importon> tree_;
+  // Where an importon may lie within max_radius: elsewhere W is 0 with no
+  // search. Half the photons of occluded-lights and rooms-10x10 land beyond
+  // every site's reach (in the rooms and fixtures the camera does not see),
+  // and most of those find no importon at all, after the longest searches.
+  NearGrid near_;
   struct Site {
     float pos[3], normal[3];  // those of the importon it sits at
     float W;                  // density at the importon
