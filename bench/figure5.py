@@ -52,7 +52,7 @@ def main():
         ax.set_title("%s\n%d spp, RMSE %.4f" % (title, st["spp_done"], rmse), fontsize=8)
         ax.axis("off")
     axes[3].imshow(srgb(ref * args.exposure))
-    axes[3].set_title("Cycles reference\n(1024 spp x 2)", fontsize=8)
+    axes[3].set_title("Cycles reference\n(two renders, make_references.sh)", fontsize=8)
     axes[3].axis("off")
     fig.suptitle("%s, %g s each (%s integrator)" % (args.scene, args.seconds, args.integrator), fontsize=9)
     fig.tight_layout()

@@ -19,6 +19,9 @@ render cornell-box 2048
 render cornell-glass 2048
 render door-slit 1024
 render indirect-caustic 1024
-render rooms-10x10 1024
-render occluded-lights 1024
+# The many-light scenes at 8192: at 1024 the reference's own noise MSE was half
+# of the photon integrator's measured error at 16 s (equal_time_many_lights.md).
+# 8192 took 810-1340 s per render on this 2-core machine.
+render rooms-10x10 8192
+render occluded-lights 8192
 render glossy-interior 1024
