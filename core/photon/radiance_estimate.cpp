@@ -16,8 +16,12 @@ namespace lantern {
 float visibility_lift(Vec3 x, float radius) { return 0.1f * radius + 1e-5f * (1 + max_component(vmax(x, -x))); }
 
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
-  Vec3 lift = n * visibility_lift(x, radius);
-  Vec3 a = x + lift, b = p + lift;
+  return photon_visible(scene, x, p, n, radius, n);
+}
+
+bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius, Vec3 p_side) {
+  const float lift = visibility_lift(x, radius);
+  Vec3 a = x + n * lift, b = p + p_side * lift;
   Vec3 d = b - a;
   float len = length(d);
   if (len < 1e-7f) return true;
@@ -66,7 +70,13 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     Vec3 in = ph.incoming();
     if (dot(in, n) <= 0) continue;                   // arrived on the other side
     if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
-    if (trace_visibility && !photon_visible(*s.visibility, x, ph.position(), n, r)) continue;
+    // The photon's end is lifted towards where it came from as well as off
+    // x's plane: a photon that landed on the far side of a wall, at its
+    // foot or where it meets the ceiling, lies on x's plane, and lifted
+    // along n alone its segment ended in the wall instead of beyond it.
+    // One such photon (eps-clamped, 9000x the median power) left a bright
+    // blotch in a corner of rooms-10x10 at seed 4 (MSE 5x that of seed 3).
+    if (trace_visibility && !photon_visible(*s.visibility, x, ph.position(), n, r, normalize(n + in))) continue;
     if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }

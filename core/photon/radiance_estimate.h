@@ -23,7 +23,9 @@ struct EstimateSettings {
 
 // Whether a photon at p is visible from x across the surface (normal n): the
 // segment between them, lifted off the surface by 0.1 radius, hits nothing.
+// x's end is lifted along n, p's along `p_side` (unit; n if omitted).
 bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius);
+bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius, Vec3 p_side);
 // How far photon_visible lifts a segment's ends off the surface at x.
 float visibility_lift(Vec3 x, float radius);
 // True when photon_visible(scene, x', p, n, radius) holds, without a ray, for

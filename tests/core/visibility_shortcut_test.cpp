@@ -1,7 +1,8 @@
-// The shortcuts that let photon estimates and importance lookups skip work
-// without changing their answer: Scene::only_plane_near (a point query that
-// stands in for visibility rays) and NearGrid (an exact "no importon is
-// near"). Each is checked against the slow way it replaces.
+// Visibility in photon estimates, and the shortcuts that let estimates and
+// importance lookups skip work without changing their answer:
+// Scene::only_plane_near (a point query that stands in for visibility rays)
+// and NearGrid (an exact "no importon is near"). Each shortcut is checked
+// against the slow way it replaces.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <random>
 
 #include "photon/near_grid.h"
+#include "photon/radiance_cache.h"
 #include "photon/radiance_estimate.h"
 #include "scene/scene.h"
 
@@ -87,6 +89,25 @@ TEST(OnlyPlaneNear, SkipsOnlyRaysThatWouldSeeThePhoton) {
   EXPECT_GT(clear, 200);
   EXPECT_GT(traced, 10);
   EXPECT_GT(blocked_near_wall, 0) << "no segment crossed the wall: the test would show nothing";
+}
+
+// A photon that landed at the foot of the wall from the far side lies on
+// this side's floor plane too; its light must not count here. (Lifted along
+// the floor's normal alone, its segment ended in the wall, not beyond it,
+// and such photons, clamped to eps and so 100x brighter than their
+// neighbours, left blotches in the corners of rooms-10x10.)
+TEST(RadianceEstimate, NoLightFromTheFarSideOfAWallsFoot) {
+  FloorAndWall f;
+  const Vec3 up(0, 1, 0), from_beyond = normalize(Vec3(1, 1, 0));  // it came down from x > 4
+  KdTree<Photon> map(std::vector<Photon>{Photon::make({4.0f, 0, 2.5f}, Vec3(1.0f), from_beyond, 0, 0)});
+  EstimateSettings blind;
+  blind.max_radius = 0.25f;
+  EstimateSettings seeing = blind;
+  seeing.visibility = f.scene.get();
+  const Vec3 here(3.9f, 0, 2.5f), beyond(4.1f, 0, 2.5f);
+  EXPECT_GT(luminance(irradiance_estimate(map, here, up, blind)), 0) << "without visibility the photon counts";
+  EXPECT_EQ(luminance(irradiance_estimate(map, here, up, seeing)), 0) << "the photon lit the other side of the wall";
+  EXPECT_GT(luminance(irradiance_estimate(map, beyond, up, seeing)), 0) << "on its own side it counts";
 }
 
 namespace {
