@@ -30,8 +30,9 @@ bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius, Ve
 
 // A segment between points within `reach` of x, lifted by at most the lift
 // (the 1e-5 term differs between its ends; 1% covers it), stays within
-// reach + lift of x, and sits above x's plane by the lift: if nothing but
-// that plane is that near, nothing blocks it.
+// reach + lift of x, and runs above x's plane (a photon's end, lifted along
+// normalize(n + incoming), by at least lift / sqrt(2)): if nothing but that
+// plane is that near, nothing blocks it.
 bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach, float radius) {
   return scene.only_plane_near(x, n, 1.01f * (reach + visibility_lift(x, radius)));
 }
