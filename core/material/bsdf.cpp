@@ -254,6 +254,50 @@ bool reflects(const ShadingPoint& sp, Vec3 wo, Vec3 wi) { return dot(wo, sp.ng) 
 
 float dielectric_eta(const LocalFrame& f, float ior) { return f.outside ? ior : 1 / ior; }
 
+// ---- Lambert alone: the walls of nearly every scene ------------------------
+// A Diffuse material without a normal map has one lobe, so evaluation and
+// sampling need only the frame's normal, not FixedWo's general set-up of
+// every lobe (with the calls around it, a tenth of a path-traced
+// cornell-box). Each step is the general path's own arithmetic, in the same
+// order, so images are bit-identical; Bsdf.LambertFastPathMatchesTheGeneralOne
+// checks it.
+bool plain_lambert(const ShadingPoint& sp) {
+  return sp.material->kind == MaterialKind::Diffuse && is_black(sp.ns - sp.ns_smooth);
+}
+
+// LocalFrame's normal, without the rest of the frame.
+Vec3 local_normal(const ShadingPoint& sp, Vec3 wo) {
+  bool outside = dot(wo, sp.ng) > 0;
+  return valid_shading_normal(outside ? sp.ng : -sp.ng, outside ? sp.ns : -sp.ns, wo);
+}
+
+Vec3 lambert_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
+  pdf = 0;
+  Vec3 n = local_normal(sp, wo);
+  if (dot(wo, n) <= 0) return Vec3(0.0f);             // lo.z
+  if (!(average(sp.base_color) > 0)) return Vec3(0.0f);  // lobes_of: no lobe to pick
+  if (!reflects(sp, wo, wi)) return Vec3(0.0f);
+  float c = dot(wi, n);  // li.z
+  if (!(c > 0)) return Vec3(0.0f);
+  pdf = cosine_hemisphere_pdf(c);
+  return sp.base_color * (c * kInvPi);
+}
+
+bool lambert_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
+  Vec3 n = local_normal(sp, wo);
+  if (dot(wo, n) <= 0) return false;
+  if (!(average(sp.base_color) > 0) || !(uc < 1)) return false;  // the general path's lobe choice
+  s.delta = false;
+  s.transmitted = false;
+  Vec3 li = cosine_hemisphere(u);
+  if (li.z <= 0) return false;
+  s.wi = Frame(n).to_world(li);
+  if (!reflects(sp, wo, s.wi)) return false;
+  s.pdf = cosine_hemisphere_pdf(li.z);
+  s.weight = sp.base_color;
+  return !is_black(s.weight);
+}
+
 // What a BSDF evaluation needs of wo alone: the frame, wo in it, the lobes.
 struct FixedWo {
   LocalFrame f;
@@ -292,7 +336,9 @@ Vec3 eval_lobes(const ShadingPoint& sp, const FixedWo& o, Vec3 wi, float& pdf) {
   return value;
 }
 
-Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, FixedWo(sp, wo), wi, pdf); }
+Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
+  return plain_lambert(sp) ? lambert_eval(sp, wo, wi, pdf) : eval_lobes(sp, FixedWo(sp, wo), wi, pdf);
+}
 
 }  // namespace
 
@@ -321,7 +367,15 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
 
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, wo, wi, pdf); }
 
+Vec3 bsdf_eval_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
+  return eval_lobes(sp, FixedWo(sp, wo), wi, pdf);
+}
+
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
+  return plain_lambert(sp) ? lambert_sample(sp, wo, u, uc, s) : bsdf_sample_all_lobes(sp, wo, u, uc, s);
+}
+
+bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
   const FixedWo o(sp, wo);
   const LocalFrame& f = o.f;
   const Vec3 lo = o.lo;

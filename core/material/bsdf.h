@@ -77,6 +77,11 @@ Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);
 // when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& out);
 
+// bsdf_eval and bsdf_sample through the general set-up of every lobe, never
+// a fast path for a single lobe: what tests check the fast paths against.
+Vec3 bsdf_eval_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);
+bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& out);
+
 // How much a narrow lobe dominates at this point, in [0, 1]: the chance
 // bsdf_sample picks a specular or dielectric lobe, times how smooth it is
 // (1 - roughness). 0 for Lambert; light selection reads it (light_sampler.h).

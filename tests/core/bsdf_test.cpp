@@ -144,3 +144,49 @@ TEST(Warp, ConcentricDiskStaysInDisk) {
       EXPECT_LE(d.x * d.x + d.y * d.y, 1.0f + 1e-6f);
     }
 }
+
+// The Lambert fast path (bsdf.cpp) skips the general lobe set-up; it must
+// give the general path's results bit for bit: same values, densities,
+// directions and failures, for random normals (interpolated ones off the
+// geometric normal, too), both sides, grazing views and black colours.
+TEST(Bsdf, LambertFastPathMatchesTheGeneralOne) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> U(0, 1), S(-1, 1);
+  auto direction = [&] {
+    Vec3 d(S(rng), S(rng), S(rng));
+    return length(d) > 1e-3f ? normalize(d) : Vec3(0, 0, 1);
+  };
+  int compared = 0, agreed_failures = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Material m;
+    m.kind = MaterialKind::Diffuse;
+    m.base_color = i % 50 == 0 ? Vec3(0.0f) : Vec3(U(rng), U(rng), U(rng));
+    Vec3 ng = direction();
+    Vec3 ns = i % 3 == 0 ? ng : normalize(ng + direction() * 0.4f);
+    if (dot(ns, ng) < 0) ns = -ns;
+    ShadingPoint sp = ShadingPoint::of(m, ng, ns);
+    Vec3 wo = direction(), wi = direction();
+    float pdf_fast = -1, pdf_all = -1;
+    Vec3 f_fast = bsdf_eval(sp, wo, wi, pdf_fast), f_all = bsdf_eval_all_lobes(sp, wo, wi, pdf_all);
+    ASSERT_EQ(pdf_fast, pdf_all) << i;
+    ASSERT_TRUE(f_fast.x == f_all.x && f_fast.y == f_all.y && f_fast.z == f_all.z) << i;
+    Vec2 u{U(rng), U(rng)};
+    float uc = U(rng);
+    BsdfSample a, b;
+    bool ok_fast = bsdf_sample(sp, wo, u, uc, a), ok_all = bsdf_sample_all_lobes(sp, wo, u, uc, b);
+    ASSERT_EQ(ok_fast, ok_all) << i;
+    if (!ok_fast) {
+      ++agreed_failures;
+      continue;
+    }
+    ASSERT_TRUE(a.wi.x == b.wi.x && a.wi.y == b.wi.y && a.wi.z == b.wi.z) << i;
+    ASSERT_TRUE(a.weight.x == b.weight.x && a.weight.y == b.weight.y && a.weight.z == b.weight.z) << i;
+    ASSERT_EQ(a.pdf, b.pdf) << i;
+    ASSERT_EQ(a.delta, b.delta);
+    ASSERT_EQ(a.transmitted, b.transmitted);
+    ++compared;
+  }
+  // Both kinds of outcome occurred (black colours, directions through the surface).
+  EXPECT_GT(compared, 5000);
+  EXPECT_GT(agreed_failures, 300);
+}
