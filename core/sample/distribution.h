@@ -16,8 +16,11 @@ namespace lantern {
 template <class Cdf, class Pmf>
 uint32_t invert_cdf(uint32_t n, const Cdf& cdf, const Pmf& pmf, float& u) {
   uint32_t i = 0;
-  if (n <= 8) {  // a scan for the few-entry case (one light, a quad's two triangles)
-    while (i + 1 < n && cdf(i) <= u) ++i;
+  if (n <= 8) {
+    // A count for the few-entry case (one light, a quad's two triangles): the
+    // cdf rises, so the entries at or below u are those before the answer.
+    // Unlike a scan that stops there, it has no branch on u to mispredict.
+    for (uint32_t k = 0; k + 1 < n; ++k) i += cdf(k) <= u;
   } else {  // bisection: the first of [lo, hi) with cdf > u, the last entry at most
     uint32_t lo = 0, hi = n - 1;
     while (lo < hi) {

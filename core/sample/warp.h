@@ -27,16 +27,12 @@ inline Vec3 cosine_hemisphere(Vec2 u) {
 inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta * kInvPi; }
 
 // Uniform point on a triangle as barycentrics (b1, b2) (Heitz 2019 low-distortion map).
+// Written with selects, not branches: u.x < u.y is a coin toss, and its
+// mispredictions were a third of sampling a point on a mesh light.
 inline Vec2 uniform_triangle(Vec2 u) {
-  float b0, b1;
-  if (u.x < u.y) {
-    b0 = u.x / 2;
-    b1 = u.y - b0;
-  } else {
-    b1 = u.y / 2;
-    b0 = u.x - b1;
-  }
-  return {b0, b1};
+  const bool lower = u.x < u.y;
+  const float half = (lower ? u.x : u.y) / 2;
+  return {lower ? half : u.x - half, lower ? u.y - half : half};
 }
 
 // Uniform direction in the cone of half-angle acos(cos_max) around +z.
