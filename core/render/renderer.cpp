@@ -105,6 +105,7 @@ void RenderJob::preprocess_and_render() {
         int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
         int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
         RayCounter counter;
+        SeedCache seeds;  // per task: a pixel's samples share their dimensions' seeds
         uint64_t invalid = 0, samples = 0;
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
@@ -116,7 +117,8 @@ void RenderJob::preprocess_and_render() {
             for (int s = first; s < first + n; ++s) {
               Vec3 sample(0.0f);
               for (int j = 0; j < sub; ++j) {
-                Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s) * uint32_t(sub) + uint32_t(j));
+                Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s) * uint32_t(sub) + uint32_t(j),
+                                &seeds);
                 Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
                 Ray ray;
                 camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);

@@ -79,17 +79,38 @@ inline uint32_t sobol_dim1_reversed(uint32_t i) {
 
 inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }  // in [0, 1)
 
+// The scramble seeds of one pixel's dimensions, kept for its next samples.
+// Each dimension's three seeds are hashes of the pixel and the dimension
+// alone, not of the sample index, so every sample of a pixel (every photon
+// of a stream) would hash the same ones again: that was a third of the
+// sampler's multiplies and the start of each value's dependency chain. A
+// Sampler given a cache fills it as its dimensions are first reached and
+// reads it after; the values are the same either way.
+struct SeedCache {
+  static constexpr uint32_t kDimensions = 64;  // a path of ~12 bounces; deeper dimensions are hashed as before
+  uint32_t pixel_seed = 0;
+  uint32_t filled = 0;  // dimensions 1 .. filled are in the arrays, at index dimension - 1
+  uint32_t s[kDimensions], sx[kDimensions], sy[kDimensions];
+};
+
 class Sampler {
  public:
-  Sampler(uint32_t seed, uint32_t px, uint32_t py, uint32_t sample_index)
-      : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), reversed_index_(reverse_bits(sample_index)) {}
+  Sampler(uint32_t seed, uint32_t px, uint32_t py, uint32_t sample_index, SeedCache* cache = nullptr)
+      : pixel_seed_(hash_combine(hash_combine(hash_u32(seed), px), py)), reversed_index_(reverse_bits(sample_index)),
+        cache_(cache) {
+    if (cache_ && cache_->pixel_seed != pixel_seed_) {
+      cache_->pixel_seed = pixel_seed_;
+      cache_->filled = 0;
+    }
+  }
 
   // The next 2D sample: one (0,2)-sequence pair per call, each pair with its
   // own index shuffle and value scrambles. In reversed bit order the
   // reversals cancel: shuffled i = reverse(LK(reverse(index))), and
   // owen(sobol0(i)) = reverse(LK(i)), owen(sobol1(i)) = reverse(LK(reverse(sobol1(i)))).
   Vec2 next_2d() {
-    uint32_t s = next_dimension_seed(), sx = hash_u32(s), sy = hash_u32(sx);
+    uint32_t s, sx, sy;
+    next_seeds(s, sx, sy);
     uint32_t i = shuffled_index(s);
     uint32_t x = reverse_bits(laine_karras_permutation(i, sx));
     uint32_t y = reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy));
@@ -98,16 +119,37 @@ class Sampler {
   // next_2d().x, without the second coordinate's work: the sampler is a
   // tenth of a path-traced render, and half its calls want one number.
   float next_1d() {
-    uint32_t s = next_dimension_seed();
-    return u32_to_unit_float(reverse_bits(laine_karras_permutation(shuffled_index(s), hash_u32(s))));
+    uint32_t s, sx, sy;
+    next_seeds(s, sx, sy);
+    return u32_to_unit_float(reverse_bits(laine_karras_permutation(shuffled_index(s), sx)));
   }
 
  private:
-  uint32_t next_dimension_seed() { return hash_u32(pixel_seed_ + 0x68e31da4u * ++dimension_); }
+  // The next dimension's index-shuffle seed s and value-scramble seeds sx, sy.
+  void next_seeds(uint32_t& s, uint32_t& sx, uint32_t& sy) {
+    const uint32_t d = ++dimension_;
+    if (cache_ && d <= cache_->filled) {
+      s = cache_->s[d - 1];
+      sx = cache_->sx[d - 1];
+      sy = cache_->sy[d - 1];
+      return;
+    }
+    s = hash_u32(pixel_seed_ + 0x68e31da4u * d);
+    sx = hash_u32(s);
+    sy = hash_u32(sx);
+    // Dimensions are reached in order, so an unknown one is the next to keep.
+    if (cache_ && d == cache_->filled + 1 && d <= SeedCache::kDimensions) {
+      cache_->s[d - 1] = s;
+      cache_->sx[d - 1] = sx;
+      cache_->sy[d - 1] = sy;
+      cache_->filled = d;
+    }
+  }
   uint32_t shuffled_index(uint32_t s) const { return reverse_bits(laine_karras_permutation(reversed_index_, s)); }
 
   uint32_t pixel_seed_;
   uint32_t reversed_index_;
+  SeedCache* cache_;
   uint32_t dimension_ = 0;
 };
 
