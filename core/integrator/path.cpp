@@ -50,8 +50,9 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     Vec3 wo = -ray.d;
     if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, 1);
 
+    const bool roulette = depth + 1 >= rr_depth_;
     Vec2 u_dir = sampler.next_2d();
-    Vec2 u_lobe_rr = sampler.next_2d();
+    Vec2 u_lobe_rr = sampler.next_2d_if(bsdf_chooses_lobe(sp), roulette);
     BsdfSample bs;
     if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, bs)) break;
     beta *= bs.weight;
@@ -63,7 +64,7 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     ray.d = bs.wi;
     ray.tmax = 1e30f;
 
-    if (depth + 1 >= rr_depth_) {
+    if (roulette) {
       // Survival sqrt(max beta), as Cycles does: a path through glass keeps
       // most of its throughput, and q = beta killed a third of cornell-glass's
       // caustic paths at their last segment. At equal spp (128, seeds 3-5)

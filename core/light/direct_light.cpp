@@ -8,7 +8,7 @@ namespace lantern {
 
 Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
                          Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples) {
-  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d(), set, glossiness(sp, wo));
+  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d_if(lights.plan_reads_u()), set, glossiness(sp, wo));
   ++counter.shading_points;
   counter.lights_on += uint64_t(set.count);
   // Each ray's light is chosen one ray ahead and its data prefetched: with
@@ -23,8 +23,9 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
   uint32_t next_light = 0;
   float next_expected = 0;
   bool next_ok = false;
+  const bool choice_reads_u = lights.choice_reads_u();
   auto pick = [&](int k) {
-    const float u_pick = sampler.next_1d();
+    const float u_pick = sampler.next_1d_if(choice_reads_u);
     next_point = sampler.next_2d();
     next_ok = lights.choose(set, k, u_pick, next_light, next_expected);
     if (next_ok) scene.prefetch_light(next_light);

@@ -159,6 +159,8 @@ bool LightSampler::choose(const LightSet& set, int k, float u, uint32_t& light, 
   return expected > 0;
 }
 
+bool LightSampler::choice_reads_u() const { return scene_.lights().size() > 1; }
+
 bool LightSampler::mixes_uniform() const {
   return params_.sampler == LightStrategy::Power || params_.uses_photons();
 }

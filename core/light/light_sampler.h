@@ -62,6 +62,12 @@ class LightSampler {
   // point light the lobe faces must not be picked too rarely (BSDF
   // sampling cannot find it). Lambert points (0) are unaffected.
   void plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness = 0) const;
+  // Whether plan() and choose() read their u: plan's decides a fractional
+  // L_off ray, which only the photon strategies have; choose's picks among
+  // lights, of which there may be one. A caller leaves an unread number
+  // uncomputed (Sampler::next_1d_if).
+  bool plan_reads_u() const { return params_.uses_photons(); }
+  bool choice_reads_u() const;
   // Whether glossiness mixes uniform choice into the L_off rays.
   bool mixes_uniform() const;
   // The light of the plan's k-th ray (u uniform in [0,1)) and its m_i; false

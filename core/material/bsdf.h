@@ -77,6 +77,10 @@ Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);
 // when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& out);
 
+// Whether bsdf_sample reads its `uc`: not for plain Lambert (one lobe, no
+// normal map), whose sample needs u alone.
+bool bsdf_chooses_lobe(const ShadingPoint& sp);
+
 // bsdf_eval and bsdf_sample through the general set-up of every lobe, never
 // a fast path for a single lobe: what tests check the fast paths against.
 Vec3 bsdf_eval_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);

@@ -116,8 +116,23 @@ class Sampler {
     uint32_t y = reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy));
     return {u32_to_unit_float(x), u32_to_unit_float(y)};
   }
-  // next_2d().x, without the second coordinate's work: the sampler is a
-  // tenth of a path-traced render, and half its calls want one number.
+  // next_2d(), computing only the coordinates a caller will read (the others
+  // are 0): a dimension is spent whether or not its numbers are wanted, so
+  // every later dimension, and so the image, is the same as with next_2d().
+  // The sampler is a sixth of a path-traced render, and at a Lambert vertex
+  // of a one-light scene two of its five calls would go unread.
+  Vec2 next_2d_if(bool want_x, bool want_y) {
+    if (want_x && want_y) return next_2d();
+    if (want_x) return {next_1d(), 0.0f};
+    uint32_t s, sx, sy;
+    next_seeds(s, sx, sy);
+    if (!want_y) return {};
+    uint32_t i = shuffled_index(s);
+    return {0.0f, u32_to_unit_float(reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy)))};
+  }
+  float next_1d_if(bool wanted) { return next_2d_if(wanted, false).x; }
+  // next_2d().x, without the second coordinate's work: half the sampler's
+  // calls want one number.
   float next_1d() {
     uint32_t s, sx, sy;
     next_seeds(s, sx, sy);
