@@ -74,7 +74,13 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   for (auto& p : parts) total += p.size();
   std::vector<Importon> all;
   all.reserve(total);
-  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  for (auto& p : parts) {
+    // Polled per part: copying 400k importons into fresh pages took 42 ms
+    // here (page faults), most of the 50 ms ltnCancel may take.
+    if (cancel.load(std::memory_order_relaxed)) return;
+    all.insert(all.end(), p.begin(), p.end());
+    p = {};
+  }
   near_ = NearGrid(all, s.max_radius);
   tree_ = KdTree<Importon>(std::move(all), &cancel);
   if (cancel.load()) return;

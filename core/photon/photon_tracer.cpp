@@ -225,6 +225,7 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
   global.reserve(ng);
   caustic.reserve(nc);
   for (ChunkOutput& p : parts) {
+    if (cancel.load(std::memory_order_relaxed)) return maps;  // per part, as importance.cpp's merge
     global.insert(global.end(), p.global.begin(), p.global.end());
     caustic.insert(caustic.end(), p.caustic.begin(), p.caustic.end());
     maps.cache_sites.insert(maps.cache_sites.end(), p.sites.begin(), p.sites.end());

@@ -37,6 +37,7 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
   std::vector<CacheSite> out;
   out.reserve(sites.size());
   for (std::vector<CacheSite>& p : parts) {
+    if (cancel.load(std::memory_order_relaxed)) return;  // per part, as importance.cpp's merge
     out.insert(out.end(), p.begin(), p.end());
     p = {};
   }
