@@ -86,8 +86,9 @@ ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit) {
   }
   if (m.transmission_texture.valid())
     sp.transmission = std::min(1.0f, std::max(0.0f, sp.transmission * scene.texture_value(m.transmission_texture, hit).x));
+  if (!m.normal_texture.valid()) return sp;  // (the tangent's length below is a square root per hit)
   Vec3 tangent = length(hit.tangent) > 0 ? hit.tangent : hit.dpdu;
-  if (m.normal_texture.valid() && length(tangent) > 0) {
+  if (length(tangent) > 0) {
     // Tangent space as glTF defines it (and Blender's MikkTSpace): X the
     // interpolated vertex tangent (Scene::build_tangents), along increasing
     // u; Y towards decreasing glTF v (the image's up), its sign per

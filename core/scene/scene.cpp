@@ -534,11 +534,6 @@ void Scene::build_bvh() {
   stats_.bytes += textures_->bytes();
 }
 
-Vec3 Scene::offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
-  // Scale-aware offset: float spacing grows with |p|, Embree's hit error with it.
-  float scale = 1e-5f * (1.0f + max_component(vmax(p, -p)));
-  return p + ng * (dot(d, ng) > 0 ? scale : -scale);
-}
 
 bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (ray_log_) ray_log_->push_back({ray.o, ray.d, ray.tmax, false});

@@ -74,7 +74,11 @@ class Scene {
   // rays.
   bool only_plane_near(Vec3 x, Vec3 n, float radius) const;
   // Moves a ray origin off the surface to the side `d` leaves towards.
-  static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d);
+  static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
+    // Scale-aware offset: float spacing grows with |p|, Embree's hit error with it.
+    float scale = 1e-5f * (1.0f + max_component(vmax(p, -p)));
+    return p + ng * (dot(d, ng) > 0 ? scale : -scale);
+  }
 
   const Material& material(uint32_t i) const { return materials_[i]; }
   const std::vector<Light>& lights() const { return lights_; }
