@@ -308,3 +308,66 @@ TEST(Distribution1D, SamplingWithEntriesCutOutRenormalises) {
   EXPECT_EQ(count[4], 0);
   for (uint32_t i : {0u, 2u, 3u, 5u}) EXPECT_NEAR(count[i] / double(n), d.pmf(i) / (1 - mass), 1e-3) << i;
 }
+
+// Callers leave plan's and choose's u uncomputed where these say it is not
+// read (Sampler::next_1d_if); so it must make no difference there: with one
+// light for choose, with a strategy other than the photon ones for plan.
+TEST(LightSampler, NumbersSaidUnreadChangeNothing) {
+  // (A fractional S_off is what makes the photon strategies' plan read u.)
+  struct Case {
+    const char* name;
+    LightStrategy strategy;
+    float offset_rays;
+  };
+  const Case cases[] = {{"cornell-box.gltf", LightStrategy::Uniform, 1},  {"cornell-box.gltf", LightStrategy::Power, 1},
+                        {"cornell-box.gltf", LightStrategy::Bvh, 1},      {"rooms-10x10.gltf", LightStrategy::Uniform, 1},
+                        {"rooms-10x10.gltf", LightStrategy::Power, 1},    {"rooms-10x10.gltf", LightStrategy::Bvh, 1},
+                        {"rooms-10x10.gltf", LightStrategy::PhotonGuided, 0.5f}};
+  int choices_checked = 0, plans_checked = 0, plan_u_mattered = 0;
+  for (const auto& [name, strategy, offset_rays] : cases) {
+    int points = 0;
+    Fixture f(name);
+    LightParams p;
+    p.sampler = strategy;
+    p.offset_rays = offset_rays;
+    auto lights = f.sampler(p);
+    const SceneStats& st = f.scene->stats();
+    for (int i = 0; i < 50; ++i) {
+      // Points on whatever lies below a line across the scene, inside it.
+      const float t = (float(i) + 0.5f) / 50;
+      Vec3 from(st.bounds_min.x + t * (st.bounds_max.x - st.bounds_min.x), 0,
+                st.bounds_min.z + (0.3f + 0.4f * t) * (st.bounds_max.z - st.bounds_min.z));
+      from.y = st.bounds_min.y + 0.6f * (st.bounds_max.y - st.bounds_min.y);
+      SurfaceHit hit;
+      Ray ray{from, Vec3(0, -1, 0), 1e30f};
+      if (!f.scene->intersect(ray, hit)) continue;
+      ++points;
+      for (float glossiness : {0.0f, 0.6f}) {
+        LightSet a, b;
+        lights->plan(hit.p, hit.ng, 0.05f, a, glossiness);
+        lights->plan(hit.p, hit.ng, 0.95f, b, glossiness);
+        if (lights->plan_reads_u()) {
+          plan_u_mattered += a.total_rays() != b.total_rays();
+        } else {
+          ASSERT_EQ(a.total_rays(), b.total_rays()) << name;
+          ASSERT_EQ(a.off_expected, b.off_expected) << name;
+          ++plans_checked;
+        }
+        if (lights->choice_reads_u()) continue;
+        for (int k = 0; k < a.total_rays(); ++k) {
+          uint32_t la = 0, lb = 0;
+          float ea = 0, eb = 0;
+          bool oka = lights->choose(a, k, 0.02f, la, ea), okb = lights->choose(a, k, 0.97f, lb, eb);
+          ASSERT_EQ(oka, okb) << name;
+          ASSERT_EQ(la, lb) << name;
+          ASSERT_EQ(ea, eb) << name;
+          ++choices_checked;
+        }
+      }
+    }
+    EXPECT_GT(points, 40) << name;
+  }
+  EXPECT_GT(choices_checked, 200);
+  EXPECT_GT(plans_checked, 400);
+  EXPECT_GT(plan_u_mattered, 10);  // the photon strategy's plan does read it
+}

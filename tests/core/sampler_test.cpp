@@ -75,3 +75,40 @@ TEST(Sampler, FastPathEqualsTheDefinition) {
     }
   }
 }
+
+// A seed cache changes no value: samples of pixels in turn (so the cache is
+// reset and refilled), with paths longer than the cache holds, give exactly
+// what samplers without one give.
+TEST(Sampler, SeedCacheGivesTheSameNumbers) {
+  SeedCache cache;
+  for (uint32_t px = 0; px < 6; ++px)
+    for (uint32_t i = 0; i < 40; ++i) {
+      Sampler cached(5, px % 3, px, i, &cache), plain(5, px % 3, px, i);
+      const int dims = 10 + int((i * 7 + px) % 80);  // some beyond SeedCache::kDimensions
+      for (int d = 0; d < dims; ++d) {
+        if ((d + i) % 3 == 0) {
+          ASSERT_EQ(cached.next_1d(), plain.next_1d()) << px << " " << i << " " << d;
+        } else {
+          Vec2 a = cached.next_2d(), b = plain.next_2d();
+          ASSERT_EQ(a.x, b.x) << px << " " << i << " " << d;
+          ASSERT_EQ(a.y, b.y) << px << " " << i << " " << d;
+        }
+      }
+    }
+}
+
+// next_2d_if computes only the wanted coordinates, those exactly as
+// next_2d() would, and spends the dimension either way: every later number
+// is unchanged, so leaving an unread number out cannot change an image.
+TEST(Sampler, NextIfGivesTheWantedCoordinatesAndKeepsLaterDimensions) {
+  for (uint32_t i = 0; i < 500; ++i) {
+    Sampler full(9, 2, 3, i), partial(9, 2, 3, i);
+    for (int d = 0; d < 12; ++d) {
+      const bool want_x = (i >> (d % 8)) & 1, want_y = (i >> ((d + 3) % 8)) & 1;
+      Vec2 a = full.next_2d(), b = partial.next_2d_if(want_x, want_y);
+      ASSERT_EQ(b.x, want_x ? a.x : 0.0f) << i << " " << d;
+      ASSERT_EQ(b.y, want_y ? a.y : 0.0f) << i << " " << d;
+    }
+    ASSERT_EQ(full.next_1d(), partial.next_1d_if(true));
+  }
+}
