@@ -11,60 +11,65 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
   lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d_if(lights.plan_reads_u()), set, glossiness(sp, wo));
   ++counter.shading_points;
   counter.lights_on += uint64_t(set.count);
-  // Each ray's light is chosen one ray ahead and its data prefetched: with
-  // thousands of lamps the L_off ray's lamp is far away and out of cache
-  // (two dependent misses, a sixth of a direct-light render of
-  // rooms-lights-10000), and the ray before it hides the wait. The draws
-  // keep their order, so images are unchanged.
-  // (Scalars, not a struct copied per ray: the copy went through the stack
-  // with mixed-width stores and loads that stall store forwarding, 2% of a
-  // path-traced cornell-glass.)
-  Vec2 next_point;
-  uint32_t next_light = 0;
-  float next_expected = 0;
-  bool next_ok = false;
+  // The rays go in batches: a batch's lights are chosen (their data
+  // prefetched: with thousands of lamps a random lamp is out of cache), its
+  // light points sampled and weighed, and only then its shadow rays traced.
+  // One ray at a time, each sample's chain of dependent loads, square roots
+  // and divisions waited behind the previous ray's traversal; a batch's
+  // samples do not depend on each other, so the processor overlaps them.
+  // Draws, arithmetic and the order of the sum are as one ray at a time, so
+  // images are unchanged.
+  constexpr int kBatch = 4;
   const bool choice_reads_u = lights.choice_reads_u();
-  auto pick = [&](int k) {
-    const float u_pick = sampler.next_1d_if(choice_reads_u);
-    next_point = sampler.next_2d();
-    next_ok = lights.choose(set, k, u_pick, next_light, next_expected);
-    if (next_ok) scene.prefetch_light(next_light);
-  };
   const int rays = set.total_rays();
   Vec3 sum(0.0f);
-  if (rays > 0) pick(0);
-  for (int k = 0; k < rays; ++k) {
-    const Vec2 u_point = next_point;
-    const uint32_t light = next_light;
-    const float expected = next_expected;
-    const bool ok = next_ok;
-    if (k + 1 < rays) pick(k + 1);
-    if (!ok) continue;
-    LightSample ls;
-    if (!sample_light(scene, scene.lights()[light], hit.p, u_point, ls)) continue;
-    float bsdf_density;
-    Vec3 f = bsdf_eval(sp, wo, ls.wi, bsdf_density);
-    if (is_black(f)) continue;
-    // The shadow ray runs from the offset origin to the light point itself.
-    // Along wi for ls.dist it would end past the light's surface by the
-    // offset over the cosine: a lamp hung 1 cm below a ceiling shadowed
-    // nearly every ray from the ceiling beside it that way.
-    Vec3 origin = Scene::offset_origin(hit.p, hit.ng, ls.wi), dir = ls.wi;
-    float tmax = 1e30f;
-    if (ls.dist < 1e29f) {
-      Vec3 to = hit.p + ls.wi * ls.dist - origin;
-      float len = length(to);
-      if (!(len > 0)) continue;  // the light point is the origin itself
-      dir = to / len;
-      tmax = len * (1 - 1e-4f);
+  for (int first = 0; first < rays; first += kBatch) {
+    const int n = std::min(kBatch, rays - first);
+    uint32_t light[kBatch];
+    float expected[kBatch];
+    bool ok[kBatch];
+    Vec2 u_point[kBatch];
+    for (int j = 0; j < n; ++j) {
+      const float u_pick = sampler.next_1d_if(choice_reads_u);
+      u_point[j] = sampler.next_2d();
+      ok[j] = lights.choose(set, first + j, u_pick, light[j], expected[j]);
+      if (ok[j]) scene.prefetch_light(light[j]);
     }
-    ++counter.rays;
-    if (scene.occluded(origin, dir, tmax)) continue;
-    // The plan puts `expected` rays on this light on average, each with
-    // density ls.pdf: together one sample of density expected x pdf.
-    float pdf = expected * ls.pdf;
-    float w = (ls.delta || bsdf_samples == 0) ? 1.0f : power_heuristic(pdf, float(bsdf_samples) * bsdf_density);
-    sum += f * ls.Li * (w / pdf);
+    // What each unoccluded ray adds, and its segment.
+    Vec3 add[kBatch], origin[kBatch], dir[kBatch];
+    float tmax[kBatch];
+    int m = 0;
+    for (int j = 0; j < n; ++j) {
+      if (!ok[j]) continue;
+      LightSample ls;
+      if (!sample_light(scene, scene.lights()[light[j]], hit.p, u_point[j], ls)) continue;
+      float bsdf_density;
+      Vec3 f = bsdf_eval(sp, wo, ls.wi, bsdf_density);
+      if (is_black(f)) continue;
+      // The shadow ray runs from the offset origin to the light point itself.
+      // Along wi for ls.dist it would end past the light's surface by the
+      // offset over the cosine: a lamp hung 1 cm below a ceiling shadowed
+      // nearly every ray from the ceiling beside it that way.
+      origin[m] = Scene::offset_origin(hit.p, hit.ng, ls.wi);
+      dir[m] = ls.wi;
+      tmax[m] = 1e30f;
+      if (ls.dist < 1e29f) {
+        Vec3 to = hit.p + ls.wi * ls.dist - origin[m];
+        float len = length(to);
+        if (!(len > 0)) continue;  // the light point is the origin itself
+        dir[m] = to / len;
+        tmax[m] = len * (1 - 1e-4f);
+      }
+      // The plan puts `expected` rays on this light on average, each with
+      // density ls.pdf: together one sample of density expected x pdf.
+      float pdf = expected[j] * ls.pdf;
+      float w = (ls.delta || bsdf_samples == 0) ? 1.0f : power_heuristic(pdf, float(bsdf_samples) * bsdf_density);
+      add[m++] = f * ls.Li * (w / pdf);
+    }
+    for (int j = 0; j < m; ++j) {
+      ++counter.rays;
+      if (!scene.occluded(origin[j], dir[j], tmax[j])) sum += add[j];
+    }
   }
   return sum;
 }
