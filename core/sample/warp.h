@@ -5,19 +5,28 @@
 
 namespace lantern {
 
-// Cosine-weighted hemisphere around +z (Malley: concentric disk lifted).
+// sin and cos of x in [-pi/4, pi/4], by their Taylor series to x^9 and x^8
+// (truncation errors below 2e-9 and 3e-8, under float rounding): libm's
+// sincosf, range reduction for any angle and a call, was 2% of a
+// path-traced render, all of it in concentric_disk.
+inline void sincos_quarter_turn(float x, float& s, float& c) {
+  const float x2 = x * x;
+  s = x * (1 + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040 + x2 * (1.0f / 362880)))));
+  c = 1 + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320))));
+}
+
+// Uniform point on the unit disk (Shirley and Chiu's concentric map). Which
+// of the two wedge pairs u falls in is a coin toss, so it is chosen by
+// selects, not a branch: phi = pi/4 t in one pair, pi/2 - pi/4 t in the
+// other, whose cos and sin are the sin and cos of pi/4 t.
 inline Vec2 concentric_disk(Vec2 u) {
-  float a = 2 * u.x - 1, b = 2 * u.y - 1;
+  const float a = 2 * u.x - 1, b = 2 * u.y - 1;
   if (a == 0 && b == 0) return {0, 0};
-  float r, phi;
-  if (std::abs(a) > std::abs(b)) {
-    r = a;
-    phi = (kPi / 4) * (b / a);
-  } else {
-    r = b;
-    phi = (kPi / 2) - (kPi / 4) * (a / b);
-  }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  const bool wide = std::abs(a) > std::abs(b);
+  const float r = wide ? a : b, t = (wide ? b : a) / r;
+  float s, c;
+  sincos_quarter_turn((kPi / 4) * t, s, c);
+  return {r * (wide ? c : s), r * (wide ? s : c)};
 }
 inline Vec3 cosine_hemisphere(Vec2 u) {
   Vec2 d = concentric_disk(u);

@@ -145,6 +145,36 @@ TEST(Warp, ConcentricDiskStaysInDisk) {
     }
 }
 
+// concentric_disk's own sin and cos agree with libm's (in double) to float
+// rounding over the quarter turn it uses, and the map is Shirley and Chiu's:
+// the same points as the textbook form with std::cos and std::sin.
+TEST(Warp, ConcentricDiskMatchesTheTextbookMap) {
+  double worst = 0;
+  for (int i = -1000; i <= 1000; ++i) {
+    const float x = float(i) / 1000 * (kPi / 4);
+    float s, c;
+    sincos_quarter_turn(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(double(x))), std::abs(c - std::cos(double(x)))});
+  }
+  EXPECT_LT(worst, 2e-7);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(0, 1);
+  for (int i = 0; i < 100000; ++i) {
+    Vec2 u{U(rng), U(rng)};
+    double a = 2.0 * u.x - 1, b = 2.0 * u.y - 1, r, phi;
+    if (std::abs(a) > std::abs(b)) {
+      r = a;
+      phi = M_PI / 4 * (b / a);
+    } else {
+      r = b;
+      phi = M_PI / 2 - M_PI / 4 * (a / b);
+    }
+    Vec2 d = concentric_disk(u);
+    ASSERT_NEAR(d.x, r * std::cos(phi), 5e-7) << u.x << " " << u.y;
+    ASSERT_NEAR(d.y, r * std::sin(phi), 5e-7) << u.x << " " << u.y;
+  }
+}
+
 // The Lambert fast path (bsdf.cpp) skips the general lobe set-up; it must
 // give the general path's results bit for bit: same values, densities,
 // directions and failures, for random normals (interpolated ones off the
