@@ -81,8 +81,8 @@ inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; } 
 
 // The scramble seeds of one pixel's dimensions, kept for its next samples.
 // Each dimension's three seeds are hashes of the pixel and the dimension
-// alone, not of the sample index, so every sample of a pixel (every photon
-// of a stream) would hash the same ones again: that was a third of the
+// alone, not of the sample index, so every sample of a pixel would hash
+// the same ones again: that was a third of the
 // sampler's multiplies and the start of each value's dependency chain. A
 // Sampler given a cache fills it as its dimensions are first reached and
 // reads it after; the values are the same either way.
@@ -110,7 +110,7 @@ class Sampler {
   // owen(sobol0(i)) = reverse(LK(i)), owen(sobol1(i)) = reverse(LK(reverse(sobol1(i)))).
   Vec2 next_2d() {
     uint32_t s, sx, sy;
-    next_seeds(s, sx, sy);
+    next_seeds(s, sx, sy, true);
     uint32_t i = shuffled_index(s);
     uint32_t x = reverse_bits(laine_karras_permutation(i, sx));
     uint32_t y = reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy));
@@ -125,7 +125,7 @@ class Sampler {
     if (want_x && want_y) return next_2d();
     if (want_x) return {next_1d(), 0.0f};
     uint32_t s, sx, sy;
-    next_seeds(s, sx, sy);
+    next_seeds(s, sx, sy, want_y);
     if (!want_y) return {};
     uint32_t i = shuffled_index(s);
     return {0.0f, u32_to_unit_float(reverse_bits(laine_karras_permutation(sobol_dim1_reversed(i), sy)))};
@@ -135,13 +135,14 @@ class Sampler {
   // calls want one number.
   float next_1d() {
     uint32_t s, sx, sy;
-    next_seeds(s, sx, sy);
+    next_seeds(s, sx, sy, false);
     return u32_to_unit_float(reverse_bits(laine_karras_permutation(shuffled_index(s), sx)));
   }
 
  private:
-  // The next dimension's index-shuffle seed s and value-scramble seeds sx, sy.
-  void next_seeds(uint32_t& s, uint32_t& sx, uint32_t& sy) {
+  // The next dimension's index-shuffle seed s and value-scramble seeds sx, sy
+  // (sy only when `need_y` or when it goes into the cache).
+  void next_seeds(uint32_t& s, uint32_t& sx, uint32_t& sy, bool need_y) {
     const uint32_t d = ++dimension_;
     if (cache_ && d <= cache_->filled) {
       s = cache_->s[d - 1];
@@ -151,9 +152,10 @@ class Sampler {
     }
     s = hash_u32(pixel_seed_ + 0x68e31da4u * d);
     sx = hash_u32(s);
-    sy = hash_u32(sx);
     // Dimensions are reached in order, so an unknown one is the next to keep.
-    if (cache_ && d == cache_->filled + 1 && d <= SeedCache::kDimensions) {
+    const bool keep = cache_ && d == cache_->filled + 1 && d <= SeedCache::kDimensions;
+    sy = need_y || keep ? hash_u32(sx) : 0;
+    if (keep) {
       cache_->s[d - 1] = s;
       cache_->sx[d - 1] = sx;
       cache_->sy[d - 1] = sy;
