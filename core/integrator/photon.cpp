@@ -225,7 +225,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     Vec3 gathered(0.0f);
     for (int g = 0; g < gather_rays_; ++g) {
       Vec2 u = sampler.next_2d();
-      float uc = sp.material->kind == MaterialKind::Diffuse ? 0 : sampler.next_1d();
+      float uc = bsdf_chooses_lobe(sp) ? sampler.next_1d() : 0;
       BsdfSample bs;
       if (!bsdf_sample(sp, wo, u, uc, bs)) continue;
       Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};

@@ -367,7 +367,7 @@ float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
 
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, wo, wi, pdf); }
 
-bool bsdf_chooses_lobe(const ShadingPoint& sp) { return !plain_lambert(sp); }
+bool bsdf_chooses_lobe(const ShadingPoint& sp) { return sp.material->kind != MaterialKind::Diffuse; }
 
 Vec3 bsdf_eval_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
   return eval_lobes(sp, FixedWo(sp, wo), wi, pdf);

@@ -77,8 +77,8 @@ Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf);
 // when the path is absorbed.
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& out);
 
-// Whether bsdf_sample reads its `uc`: not for plain Lambert (one lobe, no
-// normal map), whose sample needs u alone.
+// Whether bsdf_sample's result depends on its `uc`: not for Diffuse, whose
+// one lobe (normal-mapped or not) needs u alone. A caller may skip drawing it.
 bool bsdf_chooses_lobe(const ShadingPoint& sp);
 
 // bsdf_eval and bsdf_sample through the general set-up of every lobe, never

@@ -195,6 +195,11 @@ TEST(Bsdf, LambertFastPathMatchesTheGeneralOne) {
     Vec3 ns = i % 3 == 0 ? ng : normalize(ng + direction() * 0.4f);
     if (dot(ns, ng) < 0) ns = -ns;
     ShadingPoint sp = ShadingPoint::of(m, ng, ns);
+    // Some points as a normal map leaves them (ns off the smooth normal):
+    // the general path, where bsdf_chooses_lobe must still hold.
+    const bool mapped = i % 7 == 0;
+    if (mapped) sp.ns = normalize(sp.ns + direction() * 0.2f);
+    if (dot(sp.ns, ng) < 0.05f) sp.ns = ns;
     Vec3 wo = direction(), wi = direction();
     float pdf_fast = -1, pdf_all = -1;
     Vec3 f_fast = bsdf_eval(sp, wo, wi, pdf_fast), f_all = bsdf_eval_all_lobes(sp, wo, wi, pdf_all);
@@ -205,6 +210,14 @@ TEST(Bsdf, LambertFastPathMatchesTheGeneralOne) {
     BsdfSample a, b;
     bool ok_fast = bsdf_sample(sp, wo, u, uc, a), ok_all = bsdf_sample_all_lobes(sp, wo, u, uc, b);
     ASSERT_EQ(ok_fast, ok_all) << i;
+    // Diffuse does not choose a lobe: any uc, 0 included, samples the same.
+    ASSERT_FALSE(bsdf_chooses_lobe(sp));
+    BsdfSample z;
+    bool ok_zero = bsdf_sample_all_lobes(sp, wo, u, 0.0f, z);
+    ASSERT_EQ(ok_zero, ok_all) << i;
+    if (ok_zero) {
+      ASSERT_TRUE(z.wi.x == b.wi.x && z.wi.y == b.wi.y && z.wi.z == b.wi.z && z.pdf == b.pdf) << i;
+    }
     if (!ok_fast) {
       ++agreed_failures;
       continue;
