@@ -222,13 +222,16 @@ Vec3 valid_shading_normal(Vec3 ng, Vec3 ns, Vec3 wo) {
   return normalize(ns * (1 - hi) + ng * hi);
 }
 
+// The frame's normal alone (the Lambert fast path needs no more of it).
+Vec3 local_normal(const ShadingPoint& sp, Vec3 wo) {
+  bool outside = dot(wo, sp.ng) > 0;
+  return valid_shading_normal(outside ? sp.ng : -sp.ng, outside ? sp.ns : -sp.ns, wo);
+}
+
 struct LocalFrame {
   Frame frame;
   bool outside;  // wo is on the side the geometric normal points to
-  LocalFrame(const ShadingPoint& sp, Vec3 wo) : outside(dot(wo, sp.ng) > 0) {
-    Vec3 ng = outside ? sp.ng : -sp.ng, ns = outside ? sp.ns : -sp.ns;
-    frame = Frame(valid_shading_normal(ng, ns, wo));
-  }
+  LocalFrame(const ShadingPoint& sp, Vec3 wo) : frame(local_normal(sp, wo)), outside(dot(wo, sp.ng) > 0) {}
 };
 
 // Cycles' bump shadowing term (Chiang, Li and Burley 2019, "Taming the
@@ -263,12 +266,6 @@ float dielectric_eta(const LocalFrame& f, float ior) { return f.outside ? ior : 
 // checks it.
 bool plain_lambert(const ShadingPoint& sp) {
   return sp.material->kind == MaterialKind::Diffuse && is_black(sp.ns - sp.ns_smooth);
-}
-
-// LocalFrame's normal, without the rest of the frame.
-Vec3 local_normal(const ShadingPoint& sp, Vec3 wo) {
-  bool outside = dot(wo, sp.ng) > 0;
-  return valid_shading_normal(outside ? sp.ng : -sp.ng, outside ? sp.ns : -sp.ns, wo);
 }
 
 Vec3 lambert_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
