@@ -3,7 +3,10 @@
 //   ray_throughput SCENE.gltf [--width W --height H --spp N --threads T]
 //
 // 1. Lantern: a full `path` render through the C API; rays / render seconds
-//    (all the work: sampling, shading, light sampling, film).
+//    (all the work: sampling, shading, light sampling, film). The statistics'
+//    rays include the seen-emission edge probe's (4 a pixel, renderer.cpp),
+//    traced before the render's clock starts; they are taken off here, so
+//    the rays are those the render seconds traced.
 // 2. Raw Embree: the exact rays of a Lantern render of the same image
 //    (recorded through Scene::record_rays, one thread, up to 20M rays) traced
 //    again with nothing but rtcIntersect1 / rtcOccluded1 in a TBB loop on the
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
     renderer.set("integrator", "path").set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
     renderer.render(scene);
     st = renderer.statistics();
-    lantern_mrays = std::max(lantern_mrays, st.rays / st.render_seconds * 1e-6);
+    const double probe_rays = 4.0 * width * height;  // camera.edge_paths is 8 by default: the probe runs
+    lantern_mrays = std::max(lantern_mrays, (double(st.rays) - probe_rays) / st.render_seconds * 1e-6);
   }
 
   // --- 2. raw Embree on the same geometry -------------------------------------
