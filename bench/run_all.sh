@@ -13,7 +13,7 @@ bin="$root/build/bin"
 {
   echo "# Ray throughput: Lantern path (full render) vs raw Embree rtcIntersect1/rtcOccluded1 on Lantern's own rays"
   echo
-  echo "Best of three runs each, all cores. The raw side replays the exact rays a Lantern render of the same image traced (recorded on one thread, up to 20M)."
+  echo "Best of three runs each, all cores. The raw side replays the exact rays a Lantern render of the same image traced (recorded on one thread, up to 20M). Lantern's rays per second are the render's rays over its render seconds; the seen-emission edge probe's rays (4 a pixel, traced before the render clock starts) are not counted."
   echo
   echo "| scene | size | Lantern Mrays/s | raw Embree Mrays/s | Lantern / raw | ray mix |"
   echo "|---|---|---|---|---|---|"
@@ -61,6 +61,8 @@ blender -b --factory-startup --python "$root/bench/blender_addon.py" -- --zip "$
 /usr/bin/python3 "$root/bench/scale.py"
 /usr/bin/python3 "$root/bench/soak.py" 200
 blender -b "$root/scenes/interior.blend" --python "$root/bench/blender_soak.py" -- --zip "$root/build/lantern-blender-addon.zip"
+# issue 2: where a ray's instructions go (Embree's against Lantern's own; callgrind, ~1 min)
+"$root/bench/ray_instructions.sh"
 # issue 6: leaks and memory errors under valgrind (20 renders of the C API soak, ~10 min)
 "$root/bench/valgrind.sh" 20
 if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then "$bin/kdtree_vs_nanoflann" > "$results/kdtree.md"; fi
