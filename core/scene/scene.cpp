@@ -39,8 +39,10 @@ std::string far_away(const std::string& what, Vec3 p) {
 // rays from being made; this costs a few compares per ray.
 bool embree_accepts(Vec3 o, Vec3 d, float tmax) {
   constexpr float kEmbreeLarge = 1.8e18f;
-  return is_finite(o) && is_finite(d) && max_component(vmax(o, -o)) < kEmbreeLarge &&
-         max_component(vmax(d, -d)) < kEmbreeLarge && tmax >= 0;
+  // Each comparison is false for NaN, and Inf is not below the bound: this
+  // rejects non-finite values too. Without branches: every ray passes all six.
+  auto small = [](float v) { return std::abs(v) < kEmbreeLarge; };
+  return small(o.x) & small(o.y) & small(o.z) & small(d.x) & small(d.y) & small(d.z) & (tmax >= 0);
 }
 
 // A vertex attribute at barycentrics (u, w) of the triangle with vertices v.
