@@ -47,14 +47,14 @@ Vec3 PathIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler
     if (hit.is_area_light || depth >= max_depth_) break;  // rect/disk lights have no BSDF
 
     ShadingPoint sp = shading_point(scene, hit);
-    Vec3 wo = -ray.d;
-    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, 1);
+    const BsdfAt bsdf(sp, -ray.d);
+    if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, 1);
 
     const bool roulette = depth + 1 >= rr_depth_;
     Vec2 u_dir = sampler.next_2d();
     Vec2 u_lobe_rr = sampler.next_2d_if(bsdf_chooses_lobe(sp), roulette);
     BsdfSample bs;
-    if (!bsdf_sample(sp, wo, u_dir, u_lobe_rr.x, bs)) break;
+    if (!bsdf.sample(u_dir, u_lobe_rr.x, bs)) break;
     beta *= bs.weight;
     if (is_black(beta)) break;  // a black surface ends the path: nothing more can arrive
     after_delta = bs.delta;

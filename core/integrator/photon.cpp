@@ -189,14 +189,15 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     if (hit.is_area_light) break;
     ShadingPoint sp = shading_point(scene, hit);
     Vec3 wo = -ray.d;
+    const BsdfAt bsdf(sp, wo);
     if (!holds_photons(sp, glossy_threshold_)) {
       // Specular, or glossy too smooth to hold photons: traced on, as a path
       // tracer does, with light sampling where the lobe is not a delta.
-      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, 1);
+      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, 1);
       Vec2 u = sampler.next_2d();
       float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
       BsdfSample bs;
-      if (!bsdf_sample(sp, wo, u, uc, bs)) break;
+      if (!bsdf.sample(u, uc, bs)) break;
       beta *= bs.weight;
       if (is_black(beta)) break;
       after_delta = bs.delta;
@@ -215,7 +216,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
     // points on an emitter by area and is noisy where only a sliver of it
     // matters (a ceiling beside the back of a lamp hung 1 cm below it, as in
     // rooms-10x10); gathering alone is noisy for small lights.
-    L += beta * sample_direct_light(scene, lights(), hit, sp, wo, sampler, counter, set, gather_rays_);
+    L += beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, gather_rays_);
     L += beta * map_radiance(sp, hit.p, wo, false);  // caustics
     // Final gathering: rays sampled by the BSDF (cosine-distributed for
     // Lambert); their hits on photon-holding surfaces read both maps (global
@@ -227,7 +228,7 @@ Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampl
       Vec2 u = sampler.next_2d();
       float uc = bsdf_chooses_lobe(sp) ? sampler.next_1d() : 0;
       BsdfSample bs;
-      if (!bsdf_sample(sp, wo, u, uc, bs)) continue;
+      if (!bsdf.sample(u, uc, bs)) continue;
       Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
       SurfaceHit gh;
       ++counter.rays;

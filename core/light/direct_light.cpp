@@ -6,9 +6,10 @@
 
 namespace lantern {
 
-Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
-                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples) {
-  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d_if(lights.plan_reads_u()), set, glossiness(sp, wo));
+Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const BsdfAt& bsdf,
+                         Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples) {
+  const Vec3 wo = bsdf.wo();
+  lights.plan(hit.p, facing(hit.ng, wo), sampler.next_1d_if(lights.plan_reads_u()), set, glossiness(bsdf.point(), wo));
   ++counter.shading_points;
   counter.lights_on += uint64_t(set.count);
   // The rays go in batches: a batch's lights are chosen (their data
@@ -44,7 +45,7 @@ Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const S
       LightSample ls;
       if (!sample_light(scene, scene.lights()[light[j]], hit.p, u_point[j], ls)) continue;
       float bsdf_density;
-      Vec3 f = bsdf_eval(sp, wo, ls.wi, bsdf_density);
+      Vec3 f = bsdf.eval(ls.wi, bsdf_density);
       if (is_black(f)) continue;
       // The shadow ray runs from the offset origin to the light point itself.
       // Along wi for ls.dist it would end past the light's surface by the

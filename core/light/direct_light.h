@@ -23,15 +23,15 @@ struct RayCounter {
   uint64_t lights_on = 0;       // summed |L_on| over those points
 };
 
-// Reflected direct light towards wo (BSDF and cosine included), from the
+// Reflected direct light towards bsdf.wo() (BSDF and cosine included), from the
 // shadow rays `lights` plans at this point (LightSampler: S rays, split over
 // L_on / L_off or picked by power or by the light BVH), weighted with MIS
 // against `bsdf_samples` BSDF-sampled rays from the same point whose emission
 // the caller counts (weighted by bsdf_emission_weight with the same `set`).
 // With 0 BSDF samples, the full light-sampling estimate. `set` is filled with
 // the plan.
-Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const ShadingPoint& sp,
-                         Vec3 wo, Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples);
+Vec3 sample_direct_light(const Scene& scene, const LightSampler& lights, const SurfaceHit& hit, const BsdfAt& bsdf,
+                         Sampler& sampler, RayCounter& counter, LightSet& set, int bsdf_samples);
 
 // MIS weight of emission that one of `bsdf_samples` BSDF rays (density
 // bsdf_pdf) leaving `from` found at `hit`, against the light sampling the plan

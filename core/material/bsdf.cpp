@@ -268,11 +268,11 @@ bool plain_lambert(const ShadingPoint& sp) {
   return sp.material->kind == MaterialKind::Diffuse && is_black(sp.ns - sp.ns_smooth);
 }
 
-Vec3 lambert_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
+// `n`: local_normal(sp, wo); `lit`: whether wo is above it and the colour
+// not black (else the general path has no lobe to evaluate or pick).
+Vec3 lambert_eval(const ShadingPoint& sp, Vec3 n, bool lit, Vec3 wo, Vec3 wi, float& pdf) {
   pdf = 0;
-  Vec3 n = local_normal(sp, wo);
-  if (dot(wo, n) <= 0) return Vec3(0.0f);             // lo.z
-  if (!(average(sp.base_color) > 0)) return Vec3(0.0f);  // lobes_of: no lobe to pick
+  if (!lit) return Vec3(0.0f);
   if (!reflects(sp, wo, wi)) return Vec3(0.0f);
   float c = dot(wi, n);  // li.z
   if (!(c > 0)) return Vec3(0.0f);
@@ -280,10 +280,8 @@ Vec3 lambert_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
   return sp.base_color * (c * kInvPi);
 }
 
-bool lambert_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
-  Vec3 n = local_normal(sp, wo);
-  if (dot(wo, n) <= 0) return false;
-  if (!(average(sp.base_color) > 0) || !(uc < 1)) return false;  // the general path's lobe choice
+bool lambert_sample(const ShadingPoint& sp, Vec3 n, bool lit, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
+  if (!lit || !(uc < 1)) return false;  // the general path's lobe choice
   s.delta = false;
   s.transmitted = false;
   Vec3 li = cosine_hemisphere(u);
@@ -333,11 +331,23 @@ Vec3 eval_lobes(const ShadingPoint& sp, const FixedWo& o, Vec3 wi, float& pdf) {
   return value;
 }
 
-Vec3 eval_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
-  return plain_lambert(sp) ? lambert_eval(sp, wo, wi, pdf) : eval_lobes(sp, FixedWo(sp, wo), wi, pdf);
+}  // namespace
+
+BsdfAt::BsdfAt(const ShadingPoint& sp, Vec3 wo) : sp_(sp), wo_(wo), lambert_(plain_lambert(sp)) {
+  if (lambert_) {
+    n_ = local_normal(sp, wo);
+    // lo.z not <= 0 (as the general path tests it); lobes_of has a lobe to pick.
+    lit_ = !(dot(wo, n_) <= 0) && average(sp.base_color) > 0;
+  }
 }
 
-}  // namespace
+Vec3 BsdfAt::eval(Vec3 wi, float& pdf) const {
+  return lambert_ ? lambert_eval(sp_, n_, lit_, wo_, wi, pdf) : eval_lobes(sp_, FixedWo(sp_, wo_), wi, pdf);
+}
+
+bool BsdfAt::sample(Vec2 u, float uc, BsdfSample& s) const {
+  return lambert_ ? lambert_sample(sp_, n_, lit_, wo_, u, uc, s) : bsdf_sample_all_lobes(sp_, wo_, u, uc, s);
+}
 
 void bsdf_eval_directions(const ShadingPoint& sp, Vec3 wo, const Vec3* wi, int count, Vec3* f) {
   const FixedWo o(sp, wo);
@@ -353,16 +363,16 @@ float glossiness(const ShadingPoint& sp, Vec3 wo) {
 
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   float pdf;
-  return eval_lobes(sp, wo, wi, pdf);
+  return BsdfAt(sp, wo).eval(wi, pdf);
 }
 
 float bsdf_pdf(const ShadingPoint& sp, Vec3 wo, Vec3 wi) {
   float pdf;
-  eval_lobes(sp, wo, wi, pdf);
+  BsdfAt(sp, wo).eval(wi, pdf);
   return pdf;
 }
 
-Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return eval_lobes(sp, wo, wi, pdf); }
+Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) { return BsdfAt(sp, wo).eval(wi, pdf); }
 
 bool bsdf_chooses_lobe(const ShadingPoint& sp) { return sp.material->kind != MaterialKind::Diffuse; }
 
@@ -371,7 +381,7 @@ Vec3 bsdf_eval_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec3 wi, float& pdf) {
 }
 
 bool bsdf_sample(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {
-  return plain_lambert(sp) ? lambert_sample(sp, wo, u, uc, s) : bsdf_sample_all_lobes(sp, wo, u, uc, s);
+  return BsdfAt(sp, wo).sample(u, uc, s);
 }
 
 bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, BsdfSample& s) {

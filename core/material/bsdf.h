@@ -55,6 +55,28 @@ struct ShadingPoint {
   }
 };
 
+// The BSDF at a shading point seen from wo, for a vertex's evaluations and
+// sample: what depends on wo alone is found once. For plain Lambert (most
+// walls) that is the frame's normal and whether wo sees the lobe, a third
+// of an evaluation when each call worked it out again (two shadow rays and
+// a bounce a vertex). Other materials still set up their lobes per call.
+// Values are bsdf_eval's and bsdf_sample's, which go through it.
+class BsdfAt {
+ public:
+  BsdfAt(const ShadingPoint& sp, Vec3 wo);  // sp must outlive it
+  const ShadingPoint& point() const { return sp_; }
+  Vec3 wo() const { return wo_; }
+  Vec3 eval(Vec3 wi, float& pdf) const;  // as bsdf_eval(sp, wo, wi, pdf)
+  bool sample(Vec2 u, float uc, BsdfSample& out) const;  // as bsdf_sample(sp, wo, u, uc, out)
+
+ private:
+  const ShadingPoint& sp_;
+  Vec3 wo_;
+  bool lambert_;
+  Vec3 n_;            // Lambert: local_normal(sp, wo)
+  bool lit_ = false;  // Lambert: wo above n_ and a colour to reflect
+};
+
 // f(wo, wi) * |cos(ns, wi)| of the non-delta lobes; 0 for delta lobes.
 Vec3 bsdf_eval(const ShadingPoint& sp, Vec3 wo, Vec3 wi);
 // bsdf_eval for many directions against one wo, into f[0..count): the frame

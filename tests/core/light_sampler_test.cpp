@@ -70,7 +70,7 @@ Moments estimate(const Scene& scene, const LightSampler& lights, const SurfaceHi
     Sampler sampler(seed, uint32_t(i), 7, 0);
     RayCounter counter;
     LightSet set;
-    double v = luminance(sample_direct_light(scene, lights, hit, sp, wo, sampler, counter, set, 0));
+    double v = luminance(sample_direct_light(scene, lights, hit, BsdfAt(sp, wo), sampler, counter, set, 0));
     s += v;
     s2 += v * v;
   }
