@@ -155,7 +155,9 @@ bool LightSampler::choose(const LightSet& set, int k, float u, uint32_t& light, 
         break;
     }
   }
-  expected = expected_rays(set, light);
+  // Every choice above is outside L_on (sample_excluding and the uniform
+  // share skip its ids; power, uniform and bvh choose only when L_on is empty).
+  expected = off_expected_rays(set, light);
   return expected > 0;
 }
 
@@ -172,6 +174,10 @@ float LightSampler::expected_rays(const LightSet& set, uint32_t light) const {
     int j = int(it - set.id);
     return set.stratified ? float(set.rays[j]) : set.rays_on * set.pick[j];
   }
+  return off_expected_rays(set, light);
+}
+
+float LightSampler::off_expected_rays(const LightSet& set, uint32_t light) const {
   const float off = set.off_expected;
   if (off == 0) return 0;
   float pmf = 0;

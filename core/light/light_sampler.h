@@ -81,6 +81,9 @@ class LightSampler {
   size_t bytes() const;
 
  private:
+  // expected_rays of a light known to be outside L_on.
+  float off_expected_rays(const LightSet& set, uint32_t light) const;
+
   const Scene& scene_;
   LightParams params_;
   std::unique_ptr<LightIdMap> ids_;
