@@ -205,11 +205,25 @@ TEST(Bsdf, LambertFastPathMatchesTheGeneralOne) {
     Vec3 f_fast = bsdf_eval(sp, wo, wi, pdf_fast), f_all = bsdf_eval_all_lobes(sp, wo, wi, pdf_all);
     ASSERT_EQ(pdf_fast, pdf_all) << i;
     ASSERT_TRUE(f_fast.x == f_all.x && f_fast.y == f_all.y && f_fast.z == f_all.z) << i;
+    // One BsdfAt for a vertex's several directions, as direct light uses it.
+    const BsdfAt at(sp, wo);
+    for (int k = 0; k < 3; ++k) {
+      Vec3 w = k == 0 ? wi : direction();
+      float p_at = -1, p_all = -1;
+      Vec3 f_at = at.eval(w, p_at), f_ref = bsdf_eval_all_lobes(sp, wo, w, p_all);
+      ASSERT_EQ(p_at, p_all) << i << " " << k;
+      ASSERT_TRUE(f_at.x == f_ref.x && f_at.y == f_ref.y && f_at.z == f_ref.z) << i << " " << k;
+    }
     Vec2 u{U(rng), U(rng)};
     float uc = U(rng);
     BsdfSample a, b;
     bool ok_fast = bsdf_sample(sp, wo, u, uc, a), ok_all = bsdf_sample_all_lobes(sp, wo, u, uc, b);
     ASSERT_EQ(ok_fast, ok_all) << i;
+    BsdfSample c;
+    ASSERT_EQ(at.sample(u, uc, c), ok_all) << i;  // after its evaluations
+    if (ok_all) {
+      ASSERT_TRUE(c.wi.x == b.wi.x && c.wi.y == b.wi.y && c.wi.z == b.wi.z && c.pdf == b.pdf) << i;
+    }
     // Diffuse does not choose a lobe: any uc, 0 included, samples the same.
     ASSERT_FALSE(bsdf_chooses_lobe(sp));
     BsdfSample z;
