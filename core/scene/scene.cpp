@@ -536,7 +536,6 @@ void Scene::build_bvh() {
   stats_.bytes += textures_->bytes();
 }
 
-
 bool Scene::intersect(const Ray& ray, SurfaceHit& hit) const {
   if (ray_log_) ray_log_->push_back({ray.o, ray.d, ray.tmax, false});
   if (!embree_accepts(ray.o, ray.d, ray.tmax)) return false;
