@@ -11,6 +11,11 @@
 //    (recorded through Scene::record_rays, one thread, up to 20M rays) traced
 //    again with nothing but rtcIntersect1 / rtcOccluded1 in a TBB loop on the
 //    same threads: the ceiling a renderer on Embree's single-ray API can reach.
+// 3. Raw Embree packets, for reference: the same rays, shadow and other rays
+//    apart, eight consecutive ones of a kind per rtcOccluded8 / rtcIntersect8.
+//    What traversal would cost a renderer that traced its paths eight
+//    abreast (neighbouring paths' rays of one depth are about as coherent as
+//    these), were its shading free.
 // Best of three runs each. Prints a markdown table row; the target is
 // Lantern >= 50% of raw Embree.
 #include <embree3/rtcore.h>
@@ -126,10 +131,51 @@ int main(int argc, char** argv) {
   raw_seconds = std::min(raw_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   double raw_mrays = rays.size() / raw_seconds * 1e-6;
+
+  // --- 3. raw Embree, eight rays a packet -------------------------------------
+  std::vector<RecordedRay> by_kind[2];  // [0] closest hit, [1] shadow; each in recorded order
+  for (const RecordedRay& s : rays) by_kind[s.shadow].push_back(s);
+  double packet_seconds = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    auto t0 = Clock::now();
+    for (int kind = 0; kind < 2; ++kind) {
+      const std::vector<RecordedRay>& list = by_kind[kind];
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, (list.size() + 7) / 8, 512), [&](const tbb::blocked_range<size_t>& r) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        uint64_t local = 0;
+        for (size_t p = r.begin(); p != r.end(); ++p) {
+          alignas(32) int valid[8];
+          alignas(32) RTCRayHit8 q;
+          for (int k = 0; k < 8; ++k) {
+            const size_t i = std::min(8 * p + k, list.size() - 1);
+            const RecordedRay& s = list[i];
+            valid[k] = 8 * p + k < list.size() ? -1 : 0;
+            q.ray.org_x[k] = s.o.x, q.ray.org_y[k] = s.o.y, q.ray.org_z[k] = s.o.z;
+            q.ray.dir_x[k] = s.d.x, q.ray.dir_y[k] = s.d.y, q.ray.dir_z[k] = s.d.z;
+            q.ray.tnear[k] = 0, q.ray.tfar[k] = s.tmax, q.ray.time[k] = 0;
+            q.ray.mask[k] = 0xffffffffu, q.ray.id[k] = 0, q.ray.flags[k] = 0;
+            q.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          }
+          if (kind == 1) {
+            rtcOccluded8(valid, rs, &ctx, &q.ray);
+            for (int k = 0; k < 8; ++k) local += valid[k] && q.ray.tfar[k] < 0;
+          } else {
+            rtcIntersect8(valid, rs, &ctx, &q);
+            for (int k = 0; k < 8; ++k) local += valid[k] && q.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+          }
+        }
+        hits += local;
+      });
+    }
+    packet_seconds = std::min(packet_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  double packet_mrays = rays.size() / packet_seconds * 1e-6;
   size_t shadow = 0;
   for (const RecordedRay& s : rays) shadow += s.shadow;
-  std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) |\n", path.substr(path.find_last_of('/') + 1).c_str(),
-              width, height, spp, lantern_mrays, raw_mrays, 100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size());
+  std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) | %.2f (%.0f%%) |\n",
+              path.substr(path.find_last_of('/') + 1).c_str(), width, height, spp, lantern_mrays, raw_mrays,
+              100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size(), packet_mrays, 100 * lantern_mrays / packet_mrays);
   rtcReleaseScene(rs);
   return hits.load() == 0;  // something must have been hit, or the comparison means nothing
 }
