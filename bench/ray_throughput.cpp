@@ -13,9 +13,9 @@
 //    same threads: the ceiling a renderer on Embree's single-ray API can reach.
 // 3. Raw Embree packets, for reference: the same rays, shadow and other rays
 //    apart, eight consecutive ones of a kind per rtcOccluded8 / rtcIntersect8.
-//    What traversal would cost a renderer that traced its paths eight
-//    abreast (neighbouring paths' rays of one depth are about as coherent as
-//    these), were its shading free.
+//    About what traversal would cost a renderer that traced its paths eight
+//    abreast, were its shading free (these consecutive rays stand in for
+//    neighbouring paths' rays of one depth; their coherence may differ).
 // Best of three runs each. Prints a markdown table row; the target is
 // Lantern >= 50% of raw Embree.
 #include <embree3/rtcore.h>
@@ -171,8 +171,7 @@ int main(int argc, char** argv) {
     packet_seconds = std::min(packet_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   double packet_mrays = rays.size() / packet_seconds * 1e-6;
-  size_t shadow = 0;
-  for (const RecordedRay& s : rays) shadow += s.shadow;
+  const size_t shadow = by_kind[1].size();
   std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) | %.2f (%.0f%%) |\n",
               path.substr(path.find_last_of('/') + 1).c_str(), width, height, spp, lantern_mrays, raw_mrays,
               100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size(), packet_mrays, 100 * lantern_mrays / packet_mrays);
