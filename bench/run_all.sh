@@ -13,7 +13,7 @@ bin="$root/build/bin"
 {
   echo "# Ray throughput: Lantern path (full render) vs raw Embree rtcIntersect1/rtcOccluded1 on Lantern's own rays"
   echo
-  echo "Best of three runs each, all cores. The raw side replays the exact rays a Lantern render of the same image traced (recorded on one thread, up to 20M). Lantern's rays per second are the render's rays over its render seconds; the seen-emission edge probe's rays (4 a pixel, traced before the render clock starts) are not counted. The last column, for reference, traces the same rays with rtcIntersect8 / rtcOccluded8, eight consecutive rays of a kind a packet: the traversal cost of a renderer that traced eight paths abreast (Lantern / that in brackets)."
+  echo "Best of three runs each, all cores. The raw side replays the exact rays a Lantern render of the same image traced (recorded on one thread, up to 20M). Lantern's rays per second are the render's rays over its render seconds; the seen-emission edge probe's rays (4 a pixel, traced before the render clock starts) are not counted. The last column, for reference, traces the same rays with rtcIntersect8 / rtcOccluded8, eight consecutive rays of a kind a packet: about the traversal cost of a renderer that traced eight paths abreast, these rays standing in for neighbouring paths' rays of one depth, whose coherence may differ (Lantern / that in brackets)."
   echo
   echo "| scene | size | Lantern Mrays/s | raw Embree Mrays/s | Lantern / raw | ray mix | raw Embree, 8-ray packets, Mrays/s |"
   echo "|---|---|---|---|---|---|---|"
