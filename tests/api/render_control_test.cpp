@@ -29,7 +29,10 @@ TEST(RenderControl, ProgressThenCancelLeavesAValidImage) {
   r.render_async(s);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   LTNProgress p = r.progress();
-  for (int i = 0; i < 200 && p.phase != LTN_PHASE_RENDER; ++i) {  // a slow (sanitizer) build may still be preparing
+  // A slow (sanitizer) build may still be preparing, and on a loaded machine
+  // the first tile may not have finished: samples count whole tiles. Wait up
+  // to 10 s for both, so the asserts below test the counters, not the clock.
+  for (int i = 0; i < 200 && (p.phase != LTN_PHASE_RENDER || p.samples == 0); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     p = r.progress();
   }
