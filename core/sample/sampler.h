@@ -81,11 +81,11 @@ inline float u32_to_unit_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; } 
 
 // The scramble seeds of one pixel's dimensions, kept for its next samples.
 // Each dimension's three seeds are hashes of the pixel and the dimension
-// alone, not of the sample index, so every sample of a pixel would hash
-// the same ones again: that was a third of the
-// sampler's multiplies and the start of each value's dependency chain. A
-// Sampler given a cache fills it as its dimensions are first reached and
-// reads it after; the values are the same either way.
+// alone, not of the sample index, so every sample of a pixel would hash the
+// same ones again: that was a third of the sampler's multiplies and the
+// start of each value's dependency chain. A Sampler given a cache fills it
+// as its dimensions are first reached and reads it after; the values are
+// the same either way.
 struct SeedCache {
   static constexpr uint32_t kDimensions = 64;  // a path of ~12 bounces; deeper dimensions are hashed as before
   uint32_t pixel_seed = 0;
