@@ -7,24 +7,7 @@ lantern=$1
 scenes=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-
-# expect CODE-PATTERN MESSAGE-PATTERN -- command...
-expect() {
-  local want_code=$1 want_msg=$2
-  shift 3
-  local out code
-  out=$("$@" 2>&1)
-  code=$?
-  if [[ ! $code =~ ^($want_code)$ ]] || ! grep -qE -- "$want_msg" <<<"$out"; then
-    echo "FAIL: $* -> exit $code, wanted $want_code and /$want_msg/; output:"
-    echo "$out" | head -5
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
+source "$(dirname "$0")/expect.sh"
 
 printf '{"asset": {"version": "2.0"' > "$tmp/broken.gltf"
 printf 'not json at all' > "$tmp/garbage.gltf"
@@ -59,10 +42,12 @@ expect 1 "unknown integrator|not one of" -- "$lantern" render "$ok" -o "$tmp/o.p
 expect 1 "no image format|cannot write" -- "$lantern" render "$ok" -o "$tmp/o.unknownext" --spp 1 --width 8
 expect 1 "no camera named" -- "$lantern" render "$ok" -o "$tmp/o.png" --camera Nope
 expect 2 "needs a SCENE" -- "$lantern" render -o "$tmp/o.png"
-expect 105|106|107|108|109|2 "." -- "$lantern" render "$ok" -o "$tmp/o.png" --width -5
+# CLI11's argument errors exit 105-109; the bounds are the C API's parameter ranges.
+expect "10[5-9]" "--width: Value -5 not in range 1 to 1048576" -- "$lantern" render "$ok" -o "$tmp/o.png" --width -5
+expect "10[5-9]" "--spp: Value -1 not in range 0 to" -- "$lantern" render "$ok" -o "$tmp/o.png" --spp -1
+expect "10[5-9]" "--seed: Value x not in range 0 to 4294967295" -- "$lantern" render "$ok" -o "$tmp/o.png" --seed x
 expect 0 "spp" -- "$lantern" render --help-params
 expect 0 "triangles" -- "$lantern" info "$ok"
 expect 0 "1 x 1" -- "$lantern" render "$ok" -o "$tmp/tiny.exr" --spp 1 --width 1 --height 1
 
-echo "$passes passed, $failures failed"
-[[ $failures -eq 0 ]]
+expect_summary

@@ -13,6 +13,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -151,6 +153,17 @@ void print_params() {
     std::printf("  %-16s %-7s default %-6s %s\n", info.name,
                 info.type == LTN_TYPE_INT ? "int" : info.type == LTN_TYPE_FLOAT ? "float" : info.type == LTN_TYPE_BOOL ? "on|off" : "string",
                 info.default_value, info.description);
+}
+
+// The C API's range of a renderer parameter, for the options that set one:
+// a bad value is refused with the same bounds `--set` would give (CLI11's
+// own "positive number" check printed the largest double as the bound).
+CLI::Range param_range(const char* name) {
+  LTNParameterInfo info;
+  for (int i = 0; ltnGetParameterInfo(i, &info); ++i)
+    if (std::strcmp(info.name, name) == 0)
+      return info.type == LTN_TYPE_INT ? CLI::Range((long long)info.min, (long long)info.max) : CLI::Range(info.min, info.max);
+  throw std::logic_error(std::string("no renderer parameter ") + name);  // a typo here, caught by cli_bad_input
 }
 
 // Loads and commits a glTF scene; prints the error and returns NULL on failure.
@@ -324,13 +337,13 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "render a glTF scene to an image");
   render->add_option("scene", ro.scene, "glTF 2.0 file (.gltf or .glb)");
   render->add_option("-o,--output", ro.output, "output image: .exr (linear float) or .png (sRGB)");
-  render->add_option("--spp", ro.spp, "samples per pixel (default 16)")->check(CLI::NonNegativeNumber);
-  render->add_option("--time", ro.time, "render for this many seconds (samples unlimited unless --spp)")->check(CLI::NonNegativeNumber);
-  render->add_option("--width", ro.width, "image width (default 640, or from --height and the camera aspect)")->check(CLI::PositiveNumber);
-  render->add_option("--height", ro.height, "image height (default from the width and the camera aspect)")->check(CLI::PositiveNumber);
+  render->add_option("--spp", ro.spp, "samples per pixel (default 16)")->check(param_range("spp"));
+  render->add_option("--time", ro.time, "render for this many seconds (samples unlimited unless --spp)")->check(param_range("time_limit"));
+  render->add_option("--width", ro.width, "image width (default 640, or from --height and the camera aspect)")->check(param_range("width"));
+  render->add_option("--height", ro.height, "image height (default from the width and the camera aspect)")->check(param_range("height"));
   render->add_option("--integrator", ro.integrator, "light transport algorithm: photon (default) or path");
-  render->add_option("--seed", ro.seed, "random seed")->check(CLI::NonNegativeNumber);
-  render->add_option("--threads", ro.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  render->add_option("--seed", ro.seed, "random seed")->check(param_range("seed"));
+  render->add_option("--threads", ro.threads, "worker threads (0 = all cores)")->check(param_range("threads"));
   render->add_option("--camera", ro.camera, "camera node or camera name in the file (default: the first)");
   render->add_option("--set", ro.sets, "set a renderer parameter: name=value (see --help-params)");
   render->add_flag("--help-params", help_params, "list every renderer parameter with its default and meaning");
