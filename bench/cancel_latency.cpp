@@ -9,20 +9,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: cancel_latency SCENE.gltf [TRIALS] [INTEGRATOR]\n");
-    return 2;
-  }
-  int trials = argc > 2 ? std::atoi(argv[2]) : 20;
-  const char* integrator = argc > 3 ? argv[3] : "path";
+#include "bench_main.h"
+
+namespace {
+
+int measure(const std::string& path, int trials, const std::string& integrator) {
   lantern_api::Device device;
   lantern_api::Scene scene(device);
-  scene.load_gltf(argv[1]);
+  scene.load_gltf(path);
   scene.commit();
   std::vector<std::pair<double, int>> ms;  // latency, phase at the cancel
   for (int i = 0; i < trials; ++i) {
@@ -38,8 +36,20 @@ int main(int argc, char** argv) {
     ltnGetError(nullptr);
   }
   std::sort(ms.begin(), ms.end());
-  const char* name = std::strrchr(argv[1], '/') ? std::strrchr(argv[1], '/') + 1 : argv[1];
-  std::printf("| cancel latency | %s, %s | %d trials | median %.2f ms | max %.2f ms (phase %d) | target 50 ms |\n", name,
-              integrator, trials, ms[ms.size() / 2].first, ms.back().first, ms.back().second);
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  std::printf("| cancel latency | %s, %s | %d trials | median %.2f ms | max %.2f ms (phase %d) | target 50 ms |\n", name.c_str(),
+              integrator.c_str(), trials, ms[ms.size() / 2].first, ms.back().first, ms.back().second);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"How fast a render stops after ltnCancel (target: within 50 ms)", "cancel_latency"};
+  std::string path, integrator = "path";
+  int trials = 20;
+  app.add_option("scene", path, "glTF scene")->required();
+  app.add_option("trials", trials, "cancels to time")->check(CLI::Range(1, 100000));
+  app.add_option("integrator", integrator, "path or photon");
+  return lantern_bench::run(app, argc, argv, [&] { return measure(path, trials, integrator); });
 }

@@ -11,7 +11,9 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 
+#include "bench_main.h"
 #include "io/gltf_loader.h"
 #include "photon/kdtree.h"
 #include "photon/photon_tracer.h"
@@ -31,8 +33,9 @@ using Nano = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<fl
 
 static double secs(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-int main(int argc, char** argv) {
-  std::string path = argc > 1 ? argv[1] : std::string(LANTERN_SCENES_DIR) + "/cornell-glass.gltf";
+namespace {
+
+int measure(const std::string& path) {
   RTCDevice dev = rtcNewDevice("verbose=0");
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
@@ -107,4 +110,13 @@ int main(int argc, char** argv) {
   }
   rtcReleaseDevice(dev);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Lantern's photon kd-tree against nanoflann on the same photons", "kdtree_vs_nanoflann"};
+  std::string path = std::string(LANTERN_SCENES_DIR) + "/cornell-glass.gltf";
+  app.add_option("scene", path, "glTF scene whose photons are indexed")->capture_default_str();
+  return lantern_bench::run(app, argc, argv, [&] { return measure(path); });
 }

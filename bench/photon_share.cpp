@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bench_main.h"
 #include "io/gltf_loader.h"
 #include "material/bsdf.h"
 #include "photon/importance.h"
@@ -46,17 +47,8 @@ double share_inside(const KdTree<Photon>& map, const KdTree<OraclePoint>& oracle
       [](size_t a, size_t b) { return a + b; });
   return double(inside) / double(map.size());
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: photon_share SCENE.gltf [N]\n");
-    return 2;
-  }
-  std::string path = argv[1];
-  uint64_t n = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000000;
-  float eps = argc > 3 ? float(std::atof(argv[3])) : 0.01f;  // the product default (photon.eps)
-  bool discard = argc > 4 && std::string(argv[4]) == "discard";
+int measure(const std::string& path, uint64_t n, float eps, bool discard) {
   const int width = 256, height = 192;
   RTCDevice dev = rtcNewDevice("verbose=0");
   SceneDesc desc;
@@ -127,4 +119,18 @@ int main(int argc, char** argv) {
   row("importance, lights guided, no normal filter (paper's density)", driven_leaky);
   rtcReleaseDevice(dev);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Share of stored photons where the camera sees or gathers from", "photon_share"};
+  std::string path, deposition = "clamp";
+  uint64_t n = 1000000;
+  float eps = 0.01f;  // the product default (photon.eps)
+  app.add_option("scene", path, "glTF scene")->required();
+  app.add_option("trajectories", n, "photon trajectories")->check(CLI::Range(uint64_t(1), uint64_t(1) << 34));
+  app.add_option("eps", eps, "importance threshold (photon.eps)")->check(CLI::Range(0.0f, 1.0f));
+  app.add_option("deposition", deposition, "clamp or discard")->check(CLI::IsMember({"clamp", "discard"}));
+  return lantern_bench::run(app, argc, argv, [&] { return measure(path, n, eps, deposition == "discard"); });
 }

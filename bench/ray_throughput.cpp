@@ -27,9 +27,11 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench_main.h"
 #include "io/gltf_loader.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -37,22 +39,9 @@
 using namespace lantern;
 using Clock = std::chrono::steady_clock;
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: ray_throughput SCENE.gltf [--width W] [--height H] [--spp N] [--threads T]\n");
-    return 2;
-  }
-  std::string path = argv[1];
-  int width = 256, height = 192, spp = 64, threads = 0;
-  for (int i = 2; i + 1 < argc; i += 2) {
-    std::string a = argv[i];
-    int v = std::atoi(argv[i + 1]);
-    if (a == "--width") width = v;
-    else if (a == "--height") height = v;
-    else if (a == "--spp") spp = v;
-    else if (a == "--threads") threads = v;
-  }
+namespace {
 
+int measure(const std::string& path, int width, int height, int spp, int threads) {
   // --- 1. Lantern through the C API ------------------------------------------
   lantern_api::Device device;
   lantern_api::Scene scene(device);
@@ -171,10 +160,26 @@ int main(int argc, char** argv) {
     packet_seconds = std::min(packet_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   double packet_mrays = rays.size() / packet_seconds * 1e-6;
+  // Something must have been hit, or the comparison means nothing.
+  if (hits.load() == 0) throw std::runtime_error("no ray hit anything in " + path + ": nothing to compare");
   const size_t shadow = by_kind[1].size();
   std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) | %.2f (%.0f%%) |\n",
               path.substr(path.find_last_of('/') + 1).c_str(), width, height, spp, lantern_mrays, raw_mrays,
               100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size(), packet_mrays, 100 * lantern_mrays / packet_mrays);
   rtcReleaseScene(rs);
-  return hits.load() == 0;  // something must have been hit, or the comparison means nothing
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Lantern's path-traced rays per second against raw Embree on the same scene and rays", "ray_throughput"};
+  std::string path;
+  int width = 256, height = 192, spp = 64, threads = 0;
+  app.add_option("scene", path, "glTF scene")->required();
+  app.add_option("--width", width, "image width")->check(CLI::Range(1, 16384));
+  app.add_option("--height", height, "image height")->check(CLI::Range(1, 16384));
+  app.add_option("--spp", spp, "samples per pixel")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--threads", threads, "threads, both sides (0 = all cores)")->check(CLI::NonNegativeNumber);
+  return lantern_bench::run(app, argc, argv, [&] { return measure(path, width, height, spp, threads); });
 }

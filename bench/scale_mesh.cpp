@@ -8,21 +8,33 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
-static double peak_mib() {
+#include "bench_main.h"
+
+namespace {
+
+double peak_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_maxrss) / 1024.0;
 }
 
-static double since(std::chrono::steady_clock::time_point t) {
+double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-int main(int argc, char** argv) {
-  const double wanted = argc > 1 ? std::atof(argv[1]) : 1e7;
+// The C API's error as an exception, for lantern_bench::run to report.
+void check(LTNError e, const char* what) {
+  if (e == LTN_ERROR_NONE) return;
+  const char* m = nullptr;
+  ltnGetError(&m);
+  throw std::runtime_error(std::string(what) + ": " + (m ? m : "failed"));
+}
+
+int measure(double wanted) {
   const int n = int(std::sqrt(wanted / 2));  // n x n quads, 2 triangles each
   std::vector<float> pos;
   std::vector<uint32_t> idx;
@@ -48,7 +60,7 @@ int main(int argc, char** argv) {
   ltnSetMeshBuffer(mesh, LTN_BUFFER_POSITION, pos.data(), pos.size() / 3);
   ltnSetMeshBuffer(mesh, LTN_BUFFER_INDEX, idx.data(), idx.size() / 3);
   ltnSetInt(mesh, "material", 0);
-  ltnCommit(mesh);
+  check(ltnCommit(mesh), "mesh commit");
   ltnSceneAttachMesh(s, mesh);
   LTNLight l = ltnNewLight(dev, "rect");
   ltnSetFloat3(l, "position", 0, 3, 0);
@@ -61,24 +73,29 @@ int main(int argc, char** argv) {
   pos = {};
   idx = {};
   auto t0 = std::chrono::steady_clock::now();
-  if (ltnCommit(s) != LTN_ERROR_NONE) {
-    const char* e = nullptr;
-    ltnGetError(&e);
-    std::fprintf(stderr, "scale_mesh: %s\n", e ? e : "commit failed");
-    return 1;
-  }
+  check(ltnCommit(s), "scene commit");
   double commit = since(t0);
   LTNRenderer r = ltnNewRenderer(dev);
   ltnSetInt(r, "width", 64);
   ltnSetInt(r, "height", 48);
   ltnSetInt(r, "spp", 1);
-  ltnCommit(r);
+  check(ltnCommit(r), "renderer commit");
   t0 = std::chrono::steady_clock::now();
-  ltnRender(r, s);
+  check(ltnRender(r, s), "render");
   double render = since(t0);
   LTNSceneInfo info;
   ltnGetSceneInfo(s, &info);
   std::printf("triangles,commit_s,render_s,peak_mib\n%llu,%.3f,%.3f,%.1f\n", (unsigned long long)info.triangles, commit,
               render, peak_mib());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"A grid of N triangles under a rect light, built from buffers through the C API (CSV on stdout)", "scale_mesh"};
+  double wanted = 1e7;
+  // At least one quad; at most what 32-bit vertex indices of the grid can address.
+  app.add_option("triangles", wanted, "triangles wanted (rounded to a square grid of quads)")->check(CLI::Range(2.0, 8.0e9));
+  return lantern_bench::run(app, argc, argv, [&] { return measure(wanted); });
 }

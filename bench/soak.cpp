@@ -6,9 +6,10 @@
 #include <lantern/lantern.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
+
+#include "bench_main.h"
 
 static double rss_mib() {
   std::ifstream f("/proc/self/statm");
@@ -17,19 +18,16 @@ static double rss_mib() {
   return double(resident) * 4096.0 / (1 << 20);
 }
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: soak SCENE.gltf [RENDERS]\n");
-    return 2;
-  }
-  const int renders = argc > 2 ? std::atoi(argv[2]) : 200;
+namespace {
+
+int soak(const std::string& path, int renders) {
   const char* integrators[] = {"path", "photon"};
   const char* samplers[] = {"photon-guided", "power", "bvh"};
   std::printf("render,integrator,sampler,rss_mib\n");
   for (int i = 0; i < renders; ++i) {
     LTNDevice d = ltnNewDevice();
     LTNScene s = ltnNewScene(d);
-    if (ltnSceneLoadGLTF(s, argv[1], nullptr) != LTN_ERROR_NONE || ltnCommit(s) != LTN_ERROR_NONE) {
+    if (ltnSceneLoadGLTF(s, path.c_str(), nullptr) != LTN_ERROR_NONE || ltnCommit(s) != LTN_ERROR_NONE) {
       const char* m = nullptr;
       ltnGetError(&m);
       std::fprintf(stderr, "soak: %s\n", m ? m : "cannot load the scene");
@@ -58,4 +56,15 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Many renders in one process through the C API; resident memory after each (CSV on stdout)", "soak"};
+  std::string path;
+  int renders = 200;
+  app.add_option("scene", path, "glTF scene")->required();
+  app.add_option("renders", renders, "renders")->check(CLI::Range(1, 1000000));
+  return lantern_bench::run(app, argc, argv, [&] { return soak(path, renders); });
 }
