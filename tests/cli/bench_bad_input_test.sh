@@ -23,6 +23,11 @@ expect "10[5-9]" "not in range" -- "$bin/cancel_latency" "$tmp/nope.gltf" 0
 expect "10[5-9]" "not in range" -- "$bin/photon_share" "$tmp/nope.gltf" 1000 2.5
 expect "10[5-9]" "not in|clamp" -- "$bin/photon_share" "$tmp/nope.gltf" 1000 0.01 smear
 expect "10[5-9]" "not in range" -- "$bin/soak" "$tmp/nope.gltf" -4
+# Built only where libnanoflann-dev is installed (bench/run_all.sh installs it).
+if [[ -x "$bin/kdtree_vs_nanoflann" ]]; then
+  expect 0 "Usage: kdtree_vs_nanoflann" -- "$bin/kdtree_vs_nanoflann" --help
+  expect 1 "^kdtree_vs_nanoflann: cannot open" -- "$bin/kdtree_vs_nanoflann" "$tmp/nope.gltf"
+fi
 expect 0 "Usage: scale_mesh" -- "$bin/scale_mesh" --help
 expect "10[5-9]" "not in range" -- "$bin/scale_mesh" lots
 expect "10[5-9]" "not in range" -- "$bin/scale_mesh" 1
