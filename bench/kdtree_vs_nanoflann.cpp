@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -36,7 +37,9 @@ static double secs(Clock::time_point t) { return std::chrono::duration<double>(C
 namespace {
 
 int measure(const std::string& path) {
-  RTCDevice dev = rtcNewDevice("verbose=0");
+  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
+  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  RTCDevice dev = device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
   Scene scene(dev, desc, Warnings{});
@@ -108,7 +111,6 @@ int measure(const std::string& path) {
     if (std::abs(checksum_a - checksum_b) > 1e-3 * std::max(1.0, checksum_b))
       std::fprintf(stderr, "warning: result checksums differ (%.6f vs %.6f)\n", checksum_a, checksum_b);
   }
-  rtcReleaseDevice(dev);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "bench_main.h"
@@ -50,7 +51,9 @@ double share_inside(const KdTree<Photon>& map, const KdTree<OraclePoint>& oracle
 
 int measure(const std::string& path, uint64_t n, float eps, bool discard) {
   const int width = 256, height = 192;
-  RTCDevice dev = rtcNewDevice("verbose=0");
+  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
+  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  RTCDevice dev = device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
   Scene scene(dev, desc, Warnings{});
@@ -117,7 +120,6 @@ int measure(const std::string& path, uint64_t n, float eps, bool discard) {
   row("importance, lights guided (default)", driven);
   row("importance, lights by power (paper)", driven_by_power);
   row("importance, lights guided, no normal filter (paper's density)", driven_leaky);
-  rtcReleaseDevice(dev);
   return 0;
 }
 

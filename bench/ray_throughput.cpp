@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -60,7 +61,9 @@ int measure(const std::string& path, int width, int height, int spp, int threads
   }
 
   // --- 2. raw Embree on the same geometry -------------------------------------
-  RTCDevice rtc = rtcNewDevice("verbose=0");
+  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
+  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> raw_device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  RTCDevice rtc = raw_device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);
   Scene core(rtc, desc, Warnings{});
@@ -80,7 +83,8 @@ int measure(const std::string& path, int width, int height, int spp, int threads
     core.record_rays(nullptr);
   }
   // Trace them again with nothing but Embree.
-  RTCScene rs = rtcNewScene(rtc);
+  const std::unique_ptr<RTCSceneTy, void (*)(RTCScene)> raw_scene(rtcNewScene(rtc), rtcReleaseScene);
+  RTCScene rs = raw_scene.get();
   RTCGeometry g = rtcNewGeometry(rtc, RTC_GEOMETRY_TYPE_TRIANGLE);
   std::vector<Vec3> P = core.positions();
   rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, P.data(), 0, sizeof(Vec3), P.size() - 1);
@@ -166,7 +170,6 @@ int measure(const std::string& path, int width, int height, int spp, int threads
   std::printf("| %s | %dx%d %d spp | %.2f | %.2f | %.0f%% | %.0f%% shadow rays (Lantern's own rays) | %.2f (%.0f%%) |\n",
               path.substr(path.find_last_of('/') + 1).c_str(), width, height, spp, lantern_mrays, raw_mrays,
               100 * lantern_mrays / raw_mrays, 100.0 * shadow / rays.size(), packet_mrays, 100 * lantern_mrays / packet_mrays);
-  rtcReleaseScene(rs);
   return 0;
 }
 

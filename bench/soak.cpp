@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "bench_main.h"
@@ -20,38 +21,42 @@ static double rss_mib() {
 
 namespace {
 
+std::string last_error() {
+  const char* m = nullptr;
+  ltnGetError(&m);
+  return m ? m : "unknown error";
+}
+
 int soak(const std::string& path, int renders) {
   const char* integrators[] = {"path", "photon"};
   const char* samplers[] = {"photon-guided", "power", "bvh"};
   std::printf("render,integrator,sampler,rss_mib\n");
   for (int i = 0; i < renders; ++i) {
-    LTNDevice d = ltnNewDevice();
-    LTNScene s = ltnNewScene(d);
-    if (ltnSceneLoadGLTF(s, path.c_str(), nullptr) != LTN_ERROR_NONE || ltnCommit(s) != LTN_ERROR_NONE) {
-      const char* m = nullptr;
-      ltnGetError(&m);
-      std::fprintf(stderr, "soak: %s\n", m ? m : "cannot load the scene");
-      return 1;
-    }
-    LTNRenderer r = ltnNewRenderer(d);
     const char* integrator = integrators[i % 2];
     const char* sampler = samplers[(i / 2) % 3];
-    ltnSetString(r, "integrator", integrator);
-    ltnSetString(r, "light.sampler", sampler);
-    ltnSetInt(r, "width", 64);
-    ltnSetInt(r, "height", 48);
-    ltnSetInt(r, "spp", 2);
-    ltnSetInt(r, "photon.count", 50000);
-    ltnSetInt(r, "seed", i);
-    if (ltnCommit(r) != LTN_ERROR_NONE || ltnRender(r, s) != LTN_ERROR_NONE) {
-      const char* m = nullptr;
-      ltnGetError(&m);
-      std::fprintf(stderr, "soak: render %d failed: %s\n", i, m ? m : "?");
-      return 1;
+    LTNDevice d = ltnNewDevice();
+    LTNScene s = ltnNewScene(d);
+    LTNRenderer r = nullptr;
+    std::string error;
+    if (ltnSceneLoadGLTF(s, path.c_str(), nullptr) != LTN_ERROR_NONE || ltnCommit(s) != LTN_ERROR_NONE) {
+      error = last_error();
+    } else {
+      r = ltnNewRenderer(d);
+      ltnSetString(r, "integrator", integrator);
+      ltnSetString(r, "light.sampler", sampler);
+      ltnSetInt(r, "width", 64);
+      ltnSetInt(r, "height", 48);
+      ltnSetInt(r, "spp", 2);
+      ltnSetInt(r, "photon.count", 50000);
+      ltnSetInt(r, "seed", i);
+      if (ltnCommit(r) != LTN_ERROR_NONE || ltnRender(r, s) != LTN_ERROR_NONE)
+        error = "render " + std::to_string(i) + " failed: " + last_error();
     }
-    ltnRelease(r);
+    // Released on failure too: the soak is a leak check, under valgrind as well.
+    if (r) ltnRelease(r);
     ltnRelease(s);
     ltnRelease(d);
+    if (!error.empty()) throw std::runtime_error(error);
     std::printf("%d,%s,%s,%.2f\n", i, integrator, sampler, rss_mib());
     std::fflush(stdout);
   }
