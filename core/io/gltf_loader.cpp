@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -611,6 +612,29 @@ bool decode_image_from_uri(tinygltf::Image* image, const int index, std::string*
   return load_image_checked(image, index, err, warn, bytes, size);
 }
 
+// tinygltf's file reader, for regular files only. Its own one opens a
+// directory (or a device), takes the stream's failed size for the file's and
+// allocates that: a buffer or image URI naming a directory, or a directory
+// given as the scene, ended as "out of memory".
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  std::string why;
+  if (ec) why = "cannot open '" + path + "': " + ec.message();
+  else if (std::filesystem::is_directory(st)) why = "'" + path + "' is a directory, not a file";
+  else if (!std::filesystem::is_regular_file(st)) why = "'" + path + "' is not a regular file";
+  if (why.empty()) return tinygltf::ReadWholeFile(out, err, path, user);
+  if (err) *err += why + "\n";
+  return false;
+}
+
+// A parser whose file reads and image decoding are Lantern's.
+void set_callbacks(tinygltf::TinyGLTF& ctx) {
+  ctx.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file, &tinygltf::WriteWholeFile, nullptr});
+  ctx.SetImageLoader(decode_image_from_uri, nullptr);
+}
+
+
 bool is_binary_gltf(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
@@ -644,9 +668,11 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
   {
     std::ifstream f(path, std::ios::binary);
     if (!f) throw Error(ErrorCode::Io, "cannot open '" + path + "': " + std::strerror(errno));
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error(ErrorCode::Io, "'" + path + "' is a directory, not a glTF file");
   }
   tinygltf::TinyGLTF ctx;
-  ctx.SetImageLoader(decode_image_from_uri, nullptr);
+  set_callbacks(ctx);
   Model model;
   std::string err, warn;
   bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
@@ -657,7 +683,7 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
 void load_gltf_memory(const unsigned char* data, size_t size, const std::string& base_dir, const GltfLoadOptions& options,
                       const Warnings& warnings, SceneDesc& scene) {
   tinygltf::TinyGLTF ctx;
-  ctx.SetImageLoader(decode_image_from_uri, nullptr);
+  set_callbacks(ctx);
   Model model;
   std::string err, warn;
   bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;

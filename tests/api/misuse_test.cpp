@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -291,6 +292,43 @@ TEST(BadGLTF, EveryBrokenFileGetsAClearError) {
   EXPECT_NE(take_error().find("no camera named 'Nope'"), std::string::npos);
   ltnRelease(s);
   ltnRelease(d);
+}
+
+// A directory where a file belongs: the scene itself, a buffer's URI, an
+// image's URI. tinygltf's reader took a directory's failed stream size for
+// its length and allocated it, so each of these ended as "out of memory".
+TEST(BadGLTF, DirectoriesAndDevicesAreNotFiles) {
+  const std::string dir = ::testing::TempDir() + "/a-directory";
+  std::filesystem::create_directories(dir);
+  std::string msg;
+  EXPECT_EQ(load(dir, msg), LTN_ERROR_IO);
+  EXPECT_NE(msg.find("is a directory, not a glTF file"), std::string::npos) << msg;
+  EXPECT_EQ(load("/dev/zero", msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("'/dev/zero' is not a regular file"), std::string::npos) << msg;
+
+  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  uint32_t idx[3] = {0, 1, 2};
+  const std::string ok = triangle_gltf(pos, idx);
+  const size_t uri = ok.find("\"uri\":\"data:");
+  ASSERT_NE(uri, std::string::npos);
+  std::string buffer_dir = ok;
+  buffer_dir.replace(uri, ok.find('"', uri + 7) - uri + 1, "\"uri\":\"a-directory\"");
+  EXPECT_EQ(load(write_file("buffer-dir.gltf", buffer_dir), msg), LTN_ERROR_INVALID_SCENE);
+  EXPECT_NE(msg.find("a-directory' is a directory, not a file"), std::string::npos) << msg;
+
+  // An image is not needed to load: its texture is dropped with a warning that says why.
+  std::string image_dir = ok;
+  image_dir.replace(image_dir.find("\"attributes\":{\"POSITION\":0}"), 27, "\"attributes\":{\"POSITION\":0},\"material\":0");
+  image_dir.insert(image_dir.rfind('}'), ",\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
+                                         "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"a-directory\"}]");
+  Device dev;
+  Log log;
+  ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
+  LTNScene s = ltnNewScene(dev.get());
+  EXPECT_EQ(ltnSceneLoadGLTF(s, write_file("image-dir.gltf", image_dir).c_str(), nullptr), LTN_ERROR_NONE) << take_error();
+  EXPECT_TRUE(log.contains("is a directory, not a file")) << log.lines.size();
+  EXPECT_TRUE(log.contains("texture 0 has no decodable image"));
+  ltnRelease(s);
 }
 
 TEST(MemoryBudget, RendersThatWouldNotFitAreRefusedBeforeAllocating) {
