@@ -40,6 +40,13 @@ expect 1 "outside" -- "$lantern" render "$ok" -o "$tmp/o.png" --set path.max_dep
 expect 1 "name=value" -- "$lantern" render "$ok" -o "$tmp/o.png" --set spp
 expect 1 "unknown integrator|not one of" -- "$lantern" render "$ok" -o "$tmp/o.png" --integrator magic
 expect 1 "no image format|cannot write" -- "$lantern" render "$ok" -o "$tmp/o.unknownext" --spp 1 --width 8
+# Outputs are checked before rendering (these messages come only from that check).
+expect 1 "the directory '$tmp/nodir' does not exist" -- "$lantern" render "$ok" -o "$tmp/nodir/o.png" --spp 1 --width 8
+expect 1 "is a directory: name a file in it" -- "$lantern" render "$ok" -o "$tmp" --spp 1 --width 8
+expect 1 "has no extension" -- "$lantern" render "$ok" -o "$tmp/image" --spp 1 --width 8
+expect 1 "the directory '$tmp/nodir' does not exist" -- "$lantern" render "$ok" -o "$tmp/o.png" --stats-json "$tmp/nodir/s.json"
+expect 1 "the directory '$tmp/nodir' does not exist" -- "$lantern" photons "$ok" --top-view "$tmp/nodir/t.png"
+expect 1 "is a directory, not a glTF file" -- "$lantern" render "$tmp" -o "$tmp/o.png"
 expect 1 "no camera named" -- "$lantern" render "$ok" -o "$tmp/o.png" --camera Nope
 expect 2 "needs a SCENE" -- "$lantern" render -o "$tmp/o.png"
 # CLI11's argument errors exit 105-109; the bounds are the C API's parameter ranges.

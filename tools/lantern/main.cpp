@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -166,6 +168,34 @@ CLI::Range param_range(const char* name) {
   throw std::logic_error(std::string("no renderer parameter ") + name);  // a typo here, caught by cli_bad_input
 }
 
+// Why a file could not be written at `path`, or "" if it can be, checked
+// before rendering: a typo in the output's directory was found only when the
+// finished render was saved, and the render was lost.
+std::string output_problem(const std::string& path, const char* kinds) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "'" + path + "' is a directory: name a file in it (" + kinds + ")";
+  const fs::path p(path);
+  if (!p.has_extension()) return "'" + path + "' has no extension (" + kinds + ")";
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) return "cannot write '" + path + "': the directory '" + dir.string() + "' does not exist";
+  if (access(dir.c_str(), W_OK) != 0) return "cannot write in '" + dir.string() + "': " + std::strerror(errno);
+  return "";
+}
+
+// Prints the problem with each output and returns false if there is one.
+bool outputs_writable(std::initializer_list<std::pair<std::string, const char*>> outputs) {
+  bool ok = true;
+  for (const auto& [path, kinds] : outputs) {
+    if (path.empty()) continue;
+    const std::string why = output_problem(path, kinds);
+    if (why.empty()) continue;
+    std::fprintf(stderr, "lantern: error: %s\n", why.c_str());
+    ok = false;
+  }
+  return ok;
+}
+
 // Loads and commits a glTF scene; prints the error and returns NULL on failure.
 LTNScene load_scene(LTNDevice device, const std::string& path, const std::string& camera) {
   LTNScene scene = ltnNewScene(device);
@@ -235,7 +265,7 @@ int run_render(const RenderOptions& o) {
   if (tty) std::fprintf(stderr, "\r%90s\r", "");
   if (result != LTN_ERROR_NONE && result != LTN_ERROR_CANCELLED) return report("rendering failed");
   ltnGetError(nullptr);  // a cancel is not a failure: the partial image is written
-  if (ltnWriteImage(r, o.output.c_str()) != LTN_ERROR_NONE) return report(("cannot write " + o.output).c_str());
+  if (ltnWriteImage(r, o.output.c_str()) != LTN_ERROR_NONE) return report("could not save the render");
   LTNStatistics st;
   ltnGetStatistics(r, &st);
   double mrays = st.render_seconds > 0 ? double(st.rays) / st.render_seconds * 1e-6 : 0;
@@ -257,7 +287,7 @@ int run_render(const RenderOptions& o) {
   else
     std::fprintf(stderr, "lantern: direct light: light.sampler %s\n", st.light_sampler);
   if (!o.stats_json.empty() && !write_stats_json(st, result == LTN_ERROR_CANCELLED, o.stats_json))
-    return report(("cannot write " + o.stats_json).c_str());
+    return report(("could not save the statistics to " + o.stats_json).c_str());
   if (st.invalid_samples)
     std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
                  (unsigned long long)st.invalid_samples);
@@ -283,7 +313,7 @@ int run_photons(const std::string& path, const std::string& out, int width, cons
     if (!apply_set(r, s)) return 1;
   if (ltnCommit(r) != LTN_ERROR_NONE) return report("invalid settings");
   if (ltnRender(r, scene) != LTN_ERROR_NONE) return report("photon tracing failed");
-  if (ltnWritePhotonTopView(r, out.c_str(), width) != LTN_ERROR_NONE) return report(("cannot write " + out).c_str());
+  if (ltnWritePhotonTopView(r, out.c_str(), width) != LTN_ERROR_NONE) return report("could not save the top view");
   LTNStatistics st;
   ltnGetStatistics(r, &st);
   std::fprintf(stderr, "lantern: %llu trajectories, %llu global + %llu caustic photons stored (%u B each, maps %s), %llu importons -> %s\n",
@@ -365,7 +395,10 @@ int main(int argc, char** argv) {
   photons->add_option("--set", ph_sets, "renderer parameter name=value, e.g. photon.importance=off");
 
   CLI11_PARSE(app, argc, argv);
-  if (*photons) return run_photons(ph_scene, ph_out, ph_width, ph_sets);
+  if (*photons) {
+    if (!outputs_writable({{ph_out, ".png"}})) return 1;
+    return run_photons(ph_scene, ph_out, ph_width, ph_sets);
+  }
   if (*render) {
     if (help_params) {
       print_params();
@@ -375,6 +408,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "lantern: error: render needs a SCENE and -o OUTPUT (see lantern render --help)\n");
       return 2;
     }
+    if (!outputs_writable({{ro.output, ".exr for linear float, .png for sRGB"}, {ro.stats_json, ".json"}})) return 1;
     return run_render(ro);
   }
   return run_info(info_scene, info_camera);
