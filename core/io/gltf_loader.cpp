@@ -607,9 +607,19 @@ class Loader {
 // come with tinygltf's own correctly sized bytes.
 bool decode_image_from_uri(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
                            int height, const unsigned char* bytes, int size, void* user) {
-  (void)width, (void)height, (void)user;  // tinygltf passes 0, 0 and our null
+  (void)width, (void)height, (void)user, (void)err;  // tinygltf passes 0, 0 and our null
   if (image->bufferView >= 0) return true;
-  return load_image_checked(image, index, err, warn, bytes, size);
+  // One that does not decode is dropped with a warning, as a missing file
+  // and an image in a bufferView are: its textures are ignored and the scene
+  // still loads (a text file named .png had made the whole scene fail).
+  std::string why;
+  if (load_image_checked(image, index, &why, warn, bytes, size)) return true;
+  if (warn) {
+    const bool file = image->uri.compare(0, 5, "data:") != 0;
+    *warn += why.substr(0, why.find_last_not_of('\n') + 1) + (file ? " ('" + image->uri + "')" : "") + ": not decoded\n";
+  }
+  image->image.clear();
+  return true;
 }
 
 // tinygltf's file reader, for regular files only. Its own one opens a

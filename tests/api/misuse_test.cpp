@@ -62,6 +62,17 @@ std::string triangle_gltf(const float pos[9], const uint32_t idx[3], size_t trun
   return s;
 }
 
+// One triangle whose material's base colour is a texture from the image at `uri`.
+std::string textured_triangle_gltf(const std::string& uri) {
+  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint32_t idx[3] = {0, 1, 2};
+  std::string gltf = triangle_gltf(pos, idx);
+  gltf.replace(gltf.find("\"attributes\":{\"POSITION\":0}"), 27, "\"attributes\":{\"POSITION\":0},\"material\":0");
+  gltf.insert(gltf.rfind('}'), ",\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
+                               "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"" + uri + "\"}]");
+  return gltf;
+}
+
 }  // namespace
 
 TEST(Misuse, NullAndWrongKindHandles) {
@@ -316,19 +327,27 @@ TEST(BadGLTF, DirectoriesAndDevicesAreNotFiles) {
   EXPECT_EQ(load(write_file("buffer-dir.gltf", buffer_dir), msg), LTN_ERROR_INVALID_SCENE);
   EXPECT_NE(msg.find("a-directory' is a directory, not a file"), std::string::npos) << msg;
 
-  // An image is not needed to load: its texture is dropped with a warning that says why.
-  std::string image_dir = ok;
-  image_dir.replace(image_dir.find("\"attributes\":{\"POSITION\":0}"), 27, "\"attributes\":{\"POSITION\":0},\"material\":0");
-  image_dir.insert(image_dir.rfind('}'), ",\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
-                                         "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"a-directory\"}]");
-  Device dev;
-  Log log;
-  ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
-  LTNScene s = ltnNewScene(dev.get());
-  EXPECT_EQ(ltnSceneLoadGLTF(s, write_file("image-dir.gltf", image_dir).c_str(), nullptr), LTN_ERROR_NONE) << take_error();
-  EXPECT_TRUE(log.contains("is a directory, not a file")) << log.lines.size();
-  EXPECT_TRUE(log.contains("texture 0 has no decodable image"));
-  ltnRelease(s);
+}
+
+// An image is not needed to load: a texture whose image is a directory, or
+// a file that is no image, is dropped with a warning that says why (the
+// file that is no image had failed the whole scene).
+TEST(BadGLTF, ImagesThatCannotBeReadOrDecodedDropTheirTextures) {
+  std::filesystem::create_directories(::testing::TempDir() + "/a-directory");
+  write_file("not-an-image.png", "hello, I am text");
+  const std::pair<const char*, const char*> cases[] = {{"a-directory", "is a directory, not a file"},
+                                                       {"not-an-image.png", "('not-an-image.png'): not decoded"}};
+  for (const auto& [uri, why] : cases) {
+    Device dev;
+    Log log;
+    ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
+    LTNScene s = ltnNewScene(dev.get());
+    const std::string path = write_file("image-" + std::string(uri) + ".gltf", textured_triangle_gltf(uri));
+    EXPECT_EQ(ltnSceneLoadGLTF(s, path.c_str(), nullptr), LTN_ERROR_NONE) << uri << ": " << take_error();
+    EXPECT_TRUE(log.contains(why)) << uri;
+    EXPECT_TRUE(log.contains("texture 0 has no decodable image")) << uri;
+    ltnRelease(s);
+  }
 }
 
 TEST(MemoryBudget, RendersThatWouldNotFitAreRefusedBeforeAllocating) {
@@ -473,13 +492,8 @@ TEST(FuzzFindings, ImagesDeclaringMorePixelsThanTheirBytesHoldAreNotDecoded) {
   // mime type says), one run of 128 pixels, then nothing: stb would read
   // zeros past the end and fill all 64 MiB.
   const unsigned char tga[] = {0, 0, 11, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x00, 0x20, 0x00, 0x20, 8, 0, 0xff, 0x80};
-  float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  uint32_t idx[3] = {0, 1, 2};
-  std::string gltf = triangle_gltf(pos, idx);
-  gltf.replace(gltf.find("\"attributes\":{\"POSITION\":0}"), 27, "\"attributes\":{\"POSITION\":0},\"material\":0");
-  gltf.insert(gltf.rfind('}'), ",\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
-                                "\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"data:image/png;base64," +
-                                    base64(std::string(reinterpret_cast<const char*>(tga), sizeof tga)) + "\"}]");
+  std::string gltf =
+      textured_triangle_gltf("data:image/png;base64," + base64(std::string(reinterpret_cast<const char*>(tga), sizeof tga)));
   Device dev;
   Log log;
   ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
