@@ -644,7 +644,6 @@ void set_callbacks(tinygltf::TinyGLTF& ctx) {
   ctx.SetImageLoader(decode_image_from_uri, nullptr);
 }
 
-
 bool is_binary_gltf(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
