@@ -551,8 +551,13 @@ class Loader {
       d.aspect = float(c.perspective.aspectRatio);
       d.near_clip = float(c.perspective.znear);
     }
-    if (!(d.fov > 0 && d.fov < kPi) || !(d.ortho_size > 0))
-      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has an invalid field of view or size");
+    // The value is named, so the file can be mended (glTF: yfov in radians, xmag and ymag non-zero).
+    if (!(d.fov > 0 && d.fov < kPi))
+      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has yfov " + std::to_string(c.perspective.yfov) +
+                                               ": a perspective camera's field of view must lie in (0, pi) radians");
+    if (!(d.ortho_size > 0))
+      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has ymag " + std::to_string(c.orthographic.ymag) +
+                                               ": an orthographic camera's half height must be positive");
     scene_.camera = d;
     scene_.has_camera = true;
     camera_found_ = !options_.camera.empty();

@@ -350,6 +350,26 @@ TEST(BadGLTF, ImagesThatCannotBeReadOrDecodedDropTheirTextures) {
   }
 }
 
+// A camera glTF forbids is refused with the value that is wrong.
+TEST(BadGLTF, CameraErrorsNameTheValue) {
+  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint32_t idx[3] = {0, 1, 2};
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"type":"perspective","perspective":{"yfov":0,"znear":0.1}})", "has yfov 0.000000: a perspective camera's field of view must lie in (0, pi)"},
+      {R"({"type":"perspective","perspective":{"yfov":3.5,"znear":0.1}})", "has yfov 3.500000"},
+      {R"({"type":"orthographic","orthographic":{"xmag":1,"ymag":0,"znear":0.1,"zfar":10}})", "has ymag 0.000000: an orthographic camera's half height must be positive"}};
+  for (const auto& [camera, why] : cases) {
+    std::string gltf = triangle_gltf(pos, idx);
+    auto swap = [&](const std::string& from, const std::string& to) { gltf.replace(gltf.find(from), from.size(), to); };
+    swap(R"("nodes":[{"mesh":0}])", R"("nodes":[{"mesh":0},{"camera":0}])");
+    swap(R"("scenes":[{"nodes":[0]}])", R"("scenes":[{"nodes":[0,1]}])");
+    gltf.insert(gltf.rfind('}'), ",\"cameras\":[" + std::string(camera) + "]");
+    std::string msg;
+    EXPECT_EQ(load(write_file("camera.gltf", gltf), msg), LTN_ERROR_INVALID_SCENE) << camera;
+    EXPECT_NE(msg.find(why), std::string::npos) << msg;
+  }
+}
+
 TEST(MemoryBudget, RendersThatWouldNotFitAreRefusedBeforeAllocating) {
   LTNDevice d = ltnNewDevice();
   LTNRenderer r = ltnNewRenderer(d);
