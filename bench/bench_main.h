@@ -5,9 +5,11 @@
 // a path ended in std::terminate's abort, and a bad number went in as 0.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <embree3/rtcore.h>
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 namespace lantern_bench {
 
@@ -26,5 +28,10 @@ int run(CLI::App& app, int argc, char** argv, Body body) {
     return 1;
   }
 }
+
+// An Embree device of the bench's own (for raw Embree or core objects),
+// released when it goes out of scope: an error that run() reports leaks nothing.
+using EmbreeDevice = std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)>;
+inline EmbreeDevice new_embree_device() { return EmbreeDevice(rtcNewDevice("verbose=0"), rtcReleaseDevice); }
 
 }  // namespace lantern_bench

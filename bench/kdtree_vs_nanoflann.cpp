@@ -10,7 +10,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <memory>
 #include <random>
 #include <string>
 
@@ -37,8 +36,7 @@ static double secs(Clock::time_point t) { return std::chrono::duration<double>(C
 namespace {
 
 int measure(const std::string& path) {
-  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
-  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  const lantern_bench::EmbreeDevice device = lantern_bench::new_embree_device();
   RTCDevice dev = device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);

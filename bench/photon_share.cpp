@@ -10,7 +10,6 @@
 #include <tbb/parallel_reduce.h>
 
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include "bench_main.h"
@@ -51,8 +50,7 @@ double share_inside(const KdTree<Photon>& map, const KdTree<OraclePoint>& oracle
 
 int measure(const std::string& path, uint64_t n, float eps, bool discard) {
   const int width = 256, height = 192;
-  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
-  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  const lantern_bench::EmbreeDevice device = lantern_bench::new_embree_device();
   RTCDevice dev = device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);

@@ -61,8 +61,7 @@ int measure(const std::string& path, int width, int height, int spp, int threads
   }
 
   // --- 2. raw Embree on the same geometry -------------------------------------
-  // Owned, so an error thrown below (lantern_bench::run reports it) leaks nothing.
-  const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> raw_device(rtcNewDevice("verbose=0"), rtcReleaseDevice);
+  const lantern_bench::EmbreeDevice raw_device = lantern_bench::new_embree_device();
   RTCDevice rtc = raw_device.get();
   SceneDesc desc;
   load_gltf(path, GltfLoadOptions{}, Warnings{}, desc);

@@ -2,14 +2,12 @@
 // buffers through the C API; prints CSV: triangles, commit seconds (Lantern's
 // validation + BVH), render seconds (64x48, 1 spp path), peak RSS MiB.
 //   scale_mesh [TRIANGLES]
-#include <lantern/lantern.h>
+#include <lantern/lantern.hpp>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "bench_main.h"
@@ -24,14 +22,6 @@ double peak_mib() {
 
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// The C API's error as an exception, for lantern_bench::run to report.
-void check(LTNError e, const char* what) {
-  if (e == LTN_ERROR_NONE) return;
-  const char* m = nullptr;
-  ltnGetError(&m);
-  throw std::runtime_error(std::string(what) + ": " + (m ? m : "failed"));
 }
 
 int measure(double wanted) {
@@ -60,7 +50,7 @@ int measure(double wanted) {
   ltnSetMeshBuffer(mesh, LTN_BUFFER_POSITION, pos.data(), pos.size() / 3);
   ltnSetMeshBuffer(mesh, LTN_BUFFER_INDEX, idx.data(), idx.size() / 3);
   ltnSetInt(mesh, "material", 0);
-  check(ltnCommit(mesh), "mesh commit");
+  lantern_api::check(ltnCommit(mesh));
   ltnSceneAttachMesh(s, mesh);
   LTNLight l = ltnNewLight(dev, "rect");
   ltnSetFloat3(l, "position", 0, 3, 0);
@@ -73,15 +63,15 @@ int measure(double wanted) {
   pos = {};
   idx = {};
   auto t0 = std::chrono::steady_clock::now();
-  check(ltnCommit(s), "scene commit");
+  lantern_api::check(ltnCommit(s));
   double commit = since(t0);
   LTNRenderer r = ltnNewRenderer(dev);
   ltnSetInt(r, "width", 64);
   ltnSetInt(r, "height", 48);
   ltnSetInt(r, "spp", 1);
-  check(ltnCommit(r), "renderer commit");
+  lantern_api::check(ltnCommit(r));
   t0 = std::chrono::steady_clock::now();
-  check(ltnRender(r, s), "render");
+  lantern_api::check(ltnRender(r, s));
   double render = since(t0);
   LTNSceneInfo info;
   ltnGetSceneInfo(s, &info);

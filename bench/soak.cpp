@@ -3,7 +3,7 @@
 // renderer and releases them, as a host rendering frame after frame does;
 // integrators and light samplers alternate so every preprocess runs.
 //   soak SCENE.gltf [RENDERS] > soak.csv      (render, integrator, sampler, rss_mib)
-#include <lantern/lantern.h>
+#include <lantern/lantern.hpp>
 
 #include <cstdio>
 #include <fstream>
@@ -21,12 +21,6 @@ static double rss_mib() {
 
 namespace {
 
-std::string last_error() {
-  const char* m = nullptr;
-  ltnGetError(&m);
-  return m ? m : "unknown error";
-}
-
 int soak(const std::string& path, int renders) {
   const char* integrators[] = {"path", "photon"};
   const char* samplers[] = {"photon-guided", "power", "bvh"};
@@ -34,29 +28,22 @@ int soak(const std::string& path, int renders) {
   for (int i = 0; i < renders; ++i) {
     const char* integrator = integrators[i % 2];
     const char* sampler = samplers[(i / 2) % 3];
-    LTNDevice d = ltnNewDevice();
-    LTNScene s = ltnNewScene(d);
-    LTNRenderer r = nullptr;
-    std::string error;
-    if (ltnSceneLoadGLTF(s, path.c_str(), nullptr) != LTN_ERROR_NONE || ltnCommit(s) != LTN_ERROR_NONE) {
-      error = last_error();
-    } else {
-      r = ltnNewRenderer(d);
-      ltnSetString(r, "integrator", integrator);
-      ltnSetString(r, "light.sampler", sampler);
-      ltnSetInt(r, "width", 64);
-      ltnSetInt(r, "height", 48);
-      ltnSetInt(r, "spp", 2);
-      ltnSetInt(r, "photon.count", 50000);
-      ltnSetInt(r, "seed", i);
-      if (ltnCommit(r) != LTN_ERROR_NONE || ltnRender(r, s) != LTN_ERROR_NONE)
-        error = "render " + std::to_string(i) + " failed: " + last_error();
+    {
+      // The C++ wrapper's handles: released at the end of the render, and
+      // on an error too, since the soak is a leak check (under valgrind as well).
+      lantern_api::Device d;
+      lantern_api::Scene s(d);
+      s.load_gltf(path);
+      s.commit();
+      lantern_api::Renderer r(d);
+      r.set("integrator", integrator).set("light.sampler", sampler).set("width", 64).set("height", 48).set("spp", 2);
+      r.set("photon.count", 50000).set("seed", i).commit();
+      try {
+        r.render(s);
+      } catch (const lantern_api::Error& e) {
+        throw std::runtime_error("render " + std::to_string(i) + " failed: " + e.what());
+      }
     }
-    // Released on failure too: the soak is a leak check, under valgrind as well.
-    if (r) ltnRelease(r);
-    ltnRelease(s);
-    ltnRelease(d);
-    if (!error.empty()) throw std::runtime_error(error);
     std::printf("%d,%s,%s,%.2f\n", i, integrator, sampler, rss_mib());
     std::fflush(stdout);
   }
