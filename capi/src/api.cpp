@@ -938,6 +938,13 @@ LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path) {
   });
 }
 
+LTN_API LTNError ltnCheckImagePath(const char* path) {
+  return guard(nullptr, [&] {
+    const std::string why = image_format_problem(str(path, "path"));
+    if (!why.empty()) throw Error(ErrorCode::InvalidArgument, why);
+  });
+}
+
 LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);

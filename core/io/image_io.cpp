@@ -17,10 +17,25 @@ namespace OIIO_NS = OIIO;
 float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
 
 static std::string lower_extension(const std::string& path) {
-  size_t dot = path.find_last_of('.');
-  std::string e = dot == std::string::npos ? "" : path.substr(dot + 1);
+  // The file name's, not a directory's: "renders.v2/frame" has none.
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  std::string e = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot + 1);
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return e;
+}
+
+namespace {
+std::string no_format_message(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext.empty()) return "cannot write '" + path + "': the name has no extension to choose the image format (.exr, .png, ...)";
+  return "cannot write '" + path + "': no image format for extension '." + ext + "'";
+}
+}  // namespace
+
+std::string image_format_problem(const std::string& path) {
+  // OpenImageIO finds the writer by the name alone: create() opens no file.
+  return OIIO_NS::ImageOutput::create(path) ? "" : no_format_message(path);
 }
 
 void write_image(const std::string& path, int width, int height, const float* rgba,
@@ -28,7 +43,7 @@ void write_image(const std::string& path, int width, int height, const float* rg
   std::string ext = lower_extension(path);
   bool eight_bit = ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tga";
   auto out = OIIO_NS::ImageOutput::create(path);
-  if (!out) throw Error(ErrorCode::Io, "cannot write '" + path + "': no image format for extension '." + ext + "'");
+  if (!out) throw Error(ErrorCode::Io, no_format_message(path));
   int channels = (ext == "jpg" || ext == "jpeg") ? 3 : 4;
   OIIO_NS::ImageSpec spec(width, height, channels, eight_bit ? OIIO_NS::TypeDesc::UINT8 : OIIO_NS::TypeDesc::FLOAT);
   for (const auto& [k, v] : metadata) spec.attribute(k, v);

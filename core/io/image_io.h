@@ -14,6 +14,10 @@ namespace lantern {
 // `metadata` goes into the file's attributes. Throws Error on failure.
 void write_image(const std::string& path, int width, int height, const float* rgba,
                  const std::vector<std::pair<std::string, std::string>>& metadata);
+// Why write_image could not write `path`'s format ("" if it can): the check a
+// host makes before an hour's render rather than at its end. Only the name is
+// read; nothing is created.
+std::string image_format_problem(const std::string& path);
 
 // A texture from decoded 8/16-bit texels (tinygltf's output): colours are
 // sRGB-encoded, data (roughness/metallic, normals) is linear.

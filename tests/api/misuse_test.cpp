@@ -162,6 +162,44 @@ TEST(Misuse, FirstErrorPerThreadIsKeptAndCallbackSeesAll) {
   ltnRelease(d);
 }
 
+// A host checks the output's name before an hour's render, not after it;
+// the check and the writer must agree, so both are asked the same paths.
+TEST(Misuse, ImagePathsAreCheckedByTheWritersOwnRule) {
+  EXPECT_EQ(ltnCheckImagePath(nullptr), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("path is NULL"), std::string::npos);
+  for (const char* ok : {"a.exr", "a.png", "A.PNG", "dir.v2/frame.exr"}) {
+    EXPECT_EQ(ltnCheckImagePath(ok), LTN_ERROR_NONE) << ok;
+    EXPECT_EQ(take_error(), "") << ok;
+  }
+  LTNDevice d = ltnNewDevice();
+  LTNScene s = ltnNewScene(d);
+  LTNRenderer r = ltnNewRenderer(d);
+  ltnSetInt(r, "width", 4);
+  ltnSetInt(r, "height", 4);
+  ltnSetInt(r, "spp", 1);
+  ASSERT_EQ(ltnCommit(r), LTN_ERROR_NONE);
+  ASSERT_EQ(ltnCommit(s), LTN_ERROR_NONE);
+  ASSERT_EQ(ltnRender(r, s), LTN_ERROR_NONE);
+  const std::string dir = ::testing::TempDir();
+  const struct {
+    std::string path, message;
+  } bad[] = {{dir + "/render.xyz", "no image format for extension '.xyz'"},
+             {dir + "/render", "has no extension"},
+             // The directory's dot is not the file's extension.
+             {dir + "/renders.v2/frame", "has no extension"}};
+  for (const auto& b : bad) {
+    EXPECT_EQ(ltnCheckImagePath(b.path.c_str()), LTN_ERROR_INVALID_ARGUMENT) << b.path;
+    const std::string checked = take_error();
+    EXPECT_NE(checked.find(b.message), std::string::npos) << checked;
+    EXPECT_NE(ltnWriteImage(r, b.path.c_str()), LTN_ERROR_NONE) << b.path;
+    const std::string written = take_error();
+    EXPECT_NE(written.find(b.message), std::string::npos) << written;
+  }
+  ltnRelease(r);
+  ltnRelease(s);
+  ltnRelease(d);
+}
+
 TEST(Misuse, RenderBeforeCommitAndSmallFramebuffer) {
   LTNDevice d = ltnNewDevice();
   LTNScene s = ltnNewScene(d);

@@ -39,7 +39,9 @@ expect 1 "expects a number" -- "$lantern" render "$ok" -o "$tmp/o.png" --set spp
 expect 1 "outside" -- "$lantern" render "$ok" -o "$tmp/o.png" --set path.max_depth=-3
 expect 1 "name=value" -- "$lantern" render "$ok" -o "$tmp/o.png" --set spp
 expect 1 "unknown integrator|not one of" -- "$lantern" render "$ok" -o "$tmp/o.png" --integrator magic
-expect 1 "no image format|cannot write" -- "$lantern" render "$ok" -o "$tmp/o.unknownext" --spp 1 --width 8
+# An unknown format is refused before the render: this one would take hours.
+expect 1 "cannot write '$tmp/o.unknownext': no image format for extension '.unknownext'" -- timeout 60 "$lantern" render "$ok" -o "$tmp/o.unknownext" --spp 100000 --width 4096 --height 4096
+expect 1 "no image format for extension '.unknownext'" -- timeout 60 "$lantern" photons "$ok" --top-view "$tmp/t.unknownext"
 # Outputs are checked before rendering (these messages come only from that check).
 expect 1 "the directory '$tmp/nodir' does not exist" -- "$lantern" render "$ok" -o "$tmp/nodir/o.png" --spp 1 --width 8
 expect 1 "is a directory: name a file in it" -- "$lantern" render "$ok" -o "$tmp" --spp 1 --width 8

@@ -183,12 +183,28 @@ std::string output_problem(const std::string& path, const char* kinds) {
   return "";
 }
 
+// Why the library could not write an image at `path` in its extension's
+// format ("" if it can): an unknown extension is refused before the render.
+std::string image_format_problem(const std::string& path) {
+  if (ltnCheckImagePath(path.c_str()) == LTN_ERROR_NONE) return "";
+  const char* message = "";
+  ltnGetError(&message);
+  return message;
+}
+
+struct Output {
+  std::string path;
+  const char* kinds;  // what the name may end in, for the messages
+  bool image;         // written by the library, in the format its extension names
+};
+
 // Prints the problem with each output and returns false if there is one.
-bool outputs_writable(std::initializer_list<std::pair<std::string, const char*>> outputs) {
+bool outputs_writable(std::initializer_list<Output> outputs) {
   bool ok = true;
-  for (const auto& [path, kinds] : outputs) {
+  for (const auto& [path, kinds, image] : outputs) {
     if (path.empty()) continue;
-    const std::string why = output_problem(path, kinds);
+    std::string why = output_problem(path, kinds);
+    if (why.empty() && image) why = image_format_problem(path);
     if (why.empty()) continue;
     std::fprintf(stderr, "lantern: error: %s\n", why.c_str());
     ok = false;
@@ -396,7 +412,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (*photons) {
-    if (!outputs_writable({{ph_out, ".png"}})) return 1;
+    if (!outputs_writable({{ph_out, ".png", true}})) return 1;
     return run_photons(ph_scene, ph_out, ph_width, ph_sets);
   }
   if (*render) {
@@ -408,7 +424,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "lantern: error: render needs a SCENE and -o OUTPUT (see lantern render --help)\n");
       return 2;
     }
-    if (!outputs_writable({{ro.output, ".exr for linear float, .png for sRGB"}, {ro.stats_json, ".json"}})) return 1;
+    if (!outputs_writable({{ro.output, ".exr for linear float, .png for sRGB", true}, {ro.stats_json, ".json", false}})) return 1;
     return run_render(ro);
   }
   return run_info(info_scene, info_camera);

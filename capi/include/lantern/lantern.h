@@ -238,6 +238,12 @@ LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t si
 /* Writes the current image: .exr linear float, .png sRGB 8-bit (by extension),
  * with the render settings in the file's metadata. */
 LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path);
+/* Checks, before a render, that ltnWriteImage and ltnWritePhotonTopView have
+ * a format for `path` (chosen by its extension): LTN_ERROR_NONE if so, else
+ * LTN_ERROR_INVALID_ARGUMENT with a message naming the extension. It reads
+ * only the name: whether the directory exists or can be written is the
+ * host's to check. Needs no device; the error is this thread's. */
+LTN_API LTNError ltnCheckImagePath(const char* path);
 
 typedef struct LTNStatistics {
   uint64_t samples;          /* pixel samples */
