@@ -27,9 +27,6 @@ inline void check(LTNError e = LTN_ERROR_NONE) {
   if (e != LTN_ERROR_NONE) throw Error(e, "Lantern call failed");
 }
 
-// Throws if the library has no image format for `path`'s extension.
-inline void check_image_path(const std::string& path) { check(ltnCheckImagePath(path.c_str())); }
-
 class Object {
  public:
   Object() = default;
