@@ -51,6 +51,8 @@ expect 1 "the directory '$tmp/nodir' does not exist" -- "$lantern" photons "$ok"
 expect 1 "is a directory, not a glTF file" -- "$lantern" render "$tmp" -o "$tmp/o.png"
 expect 1 "no camera named" -- "$lantern" render "$ok" -o "$tmp/o.png" --camera Nope
 expect 2 "needs a SCENE" -- "$lantern" render -o "$tmp/o.png"
+expect 2 "--time 0 sets no time limit" -- "$lantern" render "$ok" -o "$tmp/o.png" --time 0
+expect 0 "1 spp" -- "$lantern" render "$ok" -o "$tmp/o.png" --time 0 --spp 1 --width 8
 # CLI11's argument errors exit 105-109; the bounds are the C API's parameter ranges.
 expect "10[5-9]" "--width: Value -5 not in range 1 to 1048576" -- "$lantern" render "$ok" -o "$tmp/o.png" --width -5
 expect "10[5-9]" "--spp: Value -1 not in range 0 to" -- "$lantern" render "$ok" -o "$tmp/o.png" --spp -1

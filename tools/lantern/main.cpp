@@ -424,6 +424,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "lantern: error: render needs a SCENE and -o OUTPUT (see lantern render --help)\n");
       return 2;
     }
+    // The C API's time_limit 0 is "no limit", so --time 0 alone would ask
+    // for samples until a limit that never comes.
+    if (ro.time == 0 && ro.spp < 0) {
+      std::fprintf(stderr, "lantern: error: --time 0 sets no time limit: give --time more than 0 seconds, or --spp N\n");
+      return 2;
+    }
     if (!outputs_writable({{ro.output, ".exr for linear float, .png for sRGB", true}, {ro.stats_json, ".json", false}})) return 1;
     return run_render(ro);
   }
