@@ -531,6 +531,67 @@ def textured_floor():
     return s
 
 
+def shop_hall():
+    """Issue 39's scene: a 16 x 10 m hall lit by 72 small lamps. 8 open
+    ceiling panels light the hall; 64 point lamps, each 10x an open panel's
+    power, sit inside closed boxes (a single-sided surface per face, as a
+    Blender cube is) standing on shelf blocks with a 1 mm gap between box and
+    block. No light leaves a box: every photon inside one must stay there."""
+    s = Scene("shop-hall")
+    h, wx, wz = 4.0, 16.0, 10.0
+    wall = s.material("wall", (0.7, 0.7, 0.68))
+    s.quads("floor", [rect_y(0, 0, wx, 0, wz, 1)], s.material("floor", (0.5, 0.45, 0.4)))
+    s.quads("walls", [rect_x(0, 0, h, 0, wz, 1), rect_x(wx, 0, h, 0, wz, -1),
+                      rect_z(0, 0, wx, 0, h, 1), rect_z(wz, 0, wx, 0, h, -1)], wall)
+    panel_radiance, half = 40.0, 0.15
+    lamp = s.material("lamp", (0, 0, 0), emission=(panel_radiance, panel_radiance * 0.95, panel_radiance * 0.85))
+    # The 8 open panels sit flush in holes in the ceiling (as the Cornell
+    # box's lamp), so their back faces light nothing.
+    centres = [(2.0 + i * 4.0, z) for i in range(4) for z in (3.0, 7.0)]
+    ceiling = []
+    xs = sorted({0.0, wx} | {c[0] + d for c in centres for d in (-half, half)})
+    zs = sorted({0.0, wz} | {c[1] + d for c in centres for d in (-half, half)})
+    for x0, x1 in zip(xs, xs[1:]):
+        for z0, z1 in zip(zs, zs[1:]):
+            if not any(abs((x0 + x1) / 2 - c[0]) < half and abs((z0 + z1) / 2 - c[1]) < half for c in centres):
+                ceiling.append(rect_y(h, x0, x1, z0, z1, -1))
+    s.quads("ceiling", ceiling, wall)
+    for k, (cx, z) in enumerate(centres):
+        s.quads("lamp_%02d" % k, [rect_y(h, cx - half, cx + half, z - half, z + half, -1)], lamp)
+    # 10x a panel's power (pi L A) from a point lamp (4 pi I): I = 10 L A / 4, in W/sr;
+    # glTF intensities are candela (683 lm/W).
+    candela = 683.0 * 10 * panel_radiance * (2 * half) ** 2 / 4
+    blocks, boxes = [], []
+    for row, z in enumerate((2.0, 4.0, 6.0, 8.0)):
+        for i in range(16):
+            cx = 0.6 + i * 0.98
+            blocks += box((cx - 0.3, 0.0, z - 0.3), (cx + 0.3, 0.7, z + 0.3))
+            boxes += box((cx - 0.22, 0.701, z - 0.22), (cx + 0.22, 1.141, z + 0.22))
+            s.point_light("box_lamp_%02d" % (row * 16 + i), (cx, 0.92, z), candela)
+    s.quads("shelf_blocks", blocks, s.material("shelf", (0.6, 0.55, 0.5)))
+    s.quads("boxes", boxes, s.material("box", (0.75, 0.75, 0.75)))
+    s.look_at((0.8, 2.4, 9.4), (9.0, 0.6, 3.5), 62, 4 / 3)
+    return s
+
+
+def glass_cube():
+    """Issue 39's caustic check: a glass cube and a mirror ball in a closed
+    box room, lit by a point lamp and a small ceiling panel. The cube's top
+    edge and the caustic under it are where photon maps blur and leak."""
+    s = Scene("glass-cube")
+    white = s.material("white", WHITE)
+    s.quads("room", [rect_y(0, -1, 1, -1, 1, 1), rect_z(-1, -1, 1, 0, 2, 1), rect_y(2, -1, 1, -1, 1, -1),
+                     rect_z(1, -1, 1, 0, 2, -1)], white)
+    s.quads("left", [rect_x(-1, 0, 2, -1, 1, 1)], s.material("red", RED))
+    s.quads("right", [rect_x(1, 0, 2, -1, 1, -1)], s.material("green", GREEN))
+    s.quads("panel", [rect_y(1.99, -0.6, -0.4, 0.3, 0.5, -1)], s.material("panel", (0, 0, 0), emission=(30.0, 28.0, 25.0)))
+    s.point_light("point_lamp", (0.25, 1.75, 0.2), 683.0 * 1.5)
+    s.quads("glass_cube", box((-0.05, 0.0, -0.25), (0.55, 0.6, 0.35)), s.material("glass", (1, 1, 1), "glass", ior=1.5))
+    s.sphere("mirror_ball", (-0.5, 0.3, -0.4), 0.3, s.material("mirror", (0.9, 0.9, 0.9), "mirror"))
+    s.look_at((0, 1, 3.9), (0, 0.8, 0), 39.3, 4 / 3)
+    return s
+
+
 def checker_horizon():
     """The texture-filtering benchmark (bench/texture_filter.py): a 400 m
     diffuse plane with a fine checker (256 x 256 texels, 8-texel checks,
@@ -549,7 +610,8 @@ def checker_horizon():
     return s
 
 
-SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials, glossy_interior, textured_floor, checker_horizon]
+SCENES = [cornell_box, cornell_glass, rooms_10x10, rooms_1000, door_slit, occluded_lights, indirect_caustic, materials,
+          glossy_interior, textured_floor, checker_horizon, shop_hall, glass_cube]
 
 
 def main():

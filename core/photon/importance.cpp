@@ -6,6 +6,7 @@
 
 #include "integrator/integrator.h"
 #include "material/bsdf.h"
+#include "photon/radiance_estimate.h"
 #include "sample/sampler.h"
 #include "sample/warp.h"
 #include "scene/scene.h"
@@ -34,7 +35,7 @@ constexpr uint32_t kImportonStream = 0xfffffff0u, kTestStream = 0xfffffff1u;
 
 ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width, int height, const ImportanceSettings& s,
                              const std::atomic<bool>& cancel)
-    : settings_(s) {
+    : scene_(&scene), settings_(s) {
   // Importon paths in fixed chunks merged in order: deterministic at any thread count.
   const uint64_t chunk = 4096;
   uint64_t chunks = (s.count + chunk - 1) / chunk;
@@ -97,8 +98,10 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
     if (cancel.load(std::memory_order_relaxed)) return;
     const Importon& imp = tree_.items()[i * kImportonsPerSite];
     float r2 = 0;
-    float W = density(imp.position(), Vec3(imp.normal[0], imp.normal[1], imp.normal[2]), &r2);
-    sites[i] = {{imp.pos[0], imp.pos[1], imp.pos[2]}, {imp.normal[0], imp.normal[1], imp.normal[2]}, W, r2 / 4};
+    const Vec3 n(imp.normal[0], imp.normal[1], imp.normal[2]);
+    float W = density(imp.position(), n, &r2);
+    const bool clear = visible_without_rays(scene, imp.position(), n, std::sqrt(r2) / 2);
+    sites[i] = {{imp.pos[0], imp.pos[1], imp.pos[2]}, {n.x, n.y, n.z}, W, r2 / 4, clear};
   });
   if (cancel.load()) return;
   for (const Site& site : sites) max_reach2_ = std::max(max_reach2_, site.reach2);
@@ -143,7 +146,17 @@ float ImportanceMap::site_density(Vec3 x, Vec3 n) const {
     const Site& site = sites_.items()[j];
     return d2 <= site.reach2 && agrees(site.normal, n);
   });
-  return i >= 0 ? sites_.items()[uint32_t(i)].W : density(x, n);
+  if (i < 0) return density(x, n);
+  const Site& site = sites_.items()[uint32_t(i)];
+  // A site the photon cannot see (it lies on the inside of a box whose
+  // outside the camera looks at, 1 mm above the block the box stands on)
+  // tells nothing of the photon's importance: the full estimate does.
+  if (site.clear || sees(x, n, site.position(), Vec3(site.normal[0], site.normal[1], site.normal[2]))) return site.W;
+  return density(x, n);
+}
+
+bool ImportanceMap::sees(Vec3 x, Vec3 n, Vec3 p, Vec3 p_n) const {
+  return photon_visible(*scene_, x, n, p, p_n, p_n);
 }
 
 float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
@@ -156,10 +169,34 @@ float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
   int found = tree_.nearest(x, k, r2max, heap);
   if (found == 0) return 0;
   float sum = 0;
+  // The nearest agreeing importons, for the visibility test below.
+  constexpr int kSightTries = 4;
+  Neighbour nearest[kSightTries];
+  int agreeing = 0;
   for (int i = 0; i < found; ++i) {
     const Importon& imp = tree_.items()[heap[i].index];
-    if (agrees(imp.normal, n)) sum += imp.weight;
+    if (!agrees(imp.normal, n)) continue;
+    sum += imp.weight;
+    if (agreeing < kSightTries) {
+      nearest[agreeing++] = heap[i];
+      std::push_heap(nearest, nearest + agreeing);
+    } else if (heap[i].dist2 < nearest[0].dist2) {
+      replace_farthest(nearest, kSightTries, heap[i]);
+    }
   }
+  if (sum <= 0) return 0;
+  // Importance counts only where x sees one of its nearest agreeing
+  // importons: importons on the floor beyond a wall, or on the top of a
+  // block under a closed box, lie near a photon that no camera path reaches.
+  // (Up to kSightTries, nearest first: one hidden by a chair leg does not
+  // make x unimportant.)
+  std::sort(nearest, nearest + agreeing);
+  bool seen = false;
+  for (int i = 0; i < agreeing && !seen; ++i) {
+    const Importon& imp = tree_.items()[nearest[i].index];
+    seen = sees(x, n, imp.position(), Vec3(imp.normal[0], imp.normal[1], imp.normal[2]));
+  }
+  if (!seen) return 0;
   // The area is that of the disc holding the n nearest; with fewer found,
   // the search disc itself.
   float r2 = found == k ? heap[0].dist2 : r2max;

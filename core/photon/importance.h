@@ -4,8 +4,10 @@
 // importance. A photon landing at x is then stored with probability
 //   p(x) = min(1, f W(x)),  W(x) = sum_i W_i / (pi r^2)
 // over the n nearest importons whose surface normal agrees with the photon's
-// (beyond the paper: no importance through thin walls), f = 1 / min W over
-// camera test rays, so p = 1 wherever the camera looks directly.
+// and of which the nearest are in its sight (beyond the paper: no importance
+// through thin walls, into a closed box or under a floor that runs on
+// beyond a wall), f = 1 / min W over camera test rays, so p = 1 wherever the
+// camera looks directly.
 // W is computed once at every importon; a photon within half the radius of
 // an importon's own estimate (and facing its way) reads that W instead of
 // summing its n nearest. Any p > 0 keeps the photon map unbiased (stored
@@ -82,8 +84,13 @@ class ImportanceMap {
     float pos[3], normal[3];  // those of the importon it sits at
     float W;                  // density at the importon
     float reach2;             // (r / 2)^2, r the radius of that estimate
+    bool clear;               // only its own plane lies within reach: no ray needed to see it
     Vec3 position() const { return {pos[0], pos[1], pos[2]}; }
   };
+  // Whether a photon at x (side n) sees the importon or site at p (side
+  // p_n): importance reaches only what the camera's paths could reach.
+  bool sees(Vec3 x, Vec3 n, Vec3 p, Vec3 p_n) const;
+  const Scene* scene_ = nullptr;
   KdTree<Site> sites_;  // at every kImportonsPerSite-th importon (importance.cpp)
   float max_reach2_ = 0;
   ImportanceSettings settings_;

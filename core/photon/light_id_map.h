@@ -72,7 +72,7 @@ class LightIdMap {
     uint16_t normal;  // octahedral, as photon directions
     uint16_t count;   // ids in the set
     uint32_t first;   // into ids_ / power_
-    Vec3 direction() const { return Photon{{0, 0, 0}, 0, normal, 0, 0}.incoming(); }
+    Vec3 direction() const { return decode_octahedral<8>(normal); }
   };
   KdTree<IdPhoton> photons_;
   // The sites [first, end) of p's cell; false when none faces n.

@@ -174,8 +174,9 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         if (!scene.intersect(ray, hit) || hit.is_area_light) continue;
         ShadingPoint sp = shading_point(scene, hit);
         if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
-          out.global.push_back(Photon::make(hit.p, phi, -ray.d, kPhotonPrimary, li));
-          out.sites.push_back({hit.p, facing(hit.ng, -ray.d)});  // a candidate site for the light-id sets
+          const Vec3 side = facing(hit.ng, -ray.d);
+          out.global.push_back(Photon::make(hit.p, phi, -ray.d, side, kPhotonPrimary, li));
+          out.sites.push_back({hit.p, side});  // a candidate site for the light-id sets
         }
         continue;
       }
@@ -183,9 +184,10 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
       walk(scene, s, sampler, ray, phi, out.rays, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int depth, bool caustic, Vec3 phi) {
         // A black surface reflects nothing: a photon there would only cost memory.
         if (!(caustic || fills_global) || max_component(sp.base_color) <= 0) return;
+        const Vec3 side = facing(hit.ng, wo);  // the photon belongs to this side of the surface
         float p = 1;
         if (importance) {
-          p = importance->probability(hit.p, facing(hit.ng, wo));
+          p = importance->probability(hit.p, side);
           if (p < s.eps) {
             if (s.eps_discard) {
               ++out.discarded;
@@ -199,9 +201,9 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         if (p > 0 && xi < p) {
           Vec3 stored = phi * ((caustic ? 1.0f : inv_q) / p);
           uint16_t flags = uint16_t((caustic ? kPhotonCaustic : 0) | (depth == 0 ? kPhotonPrimary : 0));
-          (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, flags, li));
+          (caustic ? out.caustic : out.global).push_back(Photon::make(hit.p, stored, wo, side, flags, li));
           // With importance, the radiance cache sits at the importons instead (radiance_cache.h).
-          if (!caustic && !importance && out.global.size() % 2 == 1) out.sites.push_back({hit.p, facing(hit.ng, wo)});
+          if (!caustic && !importance && out.global.size() % 2 == 1) out.sites.push_back({hit.p, side});
         } else if (p > 0) {
           ++out.rejected;
         }

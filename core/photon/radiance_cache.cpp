@@ -6,10 +6,6 @@
 
 namespace lantern {
 
-// A lookup's visibility test lifts its segment as an estimate of this many
-// times the site's reach would.
-constexpr float kLookupLift = 4;
-
 RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, const KdTree<Photon>& global,
                              const KdTree<Photon>& caustic, const EstimateSettings& global_est,
                              const EstimateSettings& caustic_est, const std::atomic<bool>& cancel) {
@@ -29,7 +25,7 @@ RadianceCache::RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, co
       // that left glossy-interior's gathering hits without a site twice as
       // often, and their full estimates made the render 16-35% slower.)
       const float reach2 = r2 / 4, reach = std::sqrt(reach2);
-      const bool clear = global_est.visibility && visible_without_rays(*global_est.visibility, x, n, reach, kLookupLift * reach);
+      const bool clear = global_est.visibility && visible_without_rays(*global_est.visibility, x, n, reach);
       parts[c].push_back(CacheSite{{x.x, x.y, x.z}, {n.x, n.y, n.z}, {e.x, e.y, e.z}, reach2, clear});
     }
   });
@@ -58,7 +54,8 @@ bool RadianceCache::lookup(Vec3 x, Vec3 n, Vec3& irradiance, const Scene* scene)
   });
   if (pick < 0) return false;
   const CacheSite& s = sites_[tree_.items()[uint32_t(pick)].site];
-  if (scene && !s.clear && !photon_visible(*scene, x, s.position(), n, std::sqrt(s.reach2) * kLookupLift)) return false;
+  const Vec3 site_normal(s.normal[0], s.normal[1], s.normal[2]);
+  if (scene && !s.clear && !photon_visible(*scene, x, n, s.position(), site_normal, site_normal)) return false;
   irradiance = {s.irradiance[0], s.irradiance[1], s.irradiance[2]};
   return true;
 }

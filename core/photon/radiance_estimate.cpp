@@ -6,47 +6,80 @@
 
 namespace lantern {
 
-// Both ends are lifted off the surface by a tenth of the estimate's radius
-// (plus the floating-point offset): on a convex surface of radius R the chord
-// between two points d apart sinks d^2 / (8 R) below them, and with a lift of
-// 0.01 r the chords across a sphere not much larger than r ran through it,
-// rejecting the photons at the disc's rim (measured: the materials scene's
-// spheres 3.3% dark in red against Cycles; with 0.1 r, within 0.1%, and the
-// other benchmark scenes' means unchanged within 0.1%).
-float visibility_lift(Vec3 x, float radius) { return 0.1f * radius + 1e-5f * (1 + max_component(vmax(x, -x))); }
+namespace {
 
-bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius) {
-  return photon_visible(scene, x, p, n, radius, n);
+// Normals within 3 degrees of each other are one plane's (a photon's is
+// stored to within 2): past that, a photon below x's tangent plane lies
+// where x's surface bends away.
+constexpr float kFlat = 0.99863f;
+
+bool segment_clear(const Scene& scene, Vec3 a, Vec3 b) {
+  const Vec3 d = b - a;
+  const float len = length(d);
+  return !(len > 1e-7f) || !scene.occluded(a, d / len, len);
 }
 
-bool photon_visible(const Scene& scene, Vec3 x, Vec3 p, Vec3 n, float radius, Vec3 p_side) {
-  const float lift = visibility_lift(x, radius);
-  Vec3 a = x + n * lift, b = p + p_side * lift;
-  Vec3 d = b - a;
-  float len = length(d);
-  if (len < 1e-7f) return true;
-  return !scene.occluded(a, d / len, len);
+}  // namespace
+
+// Twice the offset of a ray leaving a surface (Scene::offset_origin): clear
+// of Embree's hit error at both ends of a segment.
+float visibility_offset(Vec3 x) { return 2e-5f * (1 + max_component(vmax(x, -x))); }
+
+bool photon_visible(const Scene& scene, Vec3 x, Vec3 n, Vec3 p, Vec3 n_p, Vec3 in) {
+  const float lift = visibility_offset(x);
+  const Vec3 a = x + n * lift;
+  // Along `in` as well: a photon in the corner where a wall meets the floor
+  // lies on the wall's plane, and raised along its normal alone it would
+  // stay there, seen from both rooms (a blotch in rooms-10x10's corners,
+  // from one photon clamped to eps).
+  Vec3 b = p + (n_p + in) * lift;
+  const float h = dot(b - x, n);  // b's height over x's tangent plane; a's is `lift`
+  if (h < lift && dot(n, n_p) < kFlat) {
+    // As high over x's tangent plane as a: a convex surface lies below the
+    // plane, so the segment then runs clear of it. (Raised only onto the
+    // plane, a photon inside a box standing 1 mm above its block, on a
+    // side wall near the floor, was seen from the box's underside: the
+    // segment met the box's floor at a grazing angle and slipped past.)
+    const Vec3 raised = b + n * (lift - h);
+    if (!segment_clear(scene, b, raised)) return false;
+    b = raised;
+  }
+  return segment_clear(scene, a, b);
 }
 
-// A segment between points within `reach` of x, lifted by at most the lift
-// (the 1e-5 term differs between its ends; 1% covers it), stays within
-// reach + lift of x, and runs above x's plane (a photon's end, lifted along
-// normalize(n + incoming), by at least lift / sqrt(2)): if nothing but that
-// plane is that near, nothing blocks it.
-bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach, float radius) {
-  return scene.only_plane_near(x, n, 1.01f * (reach + visibility_lift(x, radius)));
+// A segment between points within `reach` of x runs within reach + 2 lifts
+// of x (the raise to x's tangent plane keeps it within reach: the points lie
+// near the plane), at least one lift above x's plane: if nothing but that
+// plane, to a tenth of a lift, is that near, nothing blocks it.
+bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach) {
+  const float lift = visibility_offset(x);
+  return scene.only_plane_near(x, n, 1.01f * reach + 3 * lift, 0.1f * lift);
 }
 
 namespace {
 
 constexpr int kMaxNeighbours = 512;
+// A photon on a surface that faces more than 100 degrees away from x's is
+// on another side: the back of x's own face, or of a thin wall. Surfaces
+// meeting x's at a right angle stay in: at a room's inside corner, the
+// photons on the wall near the floor stand in for the floor's disc beyond
+// the wall (without them door-slit's corners and the slit itself were 5-10%
+// darker and its image mean fell from 0.965 to 0.940 of Cycles'); across a
+// convex edge visibility decides (photon_visible).
+constexpr float kSameSide = -0.17f;
 
 // The photons around x that count (Jensen 2001, eq. 7.6, with the cone
-// filter, k = 1): the k nearest that lie near x's tangent plane and arrived
-// on its side, each with its power x (1 - d / r) in `flux` and its incoming
-// direction in `wi` (unless null). The estimate is the sum of their flux,
-// weighted by the BSDF for radiance, times `scale` = 1 / ((1 - 2/3) pi r^2)
-// (0 when no photon is near). Returns how many there are.
+// filter, k = 1): of the k nearest, those that belong to x's side of its
+// surface (photon.h) and lie near its tangent plane, each with its power x
+// (1 - d / r) in `flux` and its incoming direction in `wi` (unless null).
+// The estimate is the sum of their flux, weighted by the BSDF for radiance,
+// times `scale` = 1 / ((1 - 2/3) pi r^2) (0 when no photon is near).
+// Returns how many there are.
+// The radius is that of the k nearest on any surface, not of the k that
+// count: photons on a box's other faces or inside it keep the disc from
+// reaching far past the face's edge, whose missing area would darken the
+// estimate (searching for k that count, shop-hall's mean fell from 0.952 to
+// 0.934 of the path tracer's, occluded-lights' from 0.992 to 0.982).
 int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2,
                     Vec3* wi, Vec3* flux, float& scale) {
   scale = 0;
@@ -62,22 +95,23 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
   // Photons on x's plane away from any edge are all visible: one point query
   // instead of a ray per photon (on occluded-lights, 40% of building the
   // radiance cache).
-  const bool trace_visibility = s.visibility && !visible_without_rays(*s.visibility, x, n, r, r);
+  const bool trace_visibility = s.visibility && !visible_without_rays(*s.visibility, x, n, r);
   int counted = 0;
   for (int i = 0; i < found; ++i) {
     const Photon& ph = map.items()[heap[i].index];
+    // A photon belongs to one side of one surface: the inside of a closed
+    // box's face, the back of a thin wall and the faces meeting x's at an
+    // edge all lie within the radius, and before this test their photons
+    // lit the outside of every lamp-holding box in the shop-hall scene
+    // (image mean 2.5x the path tracer's).
+    const Vec3 side = ph.normal();
+    if (dot(side, n) < kSameSide) continue;
     Vec3 d = ph.position() - x;
-    if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface
+    if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface, parallel to x's
     Vec3 in = ph.incoming();
-    if (dot(in, n) <= 0) continue;                   // arrived on the other side
-    if (s.skip_primary && (ph.flags & kPhotonPrimary)) continue;
-    // The photon's end is lifted towards where it came from as well as off
-    // x's plane: a photon that landed on the far side of a wall, at its
-    // foot or where it meets the ceiling, lies on x's plane, and lifted
-    // along n alone its segment ended in the wall instead of beyond it.
-    // One such photon (eps-clamped, 9000x the median power) left a bright
-    // blotch in a corner of rooms-10x10 at seed 4 (MSE 5x that of seed 3).
-    if (trace_visibility && !photon_visible(*s.visibility, x, ph.position(), n, r, normalize(n + in))) continue;
+    if (dot(in, n) <= 0) continue;                   // arrived from below x's tangent plane
+    if (s.skip_primary && (ph.flags() & kPhotonPrimary)) continue;
+    if (trace_visibility && !photon_visible(*s.visibility, x, n, ph.position(), side, in)) continue;
     if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }

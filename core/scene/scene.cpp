@@ -659,8 +659,8 @@ bool Scene::plane_query(RTCPointQueryFunctionArguments* args) {
   return box_beyond(vmin(a, vmin(b, c)), vmax(a, vmax(b, c))) ? false : found_other();
 }
 
-bool Scene::only_plane_near(Vec3 x, Vec3 n, float radius) const {
-  if (!is_finite(x) || !is_finite(n) || !(radius >= 0) || !rtc_scene_) return false;
+bool Scene::only_plane_near(Vec3 x, Vec3 n, float radius, float tolerance) const {
+  if (!is_finite(x) || !is_finite(n) || !(radius >= 0) || !(tolerance >= 0) || !rtc_scene_) return false;
   RTCPointQuery query;
   query.x = x.x;
   query.y = x.y;
@@ -669,7 +669,7 @@ bool Scene::only_plane_near(Vec3 x, Vec3 n, float radius) const {
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  PlaneQuery q{this, x, n, radius, 1e-3f * radius + 1e-6f * (1 + max_component(vmax(x, -x)))};
+  PlaneQuery q{this, x, n, radius, tolerance};
   rtcPointQuery(rtc_scene_, &query, &ctx, &Scene::plane_query, &q);
   return !q.other;
 }

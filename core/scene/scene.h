@@ -68,11 +68,11 @@ class Scene {
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
   bool occluded(Vec3 o, Vec3 d, float tmax) const;
   // True when every triangle and area light within `radius` of x lies in the
-  // plane through x with normal n (to a thousandth of the radius): a segment
-  // raised off that plane near x meets nothing, so it needs no ray. One BVH
-  // point query, where a photon estimate's visibility tests take up to 64
-  // rays.
-  bool only_plane_near(Vec3 x, Vec3 n, float radius) const;
+  // plane through x with normal n (within `tolerance` of it): a segment
+  // raised off that plane by more than the tolerance near x meets nothing,
+  // so it needs no ray. One BVH point query, where a photon estimate's
+  // visibility tests take up to 64 rays.
+  bool only_plane_near(Vec3 x, Vec3 n, float radius, float tolerance) const;
   // Moves a ray origin off the surface to the side `d` leaves towards.
   static Vec3 offset_origin(Vec3 p, Vec3 ng, Vec3 d) {
     // Scale-aware offset: float spacing grows with |p|, Embree's hit error with it.

@@ -82,12 +82,23 @@ INSTANTIATE_TEST_SUITE_P(Data, KdTreeVsBruteForce, ::testing::Values("random", "
 TEST(PhotonRecord, IsTwentyFourBytesAndRoundTrips) {
   EXPECT_EQ(sizeof(Photon), 24u);
   Vec3 power(0.3f, 1e-4f, 7.5f), dir = normalize(Vec3(0.3f, -0.8f, -0.2f));
-  Photon p = Photon::make({1, 2, 3}, power, dir, kPhotonCaustic, 4242);
+  const Vec3 side = normalize(Vec3(-0.2f, 0.9f, 0.1f));
+  Photon p = Photon::make({1, 2, 3}, power, dir, side, kPhotonCaustic | kPhotonPrimary, 4242);
   Vec3 q = p.power();
   EXPECT_NEAR(q.x, power.x, 7.5f / 256);  // shared exponent: error relative to the largest channel
   EXPECT_NEAR(q.z, power.z, 7.5f / 256);
   EXPECT_GT(dot(p.incoming(), dir), 0.995f);
   EXPECT_EQ(p.light, 4242u);
-  EXPECT_EQ(p.flags, kPhotonCaustic);
-  EXPECT_EQ(Photon::make({0, 0, 0}, Vec3(0.0f), dir, 0, 0).power().x, 0.0f);
+  EXPECT_EQ(p.flags(), kPhotonCaustic | kPhotonPrimary);
+  EXPECT_GT(dot(p.normal(), side), std::cos(2.0f * 3.14159265f / 180)) << "the side's normal within 2 degrees";
+  EXPECT_EQ(Photon::make({0, 0, 0}, Vec3(0.0f), dir, side, 0, 0).power().x, 0.0f);
+  // Every direction round-trips within 2 degrees (7 bits an axis), and the
+  // flags stay apart from the normal's bits.
+  for (int i = 0; i < 1000; ++i) {
+    float z = 1 - 2 * (i + 0.5f) / 1000, phi = 2.39996323f * float(i);
+    Vec3 n(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+    Photon q = Photon::make({0, 0, 0}, Vec3(1.0f), n, n, uint16_t(i & 3), 0);
+    ASSERT_GT(dot(q.normal(), n), std::cos(2.0f * 3.14159265f / 180)) << i;
+    ASSERT_EQ(q.flags(), uint16_t(i & 3)) << i;
+  }
 }

@@ -52,14 +52,20 @@ PhotonMaps photons(const Scene& s, const ImportanceMap* imp, uint64_t n, float q
   return trace_photons(s, imp, ps, no_cancel, done);
 }
 
-// Power of the photons within r of x (on x's side), per unit area: an
-// estimator of the disc-averaged irradiance whose expectation does not
-// depend on how deposition was sampled.
-double disc_irradiance(const KdTree<Photon>& map, Vec3 x, Vec3 n, float r) {
+// Power of the photons within r of x (on x's side of x's surface and in its
+// sight, as an estimate counts them), per unit area: an estimator of the
+// disc-averaged irradiance whose expectation does not depend on how
+// deposition was sampled. (Without the sight test it counted the photons
+// on the floor inside occluded-lights' closed fixtures, which no camera
+// path reaches: stored at p = eps, one of them made a seed's sum 9x the
+// others'.)
+double disc_irradiance(const Scene& scene, const KdTree<Photon>& map, Vec3 x, Vec3 n, float r) {
   double sum = 0;
   map.within(x, r * r, [&](uint32_t i, float) {
     const Photon& p = map.items()[i];
-    if (std::abs(dot(p.position() - x, n)) < 0.01f && dot(p.incoming(), n) > 0) sum += luminance(p.power());
+    if (std::abs(dot(p.position() - x, n)) < 0.01f && dot(p.incoming(), n) > 0 && dot(p.normal(), n) > 0 &&
+        photon_visible(scene, x, n, p.position(), p.normal(), p.incoming()))
+      sum += luminance(p.power());
   });
   return sum / (M_PI * r * r);
 }
@@ -92,8 +98,8 @@ TEST(Deposition, ImportanceDrivenStorageIsUnbiased) {
     PhotonMaps b = photons(*scene, nullptr, 40000, 1.0f, uint32_t(seed + 500));
     for (size_t k = 0; k < points; ++k) {
       auto [x, n] = probe.test_points()[k * 3];
-      with[k].push_back(disc_irradiance(a.global, x, n, 0.15f));
-      without[k].push_back(disc_irradiance(b.global, x, n, 0.15f));
+      with[k].push_back(disc_irradiance(*scene, a.global, x, n, 0.15f));
+      without[k].push_back(disc_irradiance(*scene, b.global, x, n, 0.15f));
     }
   }
   for (size_t k = 0; k < points; ++k) {
@@ -147,8 +153,8 @@ TEST(GuidedEmission, IsUnbiased) {
     double sa = 0, sb = 0;
     for (size_t k = 0; k < points; ++k) {
       auto [x, n] = probe.test_points()[k * 5];
-      sa += disc_irradiance(a.global, x, n, 0.3f);
-      sb += disc_irradiance(b.global, x, n, 0.3f);
+      sa += disc_irradiance(*scene, a.global, x, n, 0.3f);
+      sb += disc_irradiance(*scene, b.global, x, n, 0.3f);
     }
     std::printf("seed %d: guided %.4f, by power %.4f\n", seed, sa, sb);
     with.push_back(sa);
@@ -230,7 +236,7 @@ TEST(PhotonPower, StoredPowerMatchesEmittedPowerAndAlbedo) {
   EXPECT_NEAR(stored / expected, 1.0, 0.02);
   EXPECT_EQ(maps.caustic.size(), 0u) << "no specular surface, no caustic photon";
   size_t primary = 0;
-  for (const Photon& p : maps.global.items()) primary += (p.flags & kPhotonPrimary) != 0;
+  for (const Photon& p : maps.global.items()) primary += (p.flags() & kPhotonPrimary) != 0;
   EXPECT_NEAR(double(primary), 200000.0, 1.0) << "every trajectory's first hit is a primary photon";
 }
 
@@ -241,10 +247,10 @@ TEST(Classification, CausticsDirectAndIndirect) {
   PhotonMaps a = photons(*glass, nullptr, 100000, 1.0f, 1);
   EXPECT_GT(a.caustic.size(), 1000u);
   for (const Photon& p : a.caustic.items()) {
-    ASSERT_TRUE(p.flags & kPhotonCaustic);
-    ASSERT_FALSE(p.flags & kPhotonPrimary) << "a caustic photon has scattered at least once";
+    ASSERT_TRUE(p.flags() & kPhotonCaustic);
+    ASSERT_FALSE(p.flags() & kPhotonPrimary) << "a caustic photon has scattered at least once";
   }
-  for (const Photon& p : a.global.items()) ASSERT_FALSE(p.flags & kPhotonCaustic);
+  for (const Photon& p : a.global.items()) ASSERT_FALSE(p.flags() & kPhotonCaustic);
   // indirect-caustic: the light is hidden in a hood and cannot see the glass,
   // so every caustic photon there has a diffuse bounce before its specular chain.
   auto indirect = f.load("indirect-caustic.gltf");

@@ -53,14 +53,14 @@ struct FloorAndWall {
 TEST(OnlyPlaneNear, TellsTheOpenFloorFromTheFootOfAWallAndALamp) {
   FloorAndWall f;
   const Vec3 up(0, 1, 0);
-  EXPECT_TRUE(f.scene->only_plane_near({7, 0, 7}, up, 0.5f)) << "the open floor";
-  EXPECT_FALSE(f.scene->only_plane_near({3.8f, 0, 2}, up, 0.5f)) << "0.2 from the wall";
-  EXPECT_TRUE(f.scene->only_plane_near({3.4f, 0, 2}, up, 0.5f)) << "0.6 from the wall";
-  EXPECT_TRUE(f.scene->only_plane_near({4.3f, 0, 5.6f}, up, 0.5f)) << "past the wall's end, 0.67 from its corner";
-  EXPECT_FALSE(f.scene->only_plane_near({4.3f, 0, 5.3f}, up, 0.5f)) << "0.42 from the wall's corner";
-  EXPECT_FALSE(f.scene->only_plane_near({1, 0, 1.2f}, up, 0.5f)) << "under the lamp";
-  EXPECT_FALSE(f.scene->only_plane_near({7, 0, 7}, Vec3(1, 0, 0), 0.5f)) << "the floor is not the plane x = 7";
-  EXPECT_FALSE(f.scene->only_plane_near({7, 0, 7}, up, std::nanf(""))) << "a NaN radius claims nothing";
+  EXPECT_TRUE(f.scene->only_plane_near({7, 0, 7}, up, 0.5f, 1e-5f)) << "the open floor";
+  EXPECT_FALSE(f.scene->only_plane_near({3.8f, 0, 2}, up, 0.5f, 1e-5f)) << "0.2 from the wall";
+  EXPECT_TRUE(f.scene->only_plane_near({3.4f, 0, 2}, up, 0.5f, 1e-5f)) << "0.6 from the wall";
+  EXPECT_TRUE(f.scene->only_plane_near({4.3f, 0, 5.6f}, up, 0.5f, 1e-5f)) << "past the wall's end, 0.67 from its corner";
+  EXPECT_FALSE(f.scene->only_plane_near({4.3f, 0, 5.3f}, up, 0.5f, 1e-5f)) << "0.42 from the wall's corner";
+  EXPECT_FALSE(f.scene->only_plane_near({1, 0, 1.2f}, up, 0.5f, 1e-5f)) << "under the lamp";
+  EXPECT_FALSE(f.scene->only_plane_near({7, 0, 7}, Vec3(1, 0, 0), 0.5f, 1e-5f)) << "the floor is not the plane x = 7";
+  EXPECT_FALSE(f.scene->only_plane_near({7, 0, 7}, up, std::nanf(""), 1e-5f)) << "a NaN radius claims nothing";
 }
 
 // Wherever only_plane_near lets an estimate skip its rays, every ray it skips
@@ -74,12 +74,12 @@ TEST(OnlyPlaneNear, SkipsOnlyRaysThatWouldSeeThePhoton) {
   for (int i = 0; i < 400; ++i) {
     const Vec3 x(0.5f + 9 * u(rng), 0, 0.5f + 9 * u(rng));
     const float r = 0.1f + 0.5f * u(rng);
-    const bool skip = visible_without_rays(*f.scene, x, up, r, r);
+    const bool skip = visible_without_rays(*f.scene, x, up, r);
     (skip ? clear : traced)++;
     for (int k = 0; k < 32; ++k) {
       const float a = 2 * kPi * u(rng), d = r * std::sqrt(u(rng));
       const Vec3 p(x.x + d * std::cos(a), 0, x.z + d * std::sin(a));
-      const bool visible = photon_visible(*f.scene, x, p, up, r);
+      const bool visible = photon_visible(*f.scene, x, up, p, up, up);
       if (skip) {
         ASSERT_TRUE(visible) << "x (" << x.x << ", " << x.z << "), p (" << p.x << ", " << p.z << "), r " << r;
       }
@@ -99,7 +99,7 @@ TEST(OnlyPlaneNear, SkipsOnlyRaysThatWouldSeeThePhoton) {
 TEST(RadianceEstimate, NoLightFromTheFarSideOfAWallsFoot) {
   FloorAndWall f;
   const Vec3 up(0, 1, 0), from_beyond = normalize(Vec3(1, 1, 0));  // it came down from x > 4
-  KdTree<Photon> map(std::vector<Photon>{Photon::make({4.0f, 0, 2.5f}, Vec3(1.0f), from_beyond, 0, 0)});
+  KdTree<Photon> map(std::vector<Photon>{Photon::make({4.0f, 0, 2.5f}, Vec3(1.0f), from_beyond, up, 0, 0)});
   EstimateSettings blind;
   blind.max_radius = 0.25f;
   EstimateSettings seeing = blind;
