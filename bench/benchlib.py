@@ -68,3 +68,10 @@ def render_cycles(scene, out, seconds, max_bounces=32, seed=3, width=256, height
                 "--time-limit", str(seconds), "--max-bounces", str(max_bounces)])
     render = float(re.search(r"LANTERN_CYCLES_RENDER_SECONDS ([\d.]+)", text).group(1))
     return render, time.time() - t0
+
+
+def cycles_version():
+    """The Blender (and so Cycles) version render_cycles runs, e.g. '3.4.1'."""
+    text = run(["blender", "--version"])
+    m = re.search(r"Blender (\d+\.\d+(\.\d+)?)", text)
+    return m.group(1) if m else "unknown"

@@ -29,7 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from benchlib import RESULTS, ROOT, TMP, cycles_reference, read_rgb, render_cycles, render_lantern  # noqa: E402
+from benchlib import RESULTS, ROOT, TMP, cycles_reference, cycles_version, read_rgb, render_cycles, render_lantern  # noqa: E402
 
 
 # Where each scene's caustic lives (pixel boxes x0, x1, y0, y1 at 256x192),
@@ -113,13 +113,13 @@ def main():
                         curves.setdefault(name, []).append((render, rmse))
                         last[name] = img
                     rows.append((scene, budget, name, render, wall - render, spp, rmse, rel, ref_noise,
-                                 region_mse(img, ref, scene), seed))
+                                 region_mse(img, ref, scene), seed, float(img.mean() / ref.mean())))
                     print("%s %gs seed %d %s: rmse %.5f relMSE %.5f spp %d" % (scene, budget, seed, name, rmse, rel, spp),
                           flush=True)
         plt.figure(figsize=(5, 3.6))
         for name, pts in curves.items():
             t, e = zip(*pts)
-            plt.loglog(t, e, "o-", label="Lantern " + name if name != "cycles" else "Cycles 3.4")
+            plt.loglog(t, e, "o-", label="Lantern " + name if name != "cycles" else "Cycles " + cycles_version())
         plt.axhline(ref_noise, color="gray", ls=":", label="reference noise")
         plt.xlabel("render seconds")
         plt.ylabel("RMSE vs reference")
@@ -135,8 +135,8 @@ def main():
                          "%s %s |error| at %gs" % (scene, name, args.budgets[-1]), vmax)
 
     lines = ["# Equal-time error against the Cycles reference", "",
-             "256x192, seed%s %s, both renderers on all cores of this machine in one run. " % (
-                 "s" if len(args.seeds) > 1 else "", ", ".join(map(str, args.seeds))) +
+             "256x192, seed%s %s, both renderers on all cores of this machine in one run; Cycles is Blender %s's. " % (
+                 "s" if len(args.seeds) > 1 else "", ", ".join(map(str, args.seeds)), cycles_version()) +
              "Error against the mean of two Cycles references (seeds 1, 2); 'ref noise' is that reference's own RMS noise. "
              "'overhead' is start-up and scene load outside the render budget. "
              "'Cycles MSE / this, less ref noise' takes the reference's own noise MSE (ref noise squared) out of both "
@@ -146,8 +146,8 @@ def main():
              "renderers' caustic MSE before the ratio: each error against the reference holds it "
              "in expectation, and it hides how far apart the renderers are." % (
                  ", ".join("%s %.6f" % (sc, region_ref_noise(sc)) for sc in args.scenes if sc in CAUSTIC_REGION) or "none here"), "",
-             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | budget s | seed | renderer | render s | overhead s | spp | RMSE | relMSE | mean / ref mean | ref noise | RMSE / Cycles RMSE | Cycles MSE / this | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     cyc = {(r[0], r[1], r[10]): r[6] for r in rows if r[2] == "cycles"}
     cyc_region = {(r[0], r[1], r[10]): r[9] for r in rows if r[2] == "cycles"}
     for r in rows:
@@ -158,13 +158,13 @@ def main():
         less_noise = "-" if np.isnan(r[9]) or r[9] <= noise else "%.1fx" % (
             (cyc_region[(r[0], r[1], r[10])] - noise) / (r[9] - noise))
         spp = str(r[5]) if r[5] >= 0 else "-"
-        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.5f | %.2f | %.1fx | %s | %s | %s | %s |" % (
-            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[8], ratio, 1 / ratio ** 2,
+        lines.append("| %s | %g | %d | %s | %.2f | %.2f | %s | %.5f | %.5f | %.4f | %.5f | %.2f | %.1fx | %s | %s | %s | %s |" % (
+            r[0], r[1], r[10], r[2], r[3], r[4], spp, r[6], r[7], r[11], r[8], ratio, 1 / ratio ** 2,
             less_ref_noise(cyc[(r[0], r[1], r[10])] ** 2, r[6] ** 2, r[8] ** 2), region, region_ratio, less_noise))
     if len(args.seeds) > 1:
         lines += ["", "Over the %d seeds: RMSE from the MSE averaged over the seeds, and the range of the per-seed ratios." % len(args.seeds), "",
-                  "| scene | budget s | renderer | mean spp | RMSE | RMSE / Cycles RMSE | per-seed ratios | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| scene | budget s | renderer | mean spp | RMSE | mean / ref mean | RMSE / Cycles RMSE | per-seed ratios | Cycles MSE / this, less ref noise | caustic-region MSE | Cycles / this caustic MSE | same, less ref noise |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         groups = {}
         for r in rows:
             groups.setdefault((r[0], r[1], r[2]), []).append(r)
@@ -181,8 +181,8 @@ def main():
                 region, region_ratio = "%.6f" % mse, "%.1fx" % (cycles_mse / mse)
                 if mse > noise:
                     less_noise = "%.1fx" % ((cycles_mse - noise) / (mse - noise))
-            lines.append("| %s | %g | %s | %s | %.5f | %.2f | %.2f-%.2f | %s | %s | %s | %s |" % (
-                scene, budget, name, spp, rmse, rmse / cycles_rmse, min(per_seed), max(per_seed),
+            lines.append("| %s | %g | %s | %s | %.5f | %.4f | %.2f | %.2f-%.2f | %s | %s | %s | %s |" % (
+                scene, budget, name, spp, rmse, np.mean([r[11] for r in rs]), rmse / cycles_rmse, min(per_seed), max(per_seed),
                 less_ref_noise(cycles_rmse ** 2, rmse ** 2, rs[0][8] ** 2), region, region_ratio, less_noise))
     text = "\n".join(lines) + "\n"
     with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:

@@ -50,8 +50,13 @@ bin="$root/build/bin"
 # issue 4: direct light from many lights; the full integrators on the many-light scenes; Figure 5
 /usr/bin/python3 "$root/bench/direct_light.py" --budgets 2 4 8
 /usr/bin/python3 "$root/bench/light_scaling.py"
-/usr/bin/python3 "$root/bench/equal_time.py" --scenes rooms-10x10 occluded-lights --budgets 4 8 16 \
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes rooms-10x10 occluded-lights shop-hall --budgets 4 8 16 --seeds 3 4 5 \
   --integrators photon path --name equal_time_many_lights
+# issue 39: no photon leaks through closed single-sided fixtures; caustics of a bulb through a glass cube;
+# what the eps-clamped photons add; what the side test costs (against a build of the commit before it)
+/usr/bin/python3 "$root/bench/equal_time.py" --scenes glass-cube --budgets 5 20 --seeds 3 4 5 --integrators photon path \
+  --name equal_time_glass_cube
+/usr/bin/python3 "$root/bench/eps_photons.py"
 /usr/bin/python3 "$root/bench/figure5.py" --scene occluded-lights --seconds 4
 /usr/bin/python3 "$root/bench/figure5.py" --scene rooms-10x10 --seconds 4
 # issue 5: the Blender add-on's export time, time to first pixels, overhead against the CLI

@@ -348,6 +348,15 @@ size_t LightIdMap::bytes() const {
          site_points_.capacity() * sizeof(Vec3) + split_.capacity();
 }
 
+// Which lights reach a point is a question about every light, not only the
+// bright ones: this share of the light-id photons leaves the lights evenly
+// (those that emit at all), the rest by power. By power alone, shop-hall's
+// 64 boxed lamps (99% of the power) took 99% of the photons, and the 8 open
+// panels that light all the camera sees had 2,400 between them: most points
+// missed a panel in L_on, and its light came from the L_off sample, weighted
+// by |L_off| (fireflies).
+constexpr double kEvenShare = 0.5;
+
 std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParams& params, uint32_t seed,
                                             const std::vector<Vec3>& probes, const std::atomic<bool>& cancel,
                                             std::atomic<uint64_t>& done) {
@@ -355,7 +364,14 @@ std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParam
   ps.count = uint64_t(params.photons);
   ps.seed = seed ^ 0x5bd1e995u;  // independent of the photon maps' photons
   ps.primary_only = true;
-  PhotonMaps m = trace_photons(scene, nullptr, ps, cancel, done);
+  const Distribution1D& power = scene.light_power();
+  std::vector<double> weight(power.size());
+  size_t emitting = 0;
+  for (uint32_t i = 0; i < power.size(); ++i) emitting += power.pmf(i) > 0;
+  for (uint32_t i = 0; i < power.size(); ++i)
+    weight[i] = (1 - kEvenShare) * power.pmf(i) + (power.pmf(i) > 0 ? kEvenShare / double(emitting) : 0.0);
+  const Distribution1D emission = power.empty() ? power : Distribution1D(weight);
+  PhotonMaps m = trace_photons(scene, nullptr, ps, cancel, done, &emission);
   if (cancel.load()) return nullptr;  // cancelled: the render stops before any shading point asks
   auto map = std::make_unique<LightIdMap>(std::move(m.primary), params.query_radius, probes, m.cache_sites,
                                           LightSet::kCapacity, &scene, &cancel);

@@ -269,6 +269,33 @@ TEST(LightSampler, HallPointsFindHallLampsNotSealedOnes) {
   }
 }
 
+// Issue 39's shop hall: 8 open ceiling panels light all the camera sees;
+// 64 point lamps, each 10x a panel's power, sit in closed boxes. Light-id
+// photons that leave the lights by power alone go 99% into the boxes, and a
+// floor point's L_on then held 0.33 of the 8 panels on average over these
+// points; with half of them leaving the lights evenly it holds 4.6. No
+// point may take a boxed lamp.
+TEST(LightSampler, ShopHallPointsFindThePanelsNotTheBoxedLamps) {
+  Fixture fx("shop-hall.gltf");
+  LightParams p;
+  p.sampler = LightStrategy::Photon;
+  auto lights = fx.sampler(p);
+  int panels = 0, points = 0;
+  for (float x = 1.5f; x < 16; x += 3.0f)
+    for (float z : {1.0f, 5.0f, 9.0f}) {
+      SurfaceHit hit = fx.floor_at(x, z, 3.9f);
+      LightSet set;
+      lights->plan(hit.p, Vec3(0, 1, 0), 0.5f, set);
+      for (int j = 0; j < set.count; ++j) {
+        EXPECT_EQ(fx.scene->lights()[set.id[j]].kind, LightKind::Mesh) << "boxed lamp " << set.id[j] << " at (" << x << ", " << z << ")";
+        panels += fx.scene->lights()[set.id[j]].kind == LightKind::Mesh;
+      }
+      ++points;
+    }
+  std::printf("panels in L_on: %.2f on average over %d floor points\n", double(panels) / points, points);
+  EXPECT_GE(double(panels) / points, 2.5);
+}
+
 TEST(LightBvh, PmfIsTheProbabilityItSamplesWith) {
   Fixture fx("occluded-lights.gltf");
   LightBvh bvh(fx.scene->lights());
