@@ -14,7 +14,7 @@
 
 #include "bench_main.h"
 #include "io/gltf_loader.h"
-#include "material/bsdf.h"
+#include "shading/bsdf.h"
 #include "photon/importance.h"
 #include "photon/photon_tracer.h"
 #include "sample/sampler.h"

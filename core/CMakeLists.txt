@@ -1,33 +1,38 @@
 # lantern_core: the renderer itself (static, position-independent, hidden
 # symbols). Only capi/ links it into liblantern.so; tests may link it directly.
 add_library(lantern_core STATIC
+  # the layers, lowest first (docs/ARCHITECTURE.md; tools/check_layers.py keeps them)
+  util/memory.cpp
   sample/distribution.cpp
   scene/camera.cpp
+  scene/light.cpp
+  scene/material_check.cpp
   scene/scene.cpp
   scene/texture_set.cpp
-  scene/material_check.cpp
-  material/bsdf.cpp
-  light/light.cpp
+  shading/bsdf.cpp
+  shading/shading_point.cpp
   light/direct_light.cpp
+  light/emission.cpp
   light/light_bvh.cpp
   light/light_sampler.cpp
-  io/gltf_loader.cpp
-  io/image_io.cpp
-  render/params.cpp
-  render/settings.cpp
-  render/film.cpp
-  render/renderer.cpp
-  render/seen_emission.cpp
-  render/memory_budget.cpp
+  photon/importance.cpp
+  photon/light_id_map.cpp
+  photon/photon_tracer.cpp
+  photon/radiance_cache.cpp
+  photon/radiance_estimate.cpp
+  photon/top_view.cpp
   integrator/integrator.cpp
   integrator/path.cpp
   integrator/photon.cpp
-  photon/importance.cpp
-  photon/photon_tracer.cpp
-  photon/radiance_estimate.cpp
-  photon/radiance_cache.cpp
-  photon/top_view.cpp
-  photon/light_id_map.cpp
+  render/film.cpp
+  render/memory_budget.cpp
+  render/params.cpp
+  render/renderer.cpp
+  render/seen_emission.cpp
+  render/settings.cpp
+  # beside the stack: files in and out
+  io/gltf_loader.cpp
+  io/image_io.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb PkgConfig::OIIO)

@@ -25,6 +25,9 @@ set_target_properties(header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
 target_compile_options(header_c99 PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
 add_test(NAME header_is_c99 COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target header_c99)
 
+# core/ is a stack of layers, each including only those below it (docs/ARCHITECTURE.md).
+add_test(NAME core_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR}/core)
+
 # Only ltn* symbols leave liblantern.so.
 add_test(NAME exported_symbols_are_ltn_only
          COMMAND sh -c "! nm -D --defined-only $<TARGET_FILE:lantern> | awk '{print $3}' | grep -v '^ltn' | grep ."

@@ -567,7 +567,7 @@ LTN_API LTNError ltnCommit(LTNObject o) {
     }
     if (o->kind == Kind::Renderer) {
       auto* r = static_cast<RendererImpl*>(o);
-      r->settings = RenderSettings::from(r->params);
+      r->settings = render_settings(r->params);
       r->committed = true;
     }
   });
@@ -1015,7 +1015,9 @@ LTN_API LTNError ltnWritePhotonTopView(LTNRenderer renderer, const char* path, i
     if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is still rendering");
     const PhotonIntegrator& p = photon_integrator(r);
     const SceneStats& st = r->job()->scene().stats();
-    write_photon_top_view(p.maps(), st.bounds_min, st.bounds_max, width, str(path, "path"));
+    int height = 0;
+    const std::vector<float> rgba = photon_top_view(p.maps(), st.bounds_min, st.bounds_max, width, height);
+    write_image(str(path, "path"), width, height, rgba.data(), {{"Software", "Lantern photon top view"}});
   });
 }
 

@@ -10,6 +10,7 @@
 #include "math/vec.h"
 #include "scene/camera.h"
 #include "sample/sampler.h"
+#include "util/phase.h"
 
 namespace lantern {
 
@@ -19,13 +20,6 @@ struct Ray;
 struct RenderSettings;
 struct SurfaceHit;
 struct ShadingPoint;
-
-// Phases of a render, as hosts see them (values are the C API's LTNPhase).
-enum class Phase : int {
-  Idle = 0, Preprocess = 1, Render = 2, Done = 3, Cancelled = 4, Failed = 5,
-  Importons = 6, Photons = 7, Build = 8, LightIds = 9
-};
-const char* phase_name(Phase p);
 
 // What an integrator's preprocess may touch: the phase shown to the host,
 // progress within it, the cancel flag and the warning sink.
@@ -103,14 +97,5 @@ class Integrator {
 };
 
 std::unique_ptr<Integrator> make_integrator(const RenderSettings& settings);
-
-// The shading context of a hit: material, textured base colour, normals.
-ShadingPoint shading_point(const Scene& scene, const SurfaceHit& hit);
-
-// Follows a specular (delta) bounce at `hit`: picks the lobe, multiplies
-// `weight` by it and moves `ray` on. False when the path is absorbed (or its
-// weight became black). Camera paths, importons and photons all pass through
-// mirrors and glass this way.
-bool follow_specular(const SurfaceHit& hit, const ShadingPoint& sp, Sampler& sampler, Vec3& weight, Ray& ray);
 
 }  // namespace lantern

@@ -5,11 +5,13 @@
 // bounces. It is the ground truth every other integrator is checked against,
 // so it stays unbiased: each light path is counted by exactly one strategy or
 // by both with weights summing to one.
+#include "light/emission.h"
 #include "integrator/path.h"
 
 #include "light/light_sampler.h"
-#include "material/bsdf.h"
-#include "render/settings.h"
+#include "shading/bsdf.h"
+#include "shading/shading_point.h"
+#include "integrator/settings.h"
 #include "sample/warp.h"
 #include "scene/scene.h"
 

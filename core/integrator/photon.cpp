@@ -10,14 +10,16 @@
 //               final gathering (BSDF-sampled) whose hits read the maps
 //               directly (ALGORITHM.md section 4). Every estimate weighs
 //               photons by the surface's BSDF.
+#include "light/emission.h"
 #include "integrator/photon.h"
 
 #include <cmath>
 
 #include "light/direct_light.h"
 #include "light/light_sampler.h"
-#include "material/bsdf.h"
-#include "render/settings.h"
+#include "shading/bsdf.h"
+#include "shading/shading_point.h"
+#include "integrator/settings.h"
 #include "sample/warp.h"
 #include "scene/camera.h"
 #include "scene/scene.h"

@@ -6,7 +6,7 @@
 #include "photon/photon_tracer.h"
 #include "photon/radiance_cache.h"
 #include "photon/radiance_estimate.h"
-#include "render/settings.h"
+#include "integrator/settings.h"
 
 namespace lantern {
 

@@ -13,7 +13,7 @@
 #include <tuple>
 
 #include "io/image_io.h"
-#include "render/memory_budget.h"
+#include "util/memory.h"
 
 namespace lantern {
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/memory_budget.h"
+#include "util/memory.h"
 #include "util/error.h"
 
 namespace lantern {

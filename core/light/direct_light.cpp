@@ -1,5 +1,6 @@
 #include "light/direct_light.h"
 
+#include "light/emission.h"
 #include "light/light_sampler.h"
 #include "sample/warp.h"
 #include "scene/scene.h"

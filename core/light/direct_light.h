@@ -4,24 +4,18 @@
 #pragma once
 #include <cstdint>
 
-#include "material/bsdf.h"
+#include "shading/bsdf.h"
 #include "math/vec.h"
 #include "sample/sampler.h"
 
 namespace lantern {
 
 class Scene;
+struct RayCounter;
 struct SurfaceHit;
 
 class LightSampler;
 struct LightSet;
-
-// Per-thread tallies the renderer sums into its statistics.
-struct RayCounter {
-  uint64_t rays = 0;
-  uint64_t shading_points = 0;  // where direct light was estimated
-  uint64_t lights_on = 0;       // summed |L_on| over those points
-};
 
 // Reflected direct light towards bsdf.wo() (BSDF and cosine included), from the
 // shadow rays `lights` plans at this point (LightSampler: S rays, split over

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "light/light.h"
+#include "light/emission.h"
 
 namespace lantern {
 

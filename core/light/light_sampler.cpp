@@ -2,11 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
-#include "photon/light_id_map.h"
+#include "light/emission.h"
 #include "scene/scene.h"
 
 namespace lantern {
+
+namespace {
+const char* const kStrategyNames[] = {"uniform", "power", "bvh", "photon", "photon-guided"};
+}
+
+const char* strategy_name(LightStrategy s) { return kStrategyNames[int(s)]; }
+
+bool strategy_from_name(const char* name, LightStrategy& s) {
+  for (int i = 0; i < 5; ++i)
+    if (std::strcmp(name, kStrategyNames[i]) == 0) {
+      s = LightStrategy(i);
+      return true;
+    }
+  return false;
+}
 
 namespace {
 
@@ -19,7 +35,7 @@ constexpr float kGuidedUniformShare = 0.1f;
 void stratify(LightSet& set, const float* weight, int extra) {
   float total = 0;
   for (int j = 0; j < set.count; ++j) total += weight[j];
-  float frac[LightSet::kCapacity];
+  float frac[LightReach::kCapacity];
   int given = 0;
   for (int j = 0; j < set.count; ++j) {
     float share = total > 0 ? extra * weight[j] / total : float(extra) / set.count;
@@ -39,7 +55,7 @@ void stratify(LightSet& set, const float* weight, int extra) {
 
 }  // namespace
 
-LightSampler::LightSampler(const Scene& scene, const LightParams& params, std::unique_ptr<LightIdMap> ids)
+LightSampler::LightSampler(const Scene& scene, const LightParams& params, std::unique_ptr<LightReach> ids)
     : scene_(scene), params_(params), ids_(std::move(ids)) {
   if (params_.sampler == LightStrategy::Bvh) bvh_ = LightBvh(scene.lights());
   if (params_.uses_photons() && !ids_) params_.sampler = LightStrategy::Power;  // no lights, hence no photons
@@ -59,8 +75,8 @@ void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness
   set.glossiness = std::min(1.0f, std::max(0.0f, glossiness));
   if (!params_.uses_photons()) return;
 
-  float found_power[LightSet::kCapacity];
-  int c = ids_->query(p, n, set.id, found_power, LightSet::kCapacity, &scene_);
+  float found_power[LightReach::kCapacity];
+  int c = ids_->query(p, n, set.id, found_power, LightReach::kCapacity, &scene_);
   if (c == 0) return;  // no photon here: every ray samples all lights by power
   // Ascending ids (insertion sort, c is small) for the L_off sampling and lookups.
   for (int i = 1; i < c; ++i)
@@ -86,7 +102,7 @@ void LightSampler::plan(Vec3 p, Vec3 n, float u, LightSet& set, float glossiness
     set.rays_on = S;
   }
 
-  float strat_weight[LightSet::kCapacity];
+  float strat_weight[LightReach::kCapacity];
   if (params_.sampler == LightStrategy::Photon) {
     for (int j = 0; j < c; ++j) {
       set.pick[j] = set.on_mass > 0 ? float(power.pmf(set.id[j]) / set.on_mass) : 1.0f / c;

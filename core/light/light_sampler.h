@@ -23,17 +23,17 @@
 
 #include "light/light_bvh.h"
 #include "math/vec.h"
-#include "render/settings.h"
+#include "light/light_params.h"
+#include "light/light_reach.h"
 
 namespace lantern {
 
 class Scene;
-class LightIdMap;
 
 // The plan at one shading point: L_on and the split of the rays. Lives on
 // the stack of the integrator (no allocation).
 struct LightSet {
-  static constexpr int kCapacity = 64;  // lights beyond it stay in L_off: still unbiased
+  static constexpr int kCapacity = LightReach::kCapacity;  // lights beyond it stay in L_off: still unbiased
   Vec3 p, n;
   int count = 0;               // |L_on|
   uint32_t id[kCapacity];      // ascending
@@ -50,7 +50,7 @@ struct LightSet {
 class LightSampler {
  public:
   // `ids` is needed by the photon strategies (null otherwise).
-  LightSampler(const Scene& scene, const LightParams& params, std::unique_ptr<LightIdMap> ids);
+  LightSampler(const Scene& scene, const LightParams& params, std::unique_ptr<LightReach> ids);
   ~LightSampler();
 
   // Fills `set` for the shading point p with normal n (facing the viewer);
@@ -77,7 +77,7 @@ class LightSampler {
   float expected_rays(const LightSet& set, uint32_t light) const;
 
   LightStrategy strategy() const { return params_.sampler; }
-  const LightIdMap* light_ids() const { return ids_.get(); }
+  const LightReach* light_ids() const { return ids_.get(); }
   size_t bytes() const;
 
  private:
@@ -86,7 +86,7 @@ class LightSampler {
 
   const Scene& scene_;
   LightParams params_;
-  std::unique_ptr<LightIdMap> ids_;
+  std::unique_ptr<LightReach> ids_;
   LightBvh bvh_;
 };
 

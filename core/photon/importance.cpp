@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "integrator/integrator.h"
-#include "material/bsdf.h"
+#include "shading/shading_point.h"
+#include "shading/bsdf.h"
 #include "photon/radiance_estimate.h"
 #include "sample/sampler.h"
 #include "sample/warp.h"

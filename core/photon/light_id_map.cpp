@@ -1,8 +1,7 @@
 #include "photon/light_id_map.h"
 
-#include "light/light_sampler.h"
+#include "light/light_params.h"
 #include "photon/photon_tracer.h"
-#include "render/settings.h"
 #include "scene/scene.h"
 
 #include <tbb/parallel_for.h>
@@ -148,7 +147,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   // own thread allocates: one zeroed array of capacity ids for every site
   // would be tens of MB of page faults (60 ms on rooms-10x10 here) before
   // the first cancel check.
-  capacity = std::min(capacity, LightSet::kCapacity);  // gather's per-light arrays
+  capacity = std::min(capacity, LightReach::kCapacity);  // gather's per-light arrays
   const size_t chunk = 1024, chunks = (kept.size() + chunk - 1) / chunk;
   struct Found {
     std::vector<uint32_t> ids;
@@ -160,8 +159,8 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   // it polls the cancel flag so that ltnCancel stops it within milliseconds.
   tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
     Found& f = found[c];
-    uint32_t ids[LightSet::kCapacity];
-    float power[LightSet::kCapacity];
+    uint32_t ids[LightReach::kCapacity];
+    float power[LightReach::kCapacity];
     for (size_t i = c * chunk; i < std::min(kept.size(), (c + 1) * chunk); ++i) {
       if (cancelled()) return;
       int n = gather(kept[i].first, kept[i].second, ids, power, capacity, scene);
@@ -232,8 +231,8 @@ int LightIdMap::gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity
   // with 32, no change beyond). Only lights whose photons hide cost rays.
   constexpr int kTries = 32;
   int count = 0, seen = 0;
-  uint8_t tries[LightSet::kCapacity];
-  bool visible[LightSet::kCapacity];
+  uint8_t tries[LightReach::kCapacity];
+  bool visible[LightReach::kCapacity];
   const auto& items = photons_.items();
   const float lift = this->lift();
   photons_.within(p, radius_ * radius_, [&](uint32_t i, float) {
@@ -374,7 +373,7 @@ std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParam
   PhotonMaps m = trace_photons(scene, nullptr, ps, cancel, done, &emission);
   if (cancel.load()) return nullptr;  // cancelled: the render stops before any shading point asks
   auto map = std::make_unique<LightIdMap>(std::move(m.primary), params.query_radius, probes, m.cache_sites,
-                                          LightSet::kCapacity, &scene, &cancel);
+                                          LightReach::kCapacity, &scene, &cancel);
   return cancel.load() ? nullptr : std::move(map);
 }
 

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "light/light_reach.h"
 #include "photon/kdtree.h"
 #include "photon/photon.h"
 
@@ -22,7 +23,7 @@ namespace lantern {
 
 class Scene;
 
-class LightIdMap {
+class LightIdMap : public LightReach {
  public:
   // Most primary photons one gather looks at: bounds the cost in bright
   // spots (which photons these are is fixed by the tree: deterministic).
@@ -46,7 +47,7 @@ class LightIdMap {
   // none: empty.
   // With `scene`, a point in a cell that a wall splits takes only the sets
   // of the sites it sees (a ray to each).
-  int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene = nullptr) const;
+  int query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene = nullptr) const override;
   // The gather itself: primary photons within the radius that arrived from
   // n's side (and, with a scene, lights with a photon in sight of p).
   int gather(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity, const Scene* scene) const;
@@ -54,7 +55,7 @@ class LightIdMap {
   float radius() const { return radius_; }
   size_t size() const { return photons_.size(); }
   size_t sites() const { return sites_.size(); }
-  size_t bytes() const;
+  size_t bytes() const override;
   // The grid cell (of width `cell`) and dominant normal direction of a point, as one key.
   static uint64_t cell_key(Vec3 p, Vec3 n, float cell);
 

@@ -5,12 +5,13 @@
 
 #include <chrono>
 
-#include "integrator/integrator.h"
-#include "material/bsdf.h"
+#include "light/emission.h"
 #include "photon/importance.h"
 #include "sample/sampler.h"
 #include "sample/warp.h"
 #include "scene/scene.h"
+#include "shading/bsdf.h"
+#include "shading/shading_point.h"
 
 namespace lantern {
 

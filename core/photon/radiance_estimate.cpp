@@ -1,6 +1,6 @@
 #include "photon/radiance_estimate.h"
 
-#include "material/bsdf.h"
+#include "shading/bsdf.h"
 #include "photon/radiance_cache.h"
 #include "scene/scene.h"
 

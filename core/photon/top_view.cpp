@@ -1,14 +1,13 @@
 #include "photon/top_view.h"
 
 #include <algorithm>
-
-#include "io/image_io.h"
+#include <cmath>
 
 namespace lantern {
 
-void write_photon_top_view(const PhotonMaps& maps, Vec3 lo, Vec3 hi, int width, const std::string& path) {
+std::vector<float> photon_top_view(const PhotonMaps& maps, Vec3 lo, Vec3 hi, int width, int& height) {
   float ex = std::max(hi.x - lo.x, 1e-6f), ez = std::max(hi.z - lo.z, 1e-6f);
-  int height = std::max(1, int(width * ez / ex + 0.5f));
+  height = std::max(1, int(width * ez / ex + 0.5f));
   std::vector<float> global(size_t(width) * height, 0), caustic(size_t(width) * height, 0);
   auto splat = [&](const KdTree<Photon>& map, std::vector<float>& counts) {
     for (const Photon& p : map.items()) {
@@ -38,7 +37,7 @@ void write_photon_top_view(const PhotonMaps& maps, Vec3 lo, Vec3 hi, int width, 
     rgba[4 * i + 2] = std::min(1.0f, 1.0f * g + 0.05f * c);
     rgba[4 * i + 3] = 1;
   }
-  write_image(path, width, height, rgba.data(), {{"Software", "Lantern photon top view"}});
+  return rgba;
 }
 
 }  // namespace lantern

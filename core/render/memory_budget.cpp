@@ -1,17 +1,13 @@
 #include "render/memory_budget.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 
 #include "render/film.h"
-#include "render/settings.h"
+#include "integrator/settings.h"
 #include "util/error.h"
 
 namespace lantern {
-
-size_t physical_memory_bytes() { return size_t(sysconf(_SC_PHYS_PAGES)) * size_t(sysconf(_SC_PAGE_SIZE)); }
 
 std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
   const double pixels = double(s.width) * double(s.height);
@@ -47,13 +43,6 @@ double memory_budget(const RenderSettings& s) {
   return s.memory_limit > 0 ? s.memory_limit : 0.75 * double(physical_memory_bytes());
 }
 
-static std::string human(double b) {
-  char buf[32];
-  if (b >= double(1ull << 30)) std::snprintf(buf, sizeof buf, "%.1f GiB", b / double(1ull << 30));
-  else std::snprintf(buf, sizeof buf, "%.1f MiB", b / double(1 << 20));
-  return buf;
-}
-
 void check_memory_budget(const RenderSettings& s, double scene_bytes) {
   std::vector<MemoryItem> items = memory_estimate(s);
   if (scene_bytes > 0) items.push_back({"the scene", "the scene's size", scene_bytes});
@@ -64,16 +53,9 @@ void check_memory_budget(const RenderSettings& s, double scene_bytes) {
   const MemoryItem& big = *std::max_element(items.begin(), items.end(),
                                             [](const MemoryItem& a, const MemoryItem& b) { return a.bytes < b.bytes; });
   throw Error(ErrorCode::OutOfMemory,
-              "this render would need about " + human(total) + " (" + big.what + ": " + human(big.bytes) + "), more than " +
-                  (s.memory_limit > 0 ? "memory_limit (" : "3/4 of this machine's memory (") + human(budget) +
+              "this render would need about " + human_bytes(total) + " (" + big.what + ": " + human_bytes(big.bytes) + "), more than " +
+                  (s.memory_limit > 0 ? "memory_limit (" : "3/4 of this machine's memory (") + human_bytes(budget) +
                   "): lower " + big.parameter + (s.memory_limit > 0 ? " or raise memory_limit" : ""));
-}
-
-void check_scene_allocation(double bytes, const std::string& what, const std::string& lower) {
-  const double budget = 0.75 * double(physical_memory_bytes());
-  if (bytes <= budget) return;
-  throw Error(ErrorCode::OutOfMemory, what + " would need about " + human(bytes) + ", more than 3/4 of this machine's memory (" +
-                                          human(budget) + "): lower " + lower);
 }
 
 }  // namespace lantern

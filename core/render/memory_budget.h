@@ -2,10 +2,13 @@
 // is allocated, and checked against `memory_limit` (default: 3/4 of this
 // machine's memory): a render that would not fit is refused with an error
 // that names what to lower, never killed by the out-of-memory killer.
+// (Scene content is checked against physical memory alone: util/memory.h.)
 #pragma once
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include "util/memory.h"
 
 namespace lantern {
 
@@ -27,18 +30,5 @@ double memory_budget(const RenderSettings& s);
 // Throws Error(OutOfMemory) when the estimate, plus the scene's bytes when
 // the render starts, exceeds the budget.
 void check_memory_budget(const RenderSettings& s, double scene_bytes = 0);
-
-// Scene content is refused the same way, before it is allocated, when it
-// alone would pass 3/4 of physical memory (scenes exist before any renderer
-// and its memory_limit): mesh buffers, glTF accessors, the scene's arrays.
-// `what` names the allocation, `lower` what to make smaller.
-void check_scene_allocation(double bytes, const std::string& what, const std::string& lower);
-
-// Planning figures for a scene's own arrays and Embree's BVH, measured with
-// bench/scale.py (10M triangles: about 170 bytes per triangle) and rounded.
-// Per vertex: position, normal, two uv sets, and a tangent where normal maps need one.
-constexpr double kSceneBytesPerTriangle = 160, kSceneBytesPerVertex = 52;
-
-size_t physical_memory_bytes();
 
 }  // namespace lantern

@@ -12,22 +12,6 @@
 
 namespace lantern {
 
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::Idle: return "idle";
-    case Phase::Preprocess: return "preprocess";
-    case Phase::Render: return "render";
-    case Phase::Done: return "done";
-    case Phase::Cancelled: return "cancelled";
-    case Phase::Failed: return "failed";
-    case Phase::Importons: return "importons";
-    case Phase::Photons: return "photons";
-    case Phase::Build: return "build";
-    case Phase::LightIds: return "light ids";
-  }
-  return "?";
-}
-
 size_t peak_rss_bytes() {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
@@ -36,7 +20,7 @@ size_t peak_rss_bytes() {
 
 RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings)
     : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
-      film_(settings.width, settings.height) {  // RenderSettings::from checked that it fits the memory budget
+      film_(settings.width, settings.height) {  // render_settings checked that it fits the memory budget
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
   pre_->warn_user = &warnings_;

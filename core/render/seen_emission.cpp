@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "light/light.h"
+#include "light/direct_light.h"
+#include "light/emission.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 

@@ -15,13 +15,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "light/direct_light.h"
 #include "math/vec.h"
 
 namespace lantern {
 
 class Camera;
 class Scene;
+struct RayCounter;
 struct Ray;
 
 // What `ray` sees emitted where it first lands: a lamp's radiance, or the

@@ -7,13 +7,7 @@
 
 namespace lantern {
 
-namespace {
-const char* const kStrategyNames[] = {"uniform", "power", "bvh", "photon", "photon-guided"};
-}
-
-const char* strategy_name(LightStrategy s) { return kStrategyNames[int(s)]; }
-
-RenderSettings RenderSettings::from(const ParamSet& p) {
+RenderSettings render_settings(const ParamSet& p) {
   RenderSettings s;
   s.integrator = p.text("integrator");
   s.width = int(p.number("width"));
@@ -47,8 +41,7 @@ RenderSettings RenderSettings::from(const ParamSet& p) {
   const std::string retrace = p.text("photon.retrace_maps");
   ph.retrace_maps = retrace == "all" ? RetraceMaps::All : retrace == "none" ? RetraceMaps::None : RetraceMaps::Caustic;
   LightParams& l = s.light;
-  for (int i = 0; i < 5; ++i)
-    if (p.text("light.sampler") == kStrategyNames[i]) l.sampler = LightStrategy(i);
+  strategy_from_name(p.text("light.sampler").c_str(), l.sampler);  // the table allows only names that exist
   l.shadow_rays = int(p.number("light.shadow_rays"));
   l.offset_rays = float(p.number("light.offset_rays"));
   l.biased = p.number("light.biased") != 0;

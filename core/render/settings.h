@@ -1,64 +1,13 @@
-// Typed render settings, read once from the renderer's ParamSet at commit.
+// The renderer's parameters (params.cpp) as typed settings, read once when a
+// renderer is committed.
 #pragma once
-#include <cstdint>
-#include <string>
-
+#include "integrator/settings.h"
 #include "render/params.h"
 
 namespace lantern {
 
-// photon.retrace_maps: which maps a render retraces as it goes.
-enum class RetraceMaps { None, Caustic, All };
-
-struct PhotonParams {
-  int64_t count = 500000;
-  float q = 0.25f;
-  bool importance = true;
-  bool guide_emission = true;
-  int64_t importons = 0;  // 0: the pixel count
-  int importon_neighbours = 32;
-  float eps = 0.01f;
-  bool eps_discard = false;
-  int gather_rays = 1;
-  int global_neighbours = 64, caustic_neighbours = 48;
-  float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
-  bool visualize = false;
-  bool precompute = true;
-  float glossy_threshold = 0.5f;
-  int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: automatic
-  RetraceMaps retrace_maps = RetraceMaps::Caustic;
-};
-
-// Direct light (Keller-Wald 3): how shading points choose lights.
-enum class LightStrategy { Uniform, Power, Bvh, Photon, PhotonGuided };
-const char* strategy_name(LightStrategy s);
-
-struct LightParams {
-  LightStrategy sampler = LightStrategy::PhotonGuided;
-  int shadow_rays = 2;   // S, per shading point
-  float offset_rays = 1;  // S_off: rays for the lights outside L_on (photon samplers); a fraction: on average
-  bool biased = false;   // S_off = 0
-  float query_radius = 0;  // 0: automatic
-  int64_t photons = 200000;  // light-id photon trajectories (photon samplers)
-  bool uses_photons() const { return sampler == LightStrategy::Photon || sampler == LightStrategy::PhotonGuided; }
-};
-
-struct RenderSettings {
-  std::string integrator = "photon";
-  int width = 640, height = 480;
-  int spp = 16;             // 0: until time_limit
-  double time_limit = 0;    // seconds; 0: none
-  uint32_t seed = 0;
-  int threads = 0;
-  double memory_limit = 0;  // bytes; 0: 3/4 of physical memory
-  int edge_paths = 8;    // camera.edge_paths
-  int max_depth = 32;
-  int rr_depth = 3;
-  bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)
-  PhotonParams photon;
-  LightParams light;
-
-  static RenderSettings from(const ParamSet& p);  // throws on inconsistent values
-};
+// Throws Error naming the parameters whose values do not go together, or
+// OutOfMemory when the render would not fit memory_limit.
+RenderSettings render_settings(const ParamSet& p);
 
 }  // namespace lantern

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "render/memory_budget.h"
+#include "util/memory.h"
 #include "scene/material_check.h"
 #include "sample/warp.h"
 

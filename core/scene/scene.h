@@ -4,12 +4,13 @@
 #pragma once
 #include <embree3/rtcore.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "light/light.h"
-#include "material/material.h"
+#include "scene/light.h"
+#include "scene/material.h"
 #include "math/vec.h"
 #include "sample/distribution.h"
 #include "scene/camera.h"
@@ -41,6 +42,14 @@ struct SurfaceHit {
   uint32_t material = 0;
   int32_t light = -1;  // the light this point emits as (emissive meshes, rect/disk lights)
   bool is_area_light = false;  // a rect/disk light: emits, has no BSDF
+};
+
+// Per-thread tallies of what a render traced, which the renderer sums into
+// its statistics.
+struct RayCounter {
+  uint64_t rays = 0;
+  uint64_t shading_points = 0;  // where direct light was estimated
+  uint64_t lights_on = 0;       // summed |L_on| over those points
 };
 
 struct SceneStats {

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "material/bsdf.h"
+#include "shading/bsdf.h"
 #include "sample/warp.h"
 
 using namespace lantern;

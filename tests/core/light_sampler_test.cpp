@@ -13,11 +13,13 @@
 
 #include "integrator/integrator.h"
 #include "io/gltf_loader.h"
+#include "light/emission.h"
 #include "light/light_bvh.h"
 #include "light/light_sampler.h"
-#include "material/bsdf.h"
 #include "photon/light_id_map.h"
 #include "scene/scene.h"
+#include "shading/bsdf.h"
+#include "shading/shading_point.h"
 
 using namespace lantern;
 

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "material/bsdf.h"
-#include "material/microfacet.h"
+#include "shading/bsdf.h"
+#include "shading/microfacet.h"
 
 using namespace lantern;
 

@@ -1,6 +1,6 @@
-#include "material/bsdf.h"
+#include "shading/bsdf.h"
 
-#include "material/microfacet.h"
+#include "shading/microfacet.h"
 #include "sample/warp.h"
 
 namespace lantern {

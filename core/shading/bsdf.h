@@ -10,7 +10,7 @@
 //   with Fresnel from F0 = lerp(0.08 x specular, base colour, metallic), plus
 //   a rough dielectric x transmission (1 - metallic), refraction tinted.
 #pragma once
-#include "material/material.h"
+#include "scene/material.h"
 #include "math/vec.h"
 
 namespace lantern {
