@@ -18,6 +18,8 @@ std::unique_ptr<Integrator> make_integrator(const RenderSettings& s) {
   throw Error(ErrorCode::InvalidArgument, "unknown integrator '" + s.integrator + "' (available: path, photon)");
 }
 
+Integrator::Integrator(const RenderSettings& s) : max_depth_(s.max_depth), rr_depth_(s.rr_depth) {}
+
 Integrator::~Integrator() = default;
 
 void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx) {

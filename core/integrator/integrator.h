@@ -54,6 +54,7 @@ struct IntegratorStats {
 
 class Integrator {
  public:
+  explicit Integrator(const RenderSettings& settings);
   virtual ~Integrator();
   // Builds the light sampler every integrator shades with (for the photon
   // samplers: traces the light-id photons first). The renderer calls it
@@ -81,6 +82,11 @@ class Integrator {
 
  protected:
   virtual void own_statistics(IntegratorStats&) const {}
+  // One camera path from `ray` (integrator/camera_path.h, which defines it):
+  // `at_surface` is the integrator's own rule at each surface.
+  template <class AtSurface>
+  Vec3 trace_camera_path(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter,
+                         AtSurface&& at_surface) const;
   // Gives a camera path's hit its texture footprint (SurfaceHit::dpdx, dpdy):
   // the camera's pixel footprint at the point (pbrt-v4's approximation, for
   // every bounce), narrowed to max(1/8, 1/sqrt(spp)) pixels as pbrt-v4 does,
@@ -90,6 +96,7 @@ class Integrator {
   void set_texture_footprint(const Scene& scene, SurfaceHit& hit) const;
 
  private:
+  int max_depth_, rr_depth_;  // path.max_depth, path.rr_depth: the same for every integrator's paths
   std::unique_ptr<LightSampler> lights_;
   Camera footprint_camera_;
   float footprint_scale_ = 0;  // 0: no footprints (texture.filter off)

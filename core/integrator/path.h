@@ -7,10 +7,6 @@ class PathIntegrator final : public Integrator {
  public:
   explicit PathIntegrator(const RenderSettings& settings);
   Vec3 radiance(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounter& counter) const override;
-
- private:
-  int max_depth_;
-  int rr_depth_;
 };
 
 }  // namespace lantern

@@ -10,24 +10,26 @@
 //               final gathering (BSDF-sampled) whose hits read the maps
 //               directly (ALGORITHM.md section 4). Every estimate weighs
 //               photons by the surface's BSDF.
-#include "light/emission.h"
 #include "integrator/photon.h"
 
 #include <cmath>
 
-#include "light/direct_light.h"
-#include "light/light_sampler.h"
-#include "shading/bsdf.h"
-#include "shading/shading_point.h"
+#include "integrator/camera_path.h"
 #include "integrator/settings.h"
+#include "light/direct_light.h"
+#include "light/emission.h"
+#include "light/light_sampler.h"
 #include "sample/warp.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
+#include "shading/bsdf.h"
+#include "shading/shading_point.h"
 
 namespace lantern {
 
 PhotonIntegrator::PhotonIntegrator(const RenderSettings& s)
-    : gather_rays_(s.photon.gather_rays),
+    : Integrator(s),
+      gather_rays_(s.photon.gather_rays),
       visualize_(s.photon.visualize),
       precompute_(s.photon.precompute),
       glossy_threshold_(s.photon.glossy_threshold),
@@ -166,113 +168,79 @@ Vec3 PhotonIntegrator::map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, boo
 }
 
 Vec3 PhotonIntegrator::radiance(const Scene& scene, const Ray& camera_ray, Sampler& sampler, RayCounter& counter) const {
-  Vec3 L(0.0f), beta(1.0f);
-  Ray ray = camera_ray;
-  // Emission a BSDF ray finds is MIS-weighted against the light sample of
-  // the vertex it left (glossy vertices below photon.glossy_threshold);
-  // after delta lobes and the camera it counts in full.
-  bool after_delta = true;
-  float prev_pdf = 0;
-  Vec3 prev_p = ray.o;
-  LightSet set;
-  for (int depth = 0; depth < 32; ++depth) {
-    SurfaceHit hit;
+  // The shared camera path (camera_path.h) traces emission, specular and
+  // smooth glossy chains (those below photon.glossy_threshold, with light
+  // sampling); its own rule is this: at the first surface that holds
+  // photons, gather and stop.
+  return trace_camera_path(scene, camera_ray, sampler, counter,
+                           [&](const SurfaceHit& hit, const ShadingPoint& sp, const BsdfAt& bsdf, PathState& st) {
+                             if (!holds_photons(sp, glossy_threshold_)) return false;
+                             gather(scene, hit, sp, bsdf, sampler, counter, st);
+                             return true;
+                           });
+}
+
+void PhotonIntegrator::gather(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, const BsdfAt& bsdf,
+                              Sampler& sampler, RayCounter& counter, PathState& st) const {
+  const Vec3 wo = bsdf.wo();
+  if (visualize_) {  // the paper's figures: the maps' estimate, no gathering
+    st.L += st.beta * map_radiance(sp, hit.p, wo, true);
+    return;
+  }
+  LightSet& set = st.set;
+  // Direct light: the shadow rays and the gathering rays below are two
+  // strategies for the same light, combined by MIS. Light sampling picks
+  // points on an emitter by area and is noisy where only a sliver of it
+  // matters (a ceiling beside the back of a lamp hung 1 cm below it, as in
+  // rooms-10x10); gathering alone is noisy for small lights.
+  st.L += st.beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, gather_rays_);
+  st.L += st.beta * map_radiance(sp, hit.p, wo, false);  // caustics
+  // Final gathering: rays sampled by the BSDF (cosine-distributed for
+  // Lambert); their hits on photon-holding surfaces read both maps (global
+  // + caustic there). Emission they find is MIS-weighted against the shadow
+  // rays (in full through a delta lobe); light that reaches x through a
+  // specular bounce is the caustic map's at x.
+  if (gather_rays_ == 0) {
+    // No gathering: indirect light read from the global map at x itself,
+    // primary photons (direct light, already sampled above) left out.
+    st.L += st.beta * radiance_estimate(maps_.global, sp, hit.p, wo, indirect_est_);
+    return;
+  }
+  Vec3 gathered(0.0f);
+  for (int g = 0; g < gather_rays_; ++g) {
+    Vec2 u = sampler.next_2d();
+    float uc = bsdf_chooses_lobe(sp) ? sampler.next_1d() : 0;
+    BsdfSample bs;
+    if (!bsdf.sample(u, uc, bs)) continue;
+    Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+    SurfaceHit gh;
     ++counter.rays;
-    if (!scene.intersect(ray, hit)) {
-      L += beta * escaped_radiance(scene, ray.d, &lights(), after_delta ? nullptr : &set, prev_pdf);
-      break;
-    }
-    set_texture_footprint(scene, hit);
-    if (hit.light >= 0) {
-      Vec3 Le = surface_light_radiance(scene, scene.lights()[hit.light], hit, ray.d);
-      float w = after_delta || is_black(Le) ? 1.0f : bsdf_emission_weight(scene, lights(), set, prev_p, hit, prev_pdf, 1);
-      L += beta * Le * w;
-    }
-    if (hit.is_area_light) break;
-    ShadingPoint sp = shading_point(scene, hit);
-    Vec3 wo = -ray.d;
-    const BsdfAt bsdf(sp, wo);
-    if (!holds_photons(sp, glossy_threshold_)) {
-      // Specular, or glossy too smooth to hold photons: traced on, as a path
-      // tracer does, with light sampling where the lobe is not a delta.
-      if (!sp.material->is_delta()) L += beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, 1);
-      Vec2 u = sampler.next_2d();
-      float uc = sp.material->is_delta() ? u.x : sampler.next_1d();
-      BsdfSample bs;
-      if (!bsdf.sample(u, uc, bs)) break;
-      beta *= bs.weight;
-      if (is_black(beta)) break;
-      after_delta = bs.delta;
-      prev_pdf = bs.pdf;
-      prev_p = hit.p;
-      ray = Ray{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
+    if (!scene.intersect(gr, gh)) {
+      gathered += bs.weight * escaped_radiance(scene, bs.wi, &lights(), bs.delta ? nullptr : &set, float(gather_rays_) * bs.pdf);
       continue;
     }
-    // The first surface that holds photons.
-    if (visualize_) {  // the paper's figures: the maps' estimate, no gathering
-      L += beta * map_radiance(sp, hit.p, wo, true);
-      break;
-    }
-    // Direct light: the shadow rays and the gathering rays below are two
-    // strategies for the same light, combined by MIS. Light sampling picks
-    // points on an emitter by area and is noisy where only a sliver of it
-    // matters (a ceiling beside the back of a lamp hung 1 cm below it, as in
-    // rooms-10x10); gathering alone is noisy for small lights.
-    L += beta * sample_direct_light(scene, lights(), hit, bsdf, sampler, counter, set, gather_rays_);
-    L += beta * map_radiance(sp, hit.p, wo, false);  // caustics
-    // Final gathering: rays sampled by the BSDF (cosine-distributed for
-    // Lambert); their hits on photon-holding surfaces read both maps (global
-    // + caustic there). Emission they find is MIS-weighted against the shadow
-    // rays (in full through a delta lobe); light that reaches x through a
-    // specular bounce is the caustic map's at x.
-    Vec3 gathered(0.0f);
-    for (int g = 0; g < gather_rays_; ++g) {
-      Vec2 u = sampler.next_2d();
-      float uc = bsdf_chooses_lobe(sp) ? sampler.next_1d() : 0;
-      BsdfSample bs;
-      if (!bsdf.sample(u, uc, bs)) continue;
-      Ray gr{Scene::offset_origin(hit.p, hit.ng, bs.wi), bs.wi, 1e30f};
-      SurfaceHit gh;
-      ++counter.rays;
-      if (!scene.intersect(gr, gh)) {
-        gathered += bs.weight * escaped_radiance(scene, bs.wi, &lights(), bs.delta ? nullptr : &set, float(gather_rays_) * bs.pdf);
-        continue;
-      }
-      set_texture_footprint(scene, gh);
-      if (gh.light >= 0) {
-        Vec3 Le = surface_light_radiance(scene, scene.lights()[gh.light], gh, bs.wi);
-        float w = bs.delta || is_black(Le) ? 1.0f : bsdf_emission_weight(scene, lights(), set, hit.p, gh, bs.pdf, gather_rays_);
-        gathered += bs.weight * Le * w;
-      }
-      if (gh.is_area_light) continue;
-      ShadingPoint gsp = shading_point(scene, gh);
-      if (!holds_photons(gsp, glossy_threshold_)) continue;
-      // Christensen's precomputed irradiance where a site agrees, the maps
-      // otherwise. At the far end of a gathering ray the BSDF's shape hardly
-      // matters: any surface there reflects reflectance x E / pi (exact for
-      // Lambert; a glossy lobe is taken to see light from all around evenly,
-      // a small bias for a large saving).
-      Vec3 E;
-      if (precompute_ && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene)) {
-        // The reflectance by one BSDF sample there (no ray), the base colour for Lambert.
-        const bool lambert = gsp.material->kind == MaterialKind::Diffuse;
-        Vec2 ur = lambert ? Vec2{0, 0} : sampler.next_2d();
-        float uc = lambert ? 0 : sampler.next_1d();
-        gathered += bs.weight * reflectance_sample(gsp, -bs.wi, ur, uc) * E * kInvPi;
-      } else {
-        gathered += bs.weight * map_radiance(gsp, gh.p, -bs.wi, true);
-      }
-    }
-    if (gather_rays_ > 0) {
-      L += beta * gathered / float(gather_rays_);
+    set_texture_footprint(scene, gh);
+    gathered += emission_found(scene, lights(), gh, bs.wi, bs.weight, bs.delta ? nullptr : &set, hit.p, bs.pdf, gather_rays_);
+    if (gh.is_area_light) continue;
+    ShadingPoint gsp = shading_point(scene, gh);
+    if (!holds_photons(gsp, glossy_threshold_)) continue;
+    // Christensen's precomputed irradiance where a site agrees, the maps
+    // otherwise. At the far end of a gathering ray the BSDF's shape hardly
+    // matters: any surface there reflects reflectance x E / pi (exact for
+    // Lambert; a glossy lobe is taken to see light from all around evenly,
+    // a small bias for a large saving).
+    Vec3 E;
+    if (precompute_ && cache_.lookup(gh.p, facing(gh.ng, -bs.wi), E, &scene)) {
+      // The reflectance by one BSDF sample there (no ray), the base colour for Lambert.
+      const bool lambert = gsp.material->kind == MaterialKind::Diffuse;
+      Vec2 ur = lambert ? Vec2{0, 0} : sampler.next_2d();
+      float uc = lambert ? 0 : sampler.next_1d();
+      gathered += bs.weight * reflectance_sample(gsp, -bs.wi, ur, uc) * E * kInvPi;
     } else {
-      // No gathering: indirect light read from the global map at x itself,
-      // primary photons (direct light, already sampled above) left out.
-      L += beta * radiance_estimate(maps_.global, sp, hit.p, wo, indirect_est_);
+      gathered += bs.weight * map_radiance(gsp, gh.p, -bs.wi, true);
     }
-    break;
   }
-  return L;
+  st.L += st.beta * gathered / float(gather_rays_);
 }
 
 }  // namespace lantern

@@ -2,13 +2,15 @@
 #include <memory>
 
 #include "integrator/integrator.h"
+#include "integrator/settings.h"
 #include "photon/importance.h"
 #include "photon/photon_tracer.h"
 #include "photon/radiance_cache.h"
 #include "photon/radiance_estimate.h"
-#include "integrator/settings.h"
 
 namespace lantern {
+
+struct PathState;
 
 class PhotonIntegrator final : public Integrator {
  public:
@@ -26,6 +28,11 @@ class PhotonIntegrator final : public Integrator {
   void retrace_caustic_map(const Scene& scene, const RenderSettings& settings, PreprocessContext& ctx, uint32_t set);
   PhotonSettings photon_settings(const RenderSettings& settings, uint32_t set) const;
   Vec3 map_radiance(const ShadingPoint& sp, Vec3 p, Vec3 wo, bool include_global) const;
+  // Adds to the path the radiance leaving the first surface that holds
+  // photons towards bsdf.wo(): light sampling, caustics from the caustic
+  // map, final gathering into the maps (ALGORITHM.md section 4).
+  void gather(const Scene& scene, const SurfaceHit& hit, const ShadingPoint& sp, const BsdfAt& bsdf, Sampler& sampler,
+              RayCounter& counter, PathState& st) const;
 
   int gather_rays_;
   bool visualize_;
