@@ -21,6 +21,7 @@ add_library(lantern_core STATIC
   photon/radiance_cache.cpp
   photon/radiance_estimate.cpp
   photon/top_view.cpp
+  photon/visibility.cpp
   integrator/integrator.cpp
   integrator/path.cpp
   integrator/photon.cpp

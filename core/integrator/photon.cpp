@@ -106,7 +106,7 @@ void PhotonIntegrator::trace_maps(const Scene& scene, const RenderSettings& s, P
   // down on six scenes (indirect-caustic 1.25 -> 0.92 s, rooms-10x10 2.8 ->
   // 1.9 s) with RMSE within 1% and image means within 0.1%; a quarter saved
   // little more and door-slit's RMSE rose 2.6%.
-  const std::vector<std::pair<Vec3, Vec3>> sites = importance_ ? importance_->sites() : std::move(maps_.cache_sites);
+  const std::vector<SurfaceSite> sites = importance_ ? importance_->sites() : std::move(maps_.cache_sites);
   maps_.cache_sites = {};
   ctx.set_phase(Phase::Build, sites.size());
   cache_ = RadianceCache(sites, maps_.global, maps_.caustic, global_est_, caustic_est_, ctx.cancel);

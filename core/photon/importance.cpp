@@ -6,6 +6,7 @@
 
 #include "shading/shading_point.h"
 #include "shading/bsdf.h"
+#include "photon/chunked.h"
 #include "photon/radiance_estimate.h"
 #include "sample/sampler.h"
 #include "sample/warp.h"
@@ -37,15 +38,15 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
                              const std::atomic<bool>& cancel)
     : scene_(&scene), settings_(s) {
   // Importon paths in fixed chunks merged in order: deterministic at any thread count.
-  const uint64_t chunk = 4096;
-  uint64_t chunks = (s.count + chunk - 1) / chunk;
-  std::vector<std::vector<Importon>> parts(chunks);
-  float w0 = 1.0f / float(s.count);  // each path carries 1/M of the image's importance
-  tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {
-    if (cancel.load(std::memory_order_relaxed)) return;
-    std::vector<Importon>& out = parts[c];
-    out.reserve(chunk * 2);
-    for (uint64_t i = c * chunk; i < std::min(s.count, (c + 1) * chunk); ++i) {
+  struct Part {
+    std::vector<Importon> importons;
+  };
+  std::vector<Part> parts;
+  const float w0 = 1.0f / float(s.count);  // each path carries 1/M of the image's importance
+  const bool traced = for_each_chunk(s.count, 4096, cancel, parts, [&](uint64_t begin, uint64_t end, Part& part) {
+    std::vector<Importon>& out = part.importons;
+    out.reserve(2 * (end - begin));
+    for (uint64_t i = begin; i < end; ++i) {
       Sampler sampler(s.seed, kImportonStream, uint32_t(i >> 32), uint32_t(i));
       Vec2 px = sampler.next_2d();
       Ray ray;
@@ -70,18 +71,8 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
       }
     }
   });
-  if (cancel.load()) return;  // cancelled: no tree to build (nobody reads it)
-  size_t total = 0;
-  for (auto& p : parts) total += p.size();
   std::vector<Importon> all;
-  all.reserve(total);
-  for (auto& p : parts) {
-    // Polled per part: copying 400k importons into fresh pages took 42 ms
-    // here (page faults), most of the 50 ms ltnCancel may take.
-    if (cancel.load(std::memory_order_relaxed)) return;
-    all.insert(all.end(), p.begin(), p.end());
-    p = {};
-  }
+  if (!traced || !concat_parts(parts, &Part::importons, all, cancel)) return;  // cancelled: nobody reads the map
   near_ = NearGrid(all, s.max_radius);
   tree_ = KdTree<Importon>(std::move(all), &cancel);
   if (cancel.load()) return;
@@ -126,8 +117,8 @@ ImportanceMap::ImportanceMap(const Scene& scene, const Camera& camera, int width
   scale_ = min_w < 1e30f ? 1.0f / min_w : 1.0f;
 }
 
-std::vector<std::pair<Vec3, Vec3>> ImportanceMap::sites() const {
-  std::vector<std::pair<Vec3, Vec3>> out;
+std::vector<SurfaceSite> ImportanceMap::sites() const {
+  std::vector<SurfaceSite> out;
   out.reserve(sites_.size());
   for (const Site& site : sites_.items())
     out.push_back({site.position(), {site.normal[0], site.normal[1], site.normal[2]}});

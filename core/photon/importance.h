@@ -22,6 +22,7 @@
 
 #include "photon/kdtree.h"
 #include "photon/near_grid.h"
+#include "photon/surface_site.h"
 
 namespace lantern {
 
@@ -67,9 +68,9 @@ class ImportanceMap {
   // The sites' positions and normals (every second importon, evenly
   // thinned everywhere): where final gathering will look (importons
   // continue diffusely as gathering rays do).
-  std::vector<std::pair<Vec3, Vec3>> sites() const;
+  std::vector<SurfaceSite> sites() const;
   // Test points (first diffuse hits of camera rays) with their normals, for checks.
-  const std::vector<std::pair<Vec3, Vec3>>& test_points() const { return test_points_; }
+  const std::vector<SurfaceSite>& test_points() const { return test_points_; }
 
  private:
   bool agrees(const float* normal, Vec3 n) const;
@@ -95,7 +96,7 @@ class ImportanceMap {
   float max_reach2_ = 0;
   ImportanceSettings settings_;
   float scale_ = 1;
-  std::vector<std::pair<Vec3, Vec3>> test_points_;
+  std::vector<SurfaceSite> test_points_;
 };
 
 // Follows a camera ray through specular surfaces to its first diffuse hit

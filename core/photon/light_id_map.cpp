@@ -1,7 +1,9 @@
 #include "photon/light_id_map.h"
 
 #include "light/light_params.h"
+#include "photon/chunked.h"
 #include "photon/photon_tracer.h"
+#include "photon/visibility.h"
 #include "scene/scene.h"
 
 #include <tbb/parallel_for.h>
@@ -15,11 +17,7 @@ namespace lantern {
 namespace {
 
 // Whether nothing lies between two points (each already lifted off its surface).
-bool in_sight(const Scene& scene, Vec3 from, Vec3 to) {
-  const Vec3 d = to - from;
-  const float len = length(d);
-  return !(len > 0) || !scene.occluded(from, d / len, len);
-}
+bool in_sight(const Scene& scene, Vec3 from, Vec3 to) { return segment_clear(scene, from, to); }
 
 // The axis nearest to n, which names a surface's side in the cell keys.
 int dominant_axis(Vec3 n) {
@@ -39,13 +37,13 @@ int dominant_axis(Vec3 n) {
 // sites the keys, the sort and the visibility rays take 15, 21 and 24 ms,
 // of the 50 ms ltnCancel may take.
 constexpr int kSitesPerCell = 4;
-std::vector<std::pair<Vec3, Vec3>> thin_sites(const std::vector<std::pair<Vec3, Vec3>>& sites, float cell,
+std::vector<SurfaceSite> thin_sites(const std::vector<SurfaceSite>& sites, float cell,
                                               const Scene* scene, float lift, const std::atomic<bool>* cancel) {
   auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
   std::vector<std::pair<uint64_t, uint32_t>> by_key(sites.size());
   for (size_t i = 0; i < sites.size(); ++i) {
     if (i % 4096 == 0 && cancelled()) return {};
-    by_key[i] = {LightIdMap::cell_key(sites[i].first, sites[i].second, cell), uint32_t(i)};
+    by_key[i] = {LightIdMap::cell_key(sites[i].position, sites[i].normal, cell), uint32_t(i)};
   }
   std::sort(by_key.begin(), by_key.end());
   std::vector<size_t> group;  // starts of the runs of one key
@@ -65,13 +63,13 @@ std::vector<std::pair<Vec3, Vec3>> thin_sites(const std::vector<std::pair<Vec3, 
       bool seen = false;
       for (int k = 0; k < n && !seen; ++k) {
         const auto& site = sites[c[k]];
-        seen = in_sight(*scene, site.first + site.second * lift, cand.first + cand.second * lift);
+        seen = in_sight(*scene, site.position + site.normal * lift, cand.position + cand.normal * lift);
       }
       if (!seen) c[n++] = by_key[i].second;
     }
   });
   if (cancelled()) return {};
-  std::vector<std::pair<Vec3, Vec3>> kept;
+  std::vector<SurfaceSite> kept;
   for (size_t g = 0; g + 1 < group.size(); ++g)
     for (int k = 0; k < count[g]; ++k) kept.push_back(sites[chosen[g][k]]);
   return kept;
@@ -94,7 +92,7 @@ uint64_t LightIdMap::cell_key(Vec3 p, Vec3 n, float cell) {
 }
 
 LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
-                       const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene,
+                       const std::vector<SurfaceSite>& sites, int capacity, const Scene* scene,
                        const std::atomic<bool>* cancel)
     : radius_(query_radius) {
   auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
@@ -122,7 +120,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   if (radius_ <= 0) {
     std::vector<Vec3> at = probes;
     if (at.empty())
-      for (const auto& s : thin_sites(sites, std::max(0.02f * extent, 1e-6f), nullptr, 0, cancel)) at.push_back(s.first);
+      for (const auto& s : thin_sites(sites, std::max(0.02f * extent, 1e-6f), nullptr, 0, cancel)) at.push_back(s.position);
     const int k = 16;
     std::vector<float> r;
     Neighbour heap[k];
@@ -140,7 +138,7 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   // One site per cell a third of the radius wide: as dense as a shading point needs.
   if (cancelled()) return;
   cell_ = radius_ < 1e29f ? std::max(radius_ / 3, 1e-30f) : 1e29f;  // a denormal radius must not make the cell 0
-  const std::vector<std::pair<Vec3, Vec3>> kept = thin_sites(sites, cell_, scene, lift(), cancel);
+  const std::vector<SurfaceSite> kept = thin_sites(sites, cell_, scene, lift(), cancel);
   if (cancelled()) return;
   // Precompute the sets at the sites, in parallel, then pack them in key
   // order. Each chunk of sites keeps only the ids it found, in arrays its
@@ -148,22 +146,22 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   // would be tens of MB of page faults (60 ms on rooms-10x10 here) before
   // the first cancel check.
   capacity = std::min(capacity, LightReach::kCapacity);  // gather's per-light arrays
-  const size_t chunk = 1024, chunks = (kept.size() + chunk - 1) / chunk;
+  const size_t chunk = 1024;
   struct Found {
     std::vector<uint32_t> ids;
     std::vector<float> power;
     std::vector<uint32_t> begin;  // per site of the chunk, into ids (+ end)
   };
-  std::vector<Found> found(chunks);
+  std::vector<Found> found;
   // The longest step of the light-id phase (each site traces shadow rays):
   // it polls the cancel flag so that ltnCancel stops it within milliseconds.
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-    Found& f = found[c];
+  const std::atomic<bool> never{false};
+  for_each_chunk(kept.size(), chunk, cancel ? *cancel : never, found, [&](uint64_t first, uint64_t end, Found& f) {
     uint32_t ids[LightReach::kCapacity];
     float power[LightReach::kCapacity];
-    for (size_t i = c * chunk; i < std::min(kept.size(), (c + 1) * chunk); ++i) {
+    for (uint64_t i = first; i < end; ++i) {
       if (cancelled()) return;
-      int n = gather(kept[i].first, kept[i].second, ids, power, capacity, scene);
+      int n = gather(kept[i].position, kept[i].normal, ids, power, capacity, scene);
       f.begin.push_back(uint32_t(f.ids.size()));
       f.ids.insert(f.ids.end(), ids, ids + n);
       f.power.insert(f.power.end(), power, power + n);
@@ -172,14 +170,14 @@ LightIdMap::LightIdMap(std::vector<Photon> primary, float query_radius, const st
   });
   if (cancelled()) return;
   std::vector<std::pair<uint64_t, uint32_t>> order(kept.size());
-  for (size_t i = 0; i < kept.size(); ++i) order[i] = {cell_key(kept[i].first, kept[i].second, cell_), uint32_t(i)};
+  for (size_t i = 0; i < kept.size(); ++i) order[i] = {cell_key(kept[i].position, kept[i].normal, cell_), uint32_t(i)};
   std::sort(order.begin(), order.end());
   for (const auto& [key, i] : order) {
     const Found& f = found[i / chunk];
     uint32_t b = f.begin[i % chunk], e = f.begin[i % chunk + 1];
     site_keys_.push_back(key);
-    sites_.push_back(Site{Photon::encode_direction(kept[i].second), uint16_t(e - b), uint32_t(ids_.size())});
-    site_points_.push_back(kept[i].first);
+    sites_.push_back(Site{Photon::encode_direction(kept[i].normal), uint16_t(e - b), uint32_t(ids_.size())});
+    site_points_.push_back(kept[i].position);
     ids_.insert(ids_.end(), f.ids.begin() + b, f.ids.begin() + e);
     power_.insert(power_.end(), f.power.begin() + b, f.power.begin() + e);
   }
@@ -328,7 +326,11 @@ int LightIdMap::query(Vec3 p, Vec3 n, uint32_t* ids, float* power, int capacity,
 }
 
 bool LightIdMap::faces(const Site& site, Vec3 n) {
-  return dot(site.direction(), n) >= 0.5f;  // else another surface's set
+  // Within 60 degrees: a site's set is its surface's; a wall's set does not
+  // serve the floor beside it (the cells of both share a key only when one
+  // axis dominates both normals, and then they are apart by this).
+  constexpr float kFacing = 0.5f;
+  return dot(site.direction(), n) >= kFacing;
 }
 
 bool LightIdMap::find_sites(Vec3 p, Vec3 n, size_t& first, size_t& end) const {
@@ -359,10 +361,6 @@ constexpr double kEvenShare = 0.5;
 std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParams& params, uint32_t seed,
                                             const std::vector<Vec3>& probes, const std::atomic<bool>& cancel,
                                             std::atomic<uint64_t>& done) {
-  PhotonSettings ps;
-  ps.count = uint64_t(params.photons);
-  ps.seed = seed ^ 0x5bd1e995u;  // independent of the photon maps' photons
-  ps.primary_only = true;
   const Distribution1D& power = scene.light_power();
   std::vector<double> weight(power.size());
   size_t emitting = 0;
@@ -370,9 +368,10 @@ std::unique_ptr<LightIdMap> trace_light_ids(const Scene& scene, const LightParam
   for (uint32_t i = 0; i < power.size(); ++i)
     weight[i] = (1 - kEvenShare) * power.pmf(i) + (power.pmf(i) > 0 ? kEvenShare / double(emitting) : 0.0);
   const Distribution1D emission = power.empty() ? power : Distribution1D(weight);
-  PhotonMaps m = trace_photons(scene, nullptr, ps, cancel, done, &emission);
+  // Another seed than the photon maps': independent of their photons.
+  PrimaryPhotons m = trace_primary_photons(scene, emission, uint64_t(params.photons), seed ^ 0x5bd1e995u, cancel, done);
   if (cancel.load()) return nullptr;  // cancelled: the render stops before any shading point asks
-  auto map = std::make_unique<LightIdMap>(std::move(m.primary), params.query_radius, probes, m.cache_sites,
+  auto map = std::make_unique<LightIdMap>(std::move(m.photons), params.query_radius, probes, m.sites,
                                           LightReach::kCapacity, &scene, &cancel);
   return cancel.load() ? nullptr : std::move(map);
 }

@@ -18,6 +18,7 @@
 #include "light/light_reach.h"
 #include "photon/kdtree.h"
 #include "photon/photon.h"
+#include "photon/surface_site.h"
 
 namespace lantern {
 
@@ -38,7 +39,7 @@ class LightIdMap : public LightReach {
   // set stops the precomputation (the map is then unusable: the render is
   // stopping).
   LightIdMap(std::vector<Photon> primary, float query_radius, const std::vector<Vec3>& probes,
-             const std::vector<std::pair<Vec3, Vec3>>& sites, int capacity, const Scene* scene,
+             const std::vector<SurfaceSite>& sites, int capacity, const Scene* scene,
              const std::atomic<bool>* cancel = nullptr);
 
   // L_on at p (normal n): up to `capacity` distinct light ids with the summed

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "light/emission.h"
+#include "photon/chunked.h"
 #include "photon/importance.h"
 #include "sample/sampler.h"
 #include "sample/warp.h"
@@ -29,7 +30,7 @@ constexpr uint64_t kPilotDivisor = 16, kMinPilot = 4096;
 
 struct ChunkOutput {
   std::vector<Photon> global, caustic;
-  std::vector<std::pair<Vec3, Vec3>> sites;
+  std::vector<SurfaceSite> sites;
   uint64_t rejected = 0, discarded = 0, rays = 0;
 };
 
@@ -98,10 +99,11 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
   const Distribution1D& power = scene.light_power();
   const uint64_t pilot = pilot_trajectories(s, true, scene.lights().size());
   std::vector<std::atomic<uint64_t>> tally(scene.lights().size());
-  const uint64_t chunk = 4096;
-  tbb::parallel_for(uint64_t(0), (pilot + chunk - 1) / chunk, [&](uint64_t c) {
+  struct Part {};
+  std::vector<Part> parts;
+  for_each_chunk(pilot, 4096, cancel, parts, [&](uint64_t begin, uint64_t end, Part&) {
     uint64_t chunk_rays = 0;
-    for (uint64_t t = c * chunk; t < std::min(pilot, (c + 1) * chunk); ++t) {
+    for (uint64_t t = begin; t < end; ++t) {
       if (cancel.load(std::memory_order_relaxed)) return;
       const uint64_t i = s.set * pilot + t;
       Sampler sampler(s.seed, kPilotStream, uint32_t(i >> 32), uint32_t(i));
@@ -117,7 +119,7 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
       if (found) tally[li].fetch_add(found, std::memory_order_relaxed);
     }
     rays.fetch_add(chunk_rays, std::memory_order_relaxed);
-    done.fetch_add(std::min(pilot, (c + 1) * chunk) - c * chunk, std::memory_order_relaxed);
+    done.fetch_add(end - begin, std::memory_order_relaxed);
   });
   double total = 0;
   for (const std::atomic<uint64_t>& t : tally) total += double(t.load());
@@ -131,7 +133,7 @@ Distribution1D guided_emission(const Scene& scene, const ImportanceMap& importan
 }  // namespace
 
 uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance, size_t lights) {
-  if (!has_importance || lights < 2 || s.caustic_only || !s.guide_emission || s.primary_only || s.count == 0) return 0;
+  if (!has_importance || lights < 2 || s.caustic_only || !s.guide_emission || s.count == 0) return 0;
   return std::max(kMinPilot, s.count / kPilotDivisor);
 }
 
@@ -152,15 +154,10 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
   const float inv_n = 1.0f / float(s.count);
   const float inv_q = 1.0f / s.q;
   const uint64_t chunk = 4096;
-  const uint64_t chunks = (s.count + chunk - 1) / chunk;
-  std::vector<ChunkOutput> parts(chunks);
-
-  tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {
-    if (cancel.load(std::memory_order_relaxed)) return;
-    ChunkOutput& out = parts[c];
-    out.global.reserve(s.primary_only ? chunk : both_maps > c * chunk ? chunk * 2 : 0);
-    const uint64_t end = std::min(s.count, (c + 1) * chunk);
-    for (uint64_t t = c * chunk; t < end; ++t) {
+  std::vector<ChunkOutput> parts;
+  for_each_chunk(s.count, chunk, cancel, parts, [&](uint64_t begin, uint64_t end, ChunkOutput& out) {
+    out.global.reserve(both_maps > begin ? chunk * 2 : 0);
+    for (uint64_t t = begin; t < end; ++t) {
       const uint64_t i = s.set * s.count + t;
       Sampler sampler(s.seed, kPhotonStream, uint32_t(i >> 32), uint32_t(i));
       uint32_t li;
@@ -168,19 +165,6 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
       Vec3 phi;
       if (!emit(scene, lights, sampler, li, ray, phi)) continue;
       phi *= inv_n / lights.pmf(li);
-      if (s.primary_only) {
-        // Keller-Wald 3's light-id photons: the first surface hit, any non-delta one.
-        SurfaceHit hit;
-        ++out.rays;
-        if (!scene.intersect(ray, hit) || hit.is_area_light) continue;
-        ShadingPoint sp = shading_point(scene, hit);
-        if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
-          const Vec3 side = facing(hit.ng, -ray.d);
-          out.global.push_back(Photon::make(hit.p, phi, -ray.d, side, kPhotonPrimary, li));
-          out.sites.push_back({hit.p, side});  // a candidate site for the light-id sets
-        }
-        continue;
-      }
       const bool fills_global = t < both_maps;
       walk(scene, s, sampler, ray, phi, out.rays, [&](const SurfaceHit& hit, const ShadingPoint& sp, Vec3 wo, int depth, bool caustic, Vec3 phi) {
         // A black surface reflects nothing: a photon there would only cost memory.
@@ -210,41 +194,68 @@ PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, co
         }
       });
     }
-    done.fetch_add(end - c * chunk, std::memory_order_relaxed);
+    done.fetch_add(end - begin, std::memory_order_relaxed);
   });
   // Cancelled: merging and building the maps of what was traced would
   // hold ltnCancel up for tens of milliseconds, for maps nobody reads.
   if (cancel.load()) return maps;
-
-  std::vector<Photon> global, caustic;
-  size_t ng = 0, nc = 0;
   for (const ChunkOutput& p : parts) {
-    ng += p.global.size();
-    nc += p.caustic.size();
     maps.rejected += p.rejected;
     maps.discarded += p.discarded;
     maps.rays += p.rays;
   }
-  global.reserve(ng);
-  caustic.reserve(nc);
-  for (ChunkOutput& p : parts) {
-    if (cancel.load(std::memory_order_relaxed)) return maps;  // per part, as importance.cpp's merge
-    global.insert(global.end(), p.global.begin(), p.global.end());
-    caustic.insert(caustic.end(), p.caustic.begin(), p.caustic.end());
-    maps.cache_sites.insert(maps.cache_sites.end(), p.sites.begin(), p.sites.end());
-    p = ChunkOutput{};
-  }
+  std::vector<Photon> global, caustic;
+  if (!concat_parts(parts, &ChunkOutput::global, global, cancel) || !concat_parts(parts, &ChunkOutput::caustic, caustic, cancel) ||
+      !concat_parts(parts, &ChunkOutput::sites, maps.cache_sites, cancel))
+    return maps;
   maps.traced = s.count;
   auto t1 = std::chrono::steady_clock::now();
   maps.trace_seconds = std::chrono::duration<double>(t1 - t0).count();
-  if (s.primary_only) {
-    maps.primary = std::move(global);
-    return maps;
-  }
   tbb::parallel_invoke([&] { maps.global = KdTree<Photon>(std::move(global), &cancel); },
                        [&] { maps.caustic = KdTree<Photon>(std::move(caustic), &cancel); });
   maps.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return maps;
+}
+
+PrimaryPhotons trace_primary_photons(const Scene& scene, const Distribution1D& lights, uint64_t count, uint32_t seed,
+                                     const std::atomic<bool>& cancel, std::atomic<uint64_t>& done) {
+  PrimaryPhotons out;
+  if (lights.empty() || count == 0) return out;
+  const float inv_n = 1.0f / float(count);
+  struct Part {
+    std::vector<Photon> photons;
+    std::vector<SurfaceSite> sites;
+    uint64_t rays = 0;
+  };
+  std::vector<Part> parts;
+  for_each_chunk(count, 4096, cancel, parts, [&](uint64_t begin, uint64_t end, Part& part) {
+    part.photons.reserve(end - begin);
+    for (uint64_t i = begin; i < end; ++i) {
+      // The photon maps' stream: with its own seed, a light-id photon's
+      // numbers are the maps' photons' of another seed.
+      Sampler sampler(seed, kPhotonStream, uint32_t(i >> 32), uint32_t(i));
+      uint32_t li;
+      Ray ray;
+      Vec3 phi;
+      if (!emit(scene, lights, sampler, li, ray, phi)) continue;
+      phi *= inv_n / lights.pmf(li);
+      SurfaceHit hit;
+      ++part.rays;
+      if (!scene.intersect(ray, hit) || hit.is_area_light) continue;
+      ShadingPoint sp = shading_point(scene, hit);
+      if (!sp.material->is_delta() && max_component(sp.base_color) > 0) {
+        const Vec3 side = facing(hit.ng, -ray.d);
+        part.photons.push_back(Photon::make(hit.p, phi, -ray.d, side, kPhotonPrimary, li));
+        part.sites.push_back({hit.p, side});  // a candidate site for the light-id sets
+      }
+    }
+    done.fetch_add(end - begin, std::memory_order_relaxed);
+  });
+  if (cancel.load()) return out;
+  for (const Part& p : parts) out.rays += p.rays;
+  if (!concat_parts(parts, &Part::photons, out.photons, cancel)) return out;
+  concat_parts(parts, &Part::sites, out.sites, cancel);
+  return out;
 }
 
 }  // namespace lantern

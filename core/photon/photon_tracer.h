@@ -6,6 +6,7 @@
 
 #include "photon/kdtree.h"
 #include "photon/photon.h"
+#include "photon/surface_site.h"
 #include "sample/distribution.h"
 
 namespace lantern {
@@ -25,9 +26,6 @@ struct PhotonSettings {
   // together sample like one set of (k+1) N.
   uint32_t set = 0;
   int max_depth = 32;
-  // Keller-Wald 3's light-id photons: keep only first diffuse hits, all in
-  // `global`, no importance, no caustic map.
-  bool primary_only = false;
   float glossy_threshold = 0.5f;  // photon.glossy_threshold: where photons are stored
   // photon.guide_emission: with an importance map, choose lights by the
   // importance a pilot of their photons met rather than by power alone.
@@ -39,12 +37,11 @@ struct PhotonSettings {
 
 struct PhotonMaps {
   KdTree<Photon> global, caustic;
-  std::vector<Photon> primary;  // primary_only: the photons, no tree (the light-id map builds its own)
   uint64_t traced = 0, rejected = 0, discarded = 0;  // rejected: xi >= p; discarded: p < eps in discard mode
   uint64_t rays = 0;  // traced for these maps, pilot included: what a set costs, whatever the machine
-  // Every 2nd global photon (every one when primary_only; none with an
-  // importance map, whose importons are the cache's sites): position, normal.
-  std::vector<std::pair<Vec3, Vec3>> cache_sites;
+  // Every 2nd global photon (none with an importance map, whose importons
+  // are the cache's sites): position, normal.
+  std::vector<SurfaceSite> cache_sites;
   double trace_seconds = 0, build_seconds = 0;
   Distribution1D emission;  // how trajectories chose their light (for a later caustic-only set)
 };
@@ -60,5 +57,17 @@ uint64_t pilot_trajectories(const PhotonSettings& s, bool has_importance, size_t
 PhotonMaps trace_photons(const Scene& scene, const ImportanceMap* importance, const PhotonSettings& s,
                          const std::atomic<bool>& cancel, std::atomic<uint64_t>& done,
                          const Distribution1D* emission = nullptr);
+
+// Keller-Wald 3's light-id photons: each trajectory's first surface hit
+// (any non-delta one that reflects), with its light's id, no importance, no
+// caustic map, no tree (the light-id map builds its own); each hit is also
+// a candidate site for the light-id sets. Lights are chosen by `lights`.
+struct PrimaryPhotons {
+  std::vector<Photon> photons;
+  std::vector<SurfaceSite> sites;
+  uint64_t rays = 0;
+};
+PrimaryPhotons trace_primary_photons(const Scene& scene, const Distribution1D& lights, uint64_t count, uint32_t seed,
+                                     const std::atomic<bool>& cancel, std::atomic<uint64_t>& done);
 
 }  // namespace lantern

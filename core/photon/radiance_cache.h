@@ -25,6 +25,7 @@
 #include "photon/kdtree.h"
 #include "photon/photon.h"
 #include "photon/radiance_estimate.h"
+#include "photon/surface_site.h"
 
 namespace lantern {
 
@@ -49,7 +50,7 @@ class RadianceCache {
  public:
   RadianceCache() = default;
   // sites: (position, normal) pairs recorded while tracing photons.
-  RadianceCache(const std::vector<std::pair<Vec3, Vec3>>& sites, const KdTree<Photon>& global, const KdTree<Photon>& caustic,
+  RadianceCache(const std::vector<SurfaceSite>& sites, const KdTree<Photon>& global, const KdTree<Photon>& caustic,
                 const EstimateSettings& global_est, const EstimateSettings& caustic_est, const std::atomic<bool>& cancel);
   // The cached irradiance term at x (normal n); false if no agreeing site is
   // near enough (the caller then estimates from the maps).
