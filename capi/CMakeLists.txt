@@ -1,7 +1,9 @@
 # liblantern.so: the stable C API over lantern_core. Only ltn* symbols are
 # exported (version script + hidden visibility); SOVERSION = major version.
-add_library(lantern SHARED src/api.cpp)
+# One file a job: handles and errors, objects, rendering, inspection.
+add_library(lantern SHARED src/handles.cpp src/objects.cpp src/rendering.cpp src/inspection.cpp)
 target_include_directories(lantern PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(lantern PRIVATE ${PROJECT_SOURCE_DIR})  # capi/src/*.h
 target_compile_definitions(lantern PRIVATE LANTERN_BUILDING_LIBRARY)
 target_link_libraries(lantern PRIVATE lantern_core)
 set_target_properties(lantern PROPERTIES

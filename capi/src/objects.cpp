@@ -1,0 +1,434 @@
+// Scene objects through the C API: their parameter tables, what commit
+// makes of them, and the entry points that set, build and attach them.
+#include "capi/src/objects.h"
+
+#include <cmath>
+#include <limits>
+
+#include "io/gltf_loader.h"
+#include "io/image_io.h"
+#include "scene/material_check.h"
+#include "util/memory.h"
+
+using namespace lantern;
+using namespace lantern::capi;
+
+namespace lantern::capi {
+
+const std::vector<PSpec> kMaterialParams = {{"base_color", PType::Float3}, {"base_color_texture", PType::String},
+                                            {"normal_texture", PType::String}, {"normal_strength", PType::Float},
+                                            {"emission_texture", PType::String}, {"alpha", PType::Float},
+                                            {"alpha_mode", PType::String}, {"alpha_cutoff", PType::Float},
+                                            {"ior", PType::Float}, {"emission", PType::Float3},
+                                            {"emission_strength", PType::Float}, {"roughness", PType::Float},
+                                            {"metallic", PType::Float}, {"specular", PType::Float},
+                                            {"transmission", PType::Float}, {"transmission_roughness", PType::Float}};
+const std::vector<PSpec> kMeshParams = {{"transform", PType::Matrix}, {"material", PType::Int}};
+const std::vector<PSpec> kLightParams = {{"color", PType::Float3}, {"strength", PType::Float}, {"position", PType::Float3},
+                                         {"direction", PType::Float3}, {"up", PType::Float3}, {"radius", PType::Float},
+                                         {"size_x", PType::Float}, {"size_y", PType::Float}, {"spot_size", PType::Float},
+                                         {"spot_blend", PType::Float}, {"angle", PType::Float}};
+const std::vector<PSpec> kCameraParams = {{"transform", PType::Matrix}, {"fov", PType::Float}, {"sensor_fit", PType::String},
+                                          {"ortho_size", PType::Float}, {"shift_x", PType::Float}, {"shift_y", PType::Float},
+                                          {"near_clip", PType::Float}, {"aspect", PType::Float}};
+const std::vector<PSpec> kSceneParams = {{"world_color", PType::Float3}};
+
+namespace {
+Transform matrix_of(const PValue& v) {
+  float m[16];
+  for (int i = 0; i < 16; ++i) m[i] = float(v.v[i]);
+  return Transform::from_column_major(m);
+}
+}  // namespace
+
+void MaterialImpl::apply() {
+  MaterialDesc m = desc;
+  m.base_color = params.f3("base_color", m.base_color);
+  m.ior = params.f("ior", m.ior);
+  m.emission = params.f3("emission", Vec3(0.0f)) * params.f("emission_strength", 1.0f);
+  m.roughness = params.f("roughness", m.roughness);
+  m.metallic = params.f("metallic", m.metallic);
+  m.specular = params.f("specular", m.specular);
+  m.transmission = params.f("transmission", m.transmission);
+  m.transmission_roughness = params.f("transmission_roughness", m.transmission_roughness);
+  m.normal_scale = params.f("normal_strength", m.normal_scale);
+  m.alpha = params.f("alpha", m.alpha);
+  m.alpha_cutoff = params.f("alpha_cutoff", m.alpha_cutoff);
+  if (const PValue* a = params.get("alpha_mode")) {
+    if (a->s == "opaque") m.alpha_mode = AlphaMode::Opaque;
+    else if (a->s == "mask") m.alpha_mode = AlphaMode::Mask;
+    else if (a->s == "blend") m.alpha_mode = AlphaMode::Blend;
+    else throw Error(ErrorCode::InvalidArgument, "material alpha_mode must be opaque, mask or blend (got '" + a->s + "')");
+  }
+  check_material_values(m, "material", ErrorCode::InvalidArgument);
+  // Image textures by path, each read once here. Colour images are
+  // sRGB-decoded, normal maps are data.
+  for (auto [slot, color] : {std::pair<const char*, bool>{"base_color_texture", true}, {"emission_texture", true},
+                             {"normal_texture", false}}) {
+    const PValue* t = params.get(slot);
+    if (!t) continue;
+    textures.erase(slot);
+    if (t->s.empty()) continue;
+    try {
+      textures[slot] = std::make_shared<TextureDesc>(texture_from_file(t->s, color));
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::OutOfMemory) throw;
+      // A missing or broken image must not stop the render: magenta shows
+      // where a colour is missing; a missing normal map leaves the surface flat.
+      device->warnings.warn(std::string(e.what()) + (color ? ": using magenta instead" : ": ignoring the normal map"));
+      if (!color) continue;
+      TextureDesc magenta;
+      magenta.name = t->s + " (missing)";
+      magenta.width = magenta.height = 1;
+      magenta.rgb = {1.0f, 0.0f, 1.0f};
+      textures[slot] = std::make_shared<TextureDesc>(std::move(magenta));
+    }
+  }
+  desc = m;
+}
+
+void MeshImpl::apply() {
+  if (const PValue* t = params.get("transform")) desc.transform = matrix_of(*t);
+  if (const PValue* m = params.get("material")) {
+    if (m->v[0] < 0 || m->v[0] > double(UINT32_MAX))
+      throw Error(ErrorCode::InvalidArgument, "mesh material index must be in [0, 2^32)");
+    desc.material = uint32_t(m->v[0]);
+  }
+  if (desc.positions.empty()) throw Error(ErrorCode::InvalidArgument, "the mesh has no POSITION buffer");
+  if (desc.indices.empty()) throw Error(ErrorCode::InvalidArgument, "the mesh has no INDEX buffer");
+}
+
+void LightImpl::apply() {
+  LightDesc l = desc;
+  l.color = params.f3("color", l.color);
+  l.strength = params.f("strength", l.strength);
+  l.position = params.f3("position", l.position);
+  l.direction = params.f3("direction", l.direction);
+  l.up = params.f3("up", l.up);
+  l.radius = params.f("radius", l.radius);
+  l.size_x = params.f("size_x", l.size_x);
+  l.size_y = params.f("size_y", l.size_y);
+  l.spot_size = params.f("spot_size", l.spot_size);
+  l.spot_blend = params.f("spot_blend", l.spot_blend);
+  l.angle = params.f("angle", l.angle);
+  if (l.strength < 0 || min_component(l.color) < 0) throw Error(ErrorCode::InvalidArgument, "light strength and colour must not be negative");
+  if (l.radius < 0) throw Error(ErrorCode::InvalidArgument, "light radius must not be negative");
+  if ((l.kind == LightKind::Rect || l.kind == LightKind::Disk) && !(l.size_x > 0 && l.size_y > 0))
+    throw Error(ErrorCode::InvalidArgument, "area light sizes must be > 0");
+  if (l.kind != LightKind::Point && !(length(l.direction) > 0)) throw Error(ErrorCode::InvalidArgument, "light direction must not be zero");
+  if (l.angle < 0 || l.angle >= kPi) throw Error(ErrorCode::InvalidArgument, "sun angle must be in [0, pi)");
+  if (l.spot_size <= 0 || l.spot_size > kPi || l.spot_blend < 0 || l.spot_blend > 1)
+    throw Error(ErrorCode::InvalidArgument, "spot_size must be in (0, pi] and spot_blend in [0, 1]");
+  desc = l;
+}
+
+void CameraImpl::apply() {
+  CameraDesc c = desc;
+  if (const PValue* t = params.get("transform")) c.to_world = matrix_of(*t);
+  c.fov = params.f("fov", c.fov);
+  c.ortho_size = params.f("ortho_size", c.ortho_size);
+  c.shift_x = params.f("shift_x", c.shift_x);
+  c.shift_y = params.f("shift_y", c.shift_y);
+  c.near_clip = params.f("near_clip", c.near_clip);
+  c.aspect = params.f("aspect", c.aspect);
+  if (const PValue* f = params.get("sensor_fit")) {
+    if (f->s == "auto") c.fit = SensorFit::Auto;
+    else if (f->s == "horizontal") c.fit = SensorFit::Horizontal;
+    else if (f->s == "vertical") c.fit = SensorFit::Vertical;
+    else throw Error(ErrorCode::InvalidArgument, "sensor_fit must be auto, horizontal or vertical (got '" + f->s + "')");
+  }
+  if (!(c.fov > 0 && c.fov < kPi)) throw Error(ErrorCode::InvalidArgument, "camera fov must be in (0, pi) radians");
+  if (!(c.ortho_size > 0)) throw Error(ErrorCode::InvalidArgument, "camera ortho_size must be > 0");
+  if (c.near_clip < 0) throw Error(ErrorCode::InvalidArgument, "camera near_clip must not be negative");
+  if (std::abs(c.to_world.determinant()) < 1e-12f) throw Error(ErrorCode::InvalidArgument, "camera transform is singular");
+  desc = c;
+}
+
+void SceneImpl::apply() {
+  desc.world_color = params.f3("world_color", desc.world_color);
+  SceneDesc d = desc;
+  if (!d.has_camera) {
+    d.camera = default_camera(d);
+    device->warnings.warn("the scene has no camera: using a default camera that frames the scene");
+  }
+  committed_scene = std::make_shared<const Scene>(device->rtc, d, device->warnings);
+}
+
+ConfigurableImpl* configurable(LTNObject o) {
+  std::lock_guard<std::mutex> lock(g_registry_mutex);
+  require_live(o, "handle");
+  if (o->kind == Kind::Device || o->kind == Kind::Renderer) return nullptr;
+  return static_cast<ConfigurableImpl*>(o);
+}
+
+void set_param(LTNObject o, const char* cname, PValue v) {
+  std::string name = str(cname, "parameter name");
+  if (ConfigurableImpl* c = configurable(o)) {
+    c->params.set(name, kind_name(c->kind), std::move(v));
+    c->committed = false;
+    return;
+  }
+  if (o->kind == Kind::Device) throw Error(ErrorCode::UnknownParameter, "devices have no parameter '" + name + "'");
+  auto* r = static_cast<RendererImpl*>(o);
+  if (v.type == PType::String) r->params.set_string(name, v.s);
+  else if (v.type == PType::Bool) r->params.set_number(name, ParamType::Bool, v.v[0]);
+  else if (v.type == PType::Int) r->params.set_number(name, ParamType::Int, v.v[0]);
+  else if (v.type == PType::Float) r->params.set_number(name, ParamType::Float, v.v[0]);
+  else throw Error(ErrorCode::InvalidArgument, "renderer parameter '" + name + "' is not an array");
+  r->committed = false;
+}
+
+}  // namespace lantern::capi
+
+extern "C" {
+
+LTN_API LTNError ltnSetInt(LTNObject o, const char* name, int64_t value) {
+  return guard(o, [&] { set_param(o, name, PValue{PType::Int, {double(value)}, {}}); });
+}
+LTN_API LTNError ltnSetFloat(LTNObject o, const char* name, double value) {
+  return guard(o, [&] { set_param(o, name, PValue{PType::Float, {value}, {}}); });
+}
+LTN_API LTNError ltnSetBool(LTNObject o, const char* name, int value) {
+  return guard(o, [&] { set_param(o, name, PValue{PType::Bool, {value ? 1.0 : 0.0}, {}}); });
+}
+LTN_API LTNError ltnSetFloat3(LTNObject o, const char* name, float x, float y, float z) {
+  return guard(o, [&] { set_param(o, name, PValue{PType::Float3, {x, y, z}, {}}); });
+}
+LTN_API LTNError ltnSetFloatArray(LTNObject o, const char* name, const float* values, size_t count) {
+  return guard(o, [&] {
+    if (!values) throw Error(ErrorCode::InvalidArgument, "values is NULL");
+    PValue v{count == 16 ? PType::Matrix : (count == 3 ? PType::Float3 : PType::Float), {}, {}};
+    if (count != 16 && count != 3 && count != 1)
+      throw Error(ErrorCode::InvalidArgument, "arrays have 1, 3 or 16 elements (got " + std::to_string(count) + ")");
+    for (size_t i = 0; i < count; ++i) v.v.push_back(values[i]);
+    set_param(o, name, std::move(v));
+  });
+}
+LTN_API LTNError ltnSetString(LTNObject o, const char* name, const char* value) {
+  return guard(o, [&] { set_param(o, name, PValue{PType::String, {}, str(value, "value")}); });
+}
+
+LTN_API LTNError ltnCommit(LTNObject o) {
+  return guard(o, [&] {
+    if (ConfigurableImpl* c = configurable(o)) {
+      c->apply();
+      c->committed = true;
+      return;
+    }
+    if (o->kind == Kind::Renderer) {
+      auto* r = static_cast<RendererImpl*>(o);
+      r->settings = render_settings(r->params);
+      r->committed = true;
+    }
+  });
+}
+
+LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
+  LTNObject out = nullptr;
+  guard(device, [&] {
+    auto* d = check<DeviceImpl>(device, Kind::Device);
+    std::string k = str(kind, "material kind");
+    MaterialKind mk;
+    if (k == "diffuse") mk = MaterialKind::Diffuse;
+    else if (k == "mirror" || k == "glossy") mk = MaterialKind::Glossy;
+    else if (k == "glass") mk = MaterialKind::Glass;
+    else if (k == "principled") mk = MaterialKind::Principled;
+    else throw Error(ErrorCode::InvalidArgument, "unknown material kind '" + k + "' (diffuse, mirror, glossy, glass, principled)");
+    out = make_object<MaterialImpl>(d, mk);
+    if (mk == MaterialKind::Principled) static_cast<MaterialImpl*>(out)->desc.roughness = 0.5f;  // Blender's default
+  });
+  return out;
+}
+
+LTN_API LTNMesh ltnNewMesh(LTNDevice device) {
+  LTNObject out = nullptr;
+  guard(device, [&] { out = make_object<MeshImpl>(check<DeviceImpl>(device, Kind::Device)); });
+  return out;
+}
+
+LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* data, size_t count) {
+  return guard(mesh, [&] {
+    auto* m = check<MeshImpl>(mesh, Kind::Mesh);
+    if (!data && count) throw Error(ErrorCode::InvalidArgument, "buffer data is NULL");
+    if (count > (size_t(1) << 32)) throw Error(ErrorCode::InvalidArgument, "buffer has more than 2^32 elements");
+    static const size_t kElementBytes[] = {12, 12, 8, 12, 4};
+    int t = enum_value(type);
+    if (t >= 0 && t < 5) check_scene_allocation(double(count) * double(kElementBytes[t]), "a mesh buffer of " + std::to_string(count) + " elements", "the buffer's size");
+    const float* f = static_cast<const float*>(data);
+    const uint32_t* u = static_cast<const uint32_t*>(data);
+    switch (enum_value(type)) {
+      case LTN_BUFFER_POSITION: m->desc.positions.assign(reinterpret_cast<const Vec3*>(f), reinterpret_cast<const Vec3*>(f) + count); break;
+      case LTN_BUFFER_NORMAL: m->desc.normals.assign(reinterpret_cast<const Vec3*>(f), reinterpret_cast<const Vec3*>(f) + count); break;
+      case LTN_BUFFER_UV: m->desc.uvs.assign(reinterpret_cast<const Vec2*>(f), reinterpret_cast<const Vec2*>(f) + count); break;
+      case LTN_BUFFER_INDEX: m->desc.indices.assign(u, u + 3 * count); break;
+      case LTN_BUFFER_MATERIAL: m->desc.materials.assign(u, u + count); break;
+      default: throw Error(ErrorCode::InvalidArgument, "unknown buffer type " + std::to_string(enum_value(type)));
+    }
+    m->committed = false;
+  });
+}
+
+LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind) {
+  LTNObject out = nullptr;
+  guard(device, [&] {
+    auto* d = check<DeviceImpl>(device, Kind::Device);
+    std::string k = str(kind, "light kind");
+    LightKind lk;
+    if (k == "point") lk = LightKind::Point;
+    else if (k == "spot") lk = LightKind::Spot;
+    else if (k == "rect") lk = LightKind::Rect;
+    else if (k == "disk") lk = LightKind::Disk;
+    else if (k == "sun") lk = LightKind::Sun;
+    else throw Error(ErrorCode::InvalidArgument, "unknown light kind '" + k + "' (point, spot, rect, disk, sun)");
+    out = make_object<LightImpl>(d, lk);
+  });
+  return out;
+}
+
+LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind) {
+  LTNObject out = nullptr;
+  guard(device, [&] {
+    auto* d = check<DeviceImpl>(device, Kind::Device);
+    std::string k = str(kind, "camera kind");
+    if (k != "perspective" && k != "orthographic")
+      throw Error(ErrorCode::InvalidArgument, "unknown camera kind '" + k + "' (perspective, orthographic)");
+    out = make_object<CameraImpl>(d, k == "orthographic");
+  });
+  return out;
+}
+
+LTN_API LTNScene ltnNewScene(LTNDevice device) {
+  LTNObject out = nullptr;
+  guard(device, [&] { out = make_object<SceneImpl>(check<DeviceImpl>(device, Kind::Device)); });
+  return out;
+}
+
+LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
+  int index = -1;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    auto* m = committed_part<MaterialImpl>(material, Kind::Material);
+    MaterialDesc d = m->desc;
+    for (auto [slot, ref] : {std::pair<const char*, TextureRef*>{"base_color_texture", &d.base_color_texture},
+                             {"emission_texture", &d.emission_texture}, {"normal_texture", &d.normal_texture}}) {
+      auto it = m->textures.find(slot);
+      if (it == m->textures.end()) continue;
+      ref->texture = int32_t(s->desc.textures.size());
+      s->desc.textures.push_back(*it->second);
+    }
+    s->desc.materials.push_back(d);
+    s->committed = false;
+    index = int(s->desc.materials.size() - 1);
+  });
+  return index;
+}
+
+LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh) {
+  int index = -1;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    auto* m = committed_part<MeshImpl>(mesh, Kind::Mesh);
+    s->desc.meshes.push_back(m->desc);
+    s->committed = false;
+    index = int(s->desc.meshes.size() - 1);
+  });
+  return index;
+}
+
+LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light) {
+  int index = -1;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    auto* l = committed_part<LightImpl>(light, Kind::Light);
+    s->desc.lights.push_back(l->desc);
+    s->committed = false;
+    index = int(s->desc.lights.size() - 1);
+  });
+  return index;
+}
+
+LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera) {
+  return guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    auto* c = committed_part<CameraImpl>(camera, Kind::Camera);
+    s->desc.camera = c->desc;
+    s->desc.has_camera = true;
+    s->committed = false;
+  });
+}
+
+LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera) {
+  return guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    GltfLoadOptions options;
+    if (camera) options.camera = camera;
+    SceneDesc loaded = s->desc;  // all or nothing: a failing file leaves the scene as it was
+    load_gltf(str(path, "path"), options, s->device->warnings, loaded);
+    s->desc = std::move(loaded);
+    s->committed = false;
+  });
+}
+
+LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo* info) {
+  return guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
+    const std::vector<Light>& lights = s->committed_scene->lights();
+    if (light_id >= lights.size())
+      throw Error(ErrorCode::InvalidArgument, "light id " + std::to_string(light_id) + " is out of range: the scene has " +
+                                                  std::to_string(lights.size()) + " lights (ids 0 to " +
+                                                  std::to_string(lights.size()) + " - 1)");
+    const Light& l = lights[light_id];
+    *info = LTNLightInfo{};
+    info->kind = LTNLightKind(int(l.kind));
+    info->power = l.power;
+    if (l.kind != LightKind::Sun) {
+      Vec3 c = (l.bounds_min + l.bounds_max) * 0.5f;
+      for (int i = 0; i < 3; ++i) info->position[i] = c[i];
+    }
+    info->area = l.area;
+  });
+}
+
+LTN_API int ltnGetSceneExtension(LTNScene scene, int index, LTNExtensionInfo* info) {
+  int found = 0;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (index < 0 || size_t(index) >= s->desc.gltf_extensions.size()) return;
+    const std::string& name = s->desc.gltf_extensions[size_t(index)];
+    info->name = name.c_str();
+    info->honoured = gltf_extension_supported(name) ? 1 : 0;
+    found = 1;
+  });
+  return found;
+}
+
+LTN_API LTNError ltnGetSceneInfo(LTNScene scene, LTNSceneInfo* info) {
+  return guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
+    const SceneStats& st = s->committed_scene->stats();
+    *info = LTNSceneInfo{};
+    info->triangles = st.triangles;
+    info->skipped_triangles = st.skipped_triangles;
+    info->meshes = st.meshes;
+    info->materials = st.materials;
+    info->lights_mesh = st.lights_by_kind[int(LightKind::Mesh)];
+    info->lights_point = st.lights_by_kind[int(LightKind::Point)];
+    info->lights_spot = st.lights_by_kind[int(LightKind::Spot)];
+    info->lights_rect = st.lights_by_kind[int(LightKind::Rect)];
+    info->lights_disk = st.lights_by_kind[int(LightKind::Disk)];
+    info->lights_sun = st.lights_by_kind[int(LightKind::Sun)];
+    for (int i = 0; i < 3; ++i) {
+      info->bounds_min[i] = st.bounds_min[i];
+      info->bounds_max[i] = st.bounds_max[i];
+    }
+    info->bytes = st.bytes;
+    info->camera_aspect = s->committed_scene->camera_desc().aspect;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,160 @@
+// The C API's objects: scene objects (material, mesh, light, camera,
+// scene), configured by named parameters and turned into core descriptions
+// at commit, and renderers, whose parameters are the core's table
+// (render/params.cpp). Internal to liblantern.so.
+#pragma once
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "capi/src/handles.h"
+#include "render/params.h"
+#include "render/renderer.h"
+#include "render/settings.h"
+#include "scene/scene.h"
+#include "scene/scene_desc.h"
+
+namespace lantern::capi {
+
+// ---- named parameters of scene objects -------------------------------------
+enum class PType { Int, Float, Float3, Matrix, String, Bool };
+struct PSpec {
+  const char* name;
+  PType type;
+};
+struct PValue {
+  PType type;
+  std::vector<double> v;
+  std::string s;
+};
+
+// Parameters given since the last commit, checked against the kind's table.
+struct ParamStore {
+  const std::vector<PSpec>* specs = nullptr;
+  std::map<std::string, PValue> values;
+
+  const PSpec& find(const std::string& name, const char* kind) const {
+    for (const PSpec& p : *specs)
+      if (name == p.name) return p;
+    std::string known;
+    for (const PSpec& p : *specs) known += std::string(known.empty() ? "" : ", ") + p.name;
+    throw Error(ErrorCode::UnknownParameter, std::string("unknown ") + kind + " parameter '" + name + "' (known: " + known + ")");
+  }
+  void set(const std::string& name, const char* kind, PValue v) {
+    const PSpec& p = find(name, kind);
+    bool ok = p.type == v.type || (p.type == PType::Float && v.type == PType::Int) ||
+              (p.type == PType::Bool && v.type == PType::Int);
+    if (!ok) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' has another type");
+    for (double x : v.v) {
+      if (!std::isfinite(x)) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' is NaN or infinite");
+      if (std::abs(x) > double(std::numeric_limits<float>::max()))
+        throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' = " + std::to_string(x) +
+                                                    " is beyond the float range");
+    }
+    v.type = p.type;
+    values[name] = std::move(v);
+  }
+  const PValue* get(const char* name) const {
+    auto it = values.find(name);
+    return it == values.end() ? nullptr : &it->second;
+  }
+  float f(const char* name, float fallback) const {
+    const PValue* v = get(name);
+    return v ? float(v->v[0]) : fallback;
+  }
+  Vec3 f3(const char* name, Vec3 fallback) const {
+    const PValue* v = get(name);
+    return v ? Vec3(float(v->v[0]), float(v->v[1]), float(v->v[2])) : fallback;
+  }
+};
+
+// The parameter tables of each scene object kind (objects.cpp).
+extern const std::vector<PSpec> kMaterialParams, kMeshParams, kLightParams, kCameraParams, kSceneParams;
+
+// An object configured by a ParamStore; `apply` turns committed values into its description.
+struct ConfigurableImpl : LTNObjectImpl {
+  ConfigurableImpl(Kind k, DeviceImpl* d, const std::vector<PSpec>* specs) : LTNObjectImpl(k, d) { params.specs = specs; }
+  virtual void apply() = 0;
+  ParamStore params;
+  bool committed = false;
+};
+
+struct MaterialImpl : ConfigurableImpl {
+  MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) { desc.kind = k; }
+  void apply() override;
+  MaterialDesc desc;
+  std::map<std::string, std::shared_ptr<const TextureDesc>> textures;  // slot name -> image
+};
+
+struct MeshImpl : ConfigurableImpl {
+  explicit MeshImpl(DeviceImpl* d) : ConfigurableImpl(Kind::Mesh, d, &kMeshParams) {}
+  void apply() override;
+  MeshDesc desc;
+};
+
+struct LightImpl : ConfigurableImpl {
+  LightImpl(DeviceImpl* d, LightKind k) : ConfigurableImpl(Kind::Light, d, &kLightParams) { desc.kind = k; }
+  void apply() override;
+  LightDesc desc;
+};
+
+struct CameraImpl : ConfigurableImpl {
+  CameraImpl(DeviceImpl* d, bool ortho) : ConfigurableImpl(Kind::Camera, d, &kCameraParams) { desc.orthographic = ortho; }
+  void apply() override;
+  CameraDesc desc;
+};
+
+struct SceneImpl : ConfigurableImpl {
+  explicit SceneImpl(DeviceImpl* d) : ConfigurableImpl(Kind::Scene, d, &kSceneParams) {}
+  void apply() override;
+  SceneDesc desc;
+  std::shared_ptr<const Scene> committed_scene;
+};
+
+struct RendererImpl : LTNObjectImpl {
+  explicit RendererImpl(DeviceImpl* d) : LTNObjectImpl(Kind::Renderer, d), params(&renderer_param_specs()) {}
+  ~RendererImpl() override {
+    std::shared_ptr<RenderJob> j = job();
+    if (j) j->cancel();
+    if (worker.joinable()) worker.join();
+  }
+  std::shared_ptr<RenderJob> job() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    return current;
+  }
+  ParamSet params;
+  bool committed = false;
+  RenderSettings settings;
+  mutable std::mutex mutex;
+  std::shared_ptr<RenderJob> current;
+  std::thread worker;
+  std::atomic<bool> busy{false};
+  std::atomic<LTNError> async_result{LTN_ERROR_NONE};  // written by the worker, read by progress queries
+  std::string async_message;
+};
+
+// The committed scene object of kind k behind a handle (throws when it was
+// changed since its last commit, or never committed).
+template <typename T>
+T* committed_part(LTNObject o, Kind k) {
+  T* p = check<T>(o, k);
+  if (!p->committed) throw Error(ErrorCode::InvalidOperation, std::string("the ") + kind_name(k) + " was not committed (call ltnCommit first)");
+  return p;
+}
+
+// The scene object behind a live handle; null for devices and renderers.
+ConfigurableImpl* configurable(LTNObject o);
+
+// Sets a parameter on any object: scene objects through their ParamStore,
+// renderers through the core's ParamSet (validated at once).
+void set_param(LTNObject o, const char* name, PValue v);
+
+// Starts a job for `r` on `s` (both checked, committed, not running).
+std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s);
+// The renderer's last job; throws when it has rendered nothing yet.
+std::shared_ptr<RenderJob> rendered_job(RendererImpl* r);
+
+}  // namespace lantern::capi

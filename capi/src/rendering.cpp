@@ -1,0 +1,174 @@
+// Rendering through the C API: renderers, synchronous and asynchronous
+// renders, progress, cancel, the framebuffer and images.
+#include <string>
+#include <vector>
+
+#include "capi/src/objects.h"
+#include "io/image_io.h"
+#include "render/memory_budget.h"
+
+using namespace lantern;
+using namespace lantern::capi;
+
+namespace lantern::capi {
+
+std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
+  if (!r->committed) throw Error(ErrorCode::InvalidOperation, "the renderer was not committed (call ltnCommit first)");
+  if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
+  if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is already rendering (ltnWait or ltnCancel first)");
+  if (r->worker.joinable()) r->worker.join();
+  // The scene is already allocated; it counts against memory_limit with the render.
+  const SceneStats& st = s->committed_scene->stats();
+  check_memory_budget(r->settings, double(st.bytes) + 64.0 * double(st.triangles));  // + Embree's BVH
+  auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
+  std::lock_guard<std::mutex> lock(r->mutex);
+  r->current = job;
+  return job;
+}
+
+std::shared_ptr<RenderJob> rendered_job(RendererImpl* r) {
+  std::shared_ptr<RenderJob> j = r->job();
+  if (!j) throw Error(ErrorCode::InvalidOperation, "nothing has been rendered yet");
+  return j;
+}
+
+}  // namespace lantern::capi
+
+extern "C" {
+
+LTN_API LTNRenderer ltnNewRenderer(LTNDevice device) {
+  LTNObject out = nullptr;
+  guard(device, [&] { out = make_object<RendererImpl>(check<DeviceImpl>(device, Kind::Device)); });
+  return out;
+}
+
+LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {
+  const auto& specs = renderer_param_specs();
+  if (index < 0 || size_t(index) >= specs.size() || !info) return 0;
+  const ParamSpec& s = specs[size_t(index)];
+  *info = LTNParameterInfo{s.name, LTNParameterType(int(s.type)), s.default_value, s.min, s.max, s.choices, s.description};
+  return 1;
+}
+
+LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    std::shared_ptr<RenderJob> job = new_job(r, s);
+    r->busy = true;
+    try {
+      job->run();
+    } catch (...) {
+      r->busy = false;
+      throw;
+    }
+    r->busy = false;
+    if (job->cancelled()) throw Error(ErrorCode::Cancelled, "the render was cancelled");
+  });
+}
+
+LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    std::shared_ptr<RenderJob> job = new_job(r, s);
+    r->busy = true;
+    r->async_result = LTN_ERROR_NONE;
+    r->async_message.clear();
+    r->worker = std::thread([r, job] {
+      try {
+        job->run();
+        if (job->cancelled()) {
+          r->async_result = LTN_ERROR_CANCELLED;
+          r->async_message = "the render was cancelled";
+        }
+      } catch (const Error& e) {
+        r->async_result = to_code(e.code());
+        r->async_message = e.what();
+      } catch (const std::bad_alloc&) {
+        r->async_result = LTN_ERROR_OUT_OF_MEMORY;
+        r->async_message = "out of memory";
+      } catch (const std::exception& e) {
+        r->async_result = LTN_ERROR_UNKNOWN;
+        r->async_message = e.what();
+      }
+      r->busy = false;
+    });
+  });
+}
+
+LTN_API LTNError ltnCancel(LTNRenderer renderer) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (std::shared_ptr<RenderJob> j = r->job()) j->cancel();
+  });
+}
+
+LTN_API LTNError ltnWait(LTNRenderer renderer) {
+  LTNError result = LTN_ERROR_NONE;
+  LTNError e = guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (r->worker.joinable()) r->worker.join();
+    result = r->async_result;
+    if (result != LTN_ERROR_NONE) record(r->device, result, r->async_message);
+  });
+  return e != LTN_ERROR_NONE ? e : result;
+}
+
+LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (!progress) throw Error(ErrorCode::InvalidArgument, "progress is NULL");
+    *progress = LTNProgress{};
+    std::shared_ptr<RenderJob> j = r->job();
+    if (!j) return;
+    ProgressInfo p = j->progress();
+    Phase ph = p.phase;
+    if (!r->busy.load() && r->async_result != LTN_ERROR_NONE && r->async_result != LTN_ERROR_CANCELLED) ph = Phase::Failed;
+    *progress = LTNProgress{LTNPhase(int(ph)), p.fraction, p.elapsed, p.remaining, p.samples};
+  });
+}
+
+LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    std::shared_ptr<RenderJob> j = rendered_job(r);
+    const Film& f = j->film();
+    size_t need = size_t(f.width()) * f.height() * 4 * sizeof(float);
+    if (!rgba) throw Error(ErrorCode::InvalidArgument, "rgba is NULL");
+    if (size < need)
+      throw Error(ErrorCode::InvalidArgument, "framebuffer size " + std::to_string(size) + " bytes is too small: " +
+                                                  std::to_string(f.width()) + " x " + std::to_string(f.height()) +
+                                                  " RGBA float needs " + std::to_string(need));
+    int o = enum_value(order);
+    if (o != LTN_ROWS_TOP_DOWN && o != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order " + std::to_string(o));
+    f.read_rgba(rgba, o == LTN_ROWS_BOTTOM_UP);
+  });
+}
+
+LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    std::shared_ptr<RenderJob> j = rendered_job(r);
+    std::string p = str(path, "path");
+    const Film& f = j->film();
+    std::vector<float> rgba(size_t(f.width()) * f.height() * 4);
+    f.read_rgba(rgba.data(), false);
+    RenderStats st = j->stats();
+    std::vector<std::pair<std::string, std::string>> meta = {
+        {"Software", "Lantern " + std::to_string(LANTERN_VERSION_MAJOR) + "." + std::to_string(LANTERN_VERSION_MINOR) + "." + std::to_string(LANTERN_VERSION_PATCH)},
+        {"lantern:settings", r->params.describe()},
+        {"lantern:samples_per_pixel", std::to_string(st.spp_done)},
+        {"lantern:render_seconds", std::to_string(st.render_seconds)}};
+    write_image(p, f.width(), f.height(), rgba.data(), meta);
+  });
+}
+
+LTN_API LTNError ltnCheckImagePath(const char* path) {
+  return guard(nullptr, [&] {
+    const std::string why = image_format_problem(str(path, "path"));
+    if (!why.empty()) throw Error(ErrorCode::InvalidArgument, why);
+  });
+}
+
+}  // extern "C"
