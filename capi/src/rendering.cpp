@@ -46,7 +46,7 @@ LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {
   const auto& specs = renderer_param_specs();
   if (index < 0 || size_t(index) >= specs.size() || !info) return 0;
   const ParamSpec& s = specs[size_t(index)];
-  *info = LTNParameterInfo{s.name, LTNParameterType(int(s.type)), s.default_value, s.min, s.max, s.choices, s.description};
+  *info = LTNParameterInfo{s.name, LTNParameterType(int(s.type)), s.default_value.c_str(), s.min, s.max, s.choices.c_str(), s.description};
   return 1;
 }
 

@@ -6,30 +6,9 @@
 #include <string>
 
 #include "light/light_params.h"
+#include "photon/photon_params.h"
 
 namespace lantern {
-
-// photon.retrace_maps: which maps a render retraces as it goes.
-enum class RetraceMaps { None, Caustic, All };
-
-struct PhotonParams {
-  int64_t count = 500000;
-  float q = 0.25f;
-  bool importance = true;
-  bool guide_emission = true;
-  int64_t importons = 0;  // 0: the pixel count
-  int importon_neighbours = 32;
-  float eps = 0.01f;
-  bool eps_discard = false;
-  int gather_rays = 1;
-  int global_neighbours = 64, caustic_neighbours = 48;
-  float max_radius = 0;  // 0: automatic, 5% of the scene's bounding radius
-  bool visualize = false;
-  bool precompute = true;
-  float glossy_threshold = 0.5f;
-  int retrace_spp = 0;  // samples per pixel per set of photon maps; 0: automatic
-  RetraceMaps retrace_maps = RetraceMaps::Caustic;
-};
 
 struct RenderSettings {
   std::string integrator = "photon";

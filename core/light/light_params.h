@@ -2,6 +2,7 @@
 // the light sampler reads, from the renderer's parameter table.
 #pragma once
 #include <cstdint>
+#include <string>
 
 namespace lantern {
 
@@ -11,6 +12,8 @@ enum class LightStrategy { Uniform, Power, Bvh, Photon, PhotonGuided };
 const char* strategy_name(LightStrategy s);
 // The strategy a spelling names; false when none does.
 bool strategy_from_name(const char* name, LightStrategy& s);
+// Every spelling, '|'-separated, as the parameter table lists them.
+std::string strategy_choices();
 
 struct LightParams {
   LightStrategy sampler = LightStrategy::PhotonGuided;

@@ -15,6 +15,12 @@ const char* const kStrategyNames[] = {"uniform", "power", "bvh", "photon", "phot
 
 const char* strategy_name(LightStrategy s) { return kStrategyNames[int(s)]; }
 
+std::string strategy_choices() {
+  std::string out;
+  for (const char* name : kStrategyNames) out += (out.empty() ? "" : "|") + std::string(name);
+  return out;
+}
+
 bool strategy_from_name(const char* name, LightStrategy& s) {
   for (int i = 0; i < 5; ++i)
     if (std::strcmp(name, kStrategyNames[i]) == 0) {

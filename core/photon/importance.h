@@ -22,6 +22,7 @@
 
 #include "photon/kdtree.h"
 #include "photon/near_grid.h"
+#include "photon/photon_params.h"
 #include "photon/surface_site.h"
 
 namespace lantern {
@@ -38,12 +39,12 @@ struct Importon {
 
 struct ImportanceSettings {
   uint64_t count = 0;     // importon paths
-  int neighbours = 32;    // n
+  int neighbours = PhotonParams{}.importon_neighbours;  // n
   float max_radius = 0;   // search radius bound (world units)
   float cos_agree = 0.866f;  // normals within 30 degrees agree
   uint32_t seed = 0;
   int max_depth = 8;
-  float glossy_threshold = 0.5f;  // photon.glossy_threshold: importons land where photons are stored
+  float glossy_threshold = PhotonParams{}.glossy_threshold;  // importons land where photons are stored
 };
 
 class ImportanceMap {

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "photon/kdtree.h"
+#include "photon/photon_params.h"
 #include "photon/photon.h"
 #include "photon/surface_site.h"
 #include "sample/distribution.h"
@@ -16,9 +17,9 @@ class ImportanceMap;
 
 struct PhotonSettings {
   uint64_t count = 0;        // N trajectories
-  float q = 0.25f;           // the first q N trajectories also fill the global map
-  float eps = 0.01f;         // smallest deposition probability
-  bool eps_discard = false;  // drop photons with p < eps (biased) instead of clamping p
+  float q = PhotonParams{}.q;  // the first q N trajectories also fill the global map
+  float eps = PhotonParams{}.eps;  // smallest deposition probability
+  bool eps_discard = PhotonParams{}.eps_discard;  // drop photons with p < eps (biased) instead of clamping p
   uint32_t seed = 0;
   // Which set of maps this is, for a render that retraces them
   // (photon.retrace_spp): set k's trajectories continue the sequence at k N
@@ -26,10 +27,10 @@ struct PhotonSettings {
   // together sample like one set of (k+1) N.
   uint32_t set = 0;
   int max_depth = 32;
-  float glossy_threshold = 0.5f;  // photon.glossy_threshold: where photons are stored
+  float glossy_threshold = PhotonParams{}.glossy_threshold;  // where photons are stored
   // photon.guide_emission: with an importance map, choose lights by the
   // importance a pilot of their photons met rather than by power alone.
-  bool guide_emission = true;
+  bool guide_emission = PhotonParams{}.guide_emission;
   // A caustic map alone (photon.retrace_maps = caustic): no trajectory fills
   // the global map, and `emission`, if given, replaces the pilot.
   bool caustic_only = false;

@@ -6,6 +6,7 @@
 #pragma once
 #include "photon/kdtree.h"
 #include "photon/photon.h"
+#include "photon/photon_params.h"
 #include "photon/visibility.h"
 
 namespace lantern {
@@ -13,7 +14,7 @@ namespace lantern {
 class Scene;
 
 struct EstimateSettings {
-  int neighbours = 64;
+  int neighbours = PhotonParams{}.global_neighbours;
   float max_radius = 0.1f;
   bool skip_primary = false;  // leave out direct light (primary photons): indirect only
   // When set, a photon counts only if it is visible from the query point

@@ -1,70 +1,90 @@
 #include "render/params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
+#include "integrator/settings.h"
+
 namespace lantern {
 
+namespace {
+
+// Defaults as the table writes them: numbers as a person would ("0.01", "500000").
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+std::string flag(bool v) { return v ? "1" : "0"; }
+
+}  // namespace
+
+// Each parameter's default is the one its settings struct declares
+// (integrator/settings.h, light/light_params.h): written once, there.
 const std::vector<ParamSpec>& renderer_param_specs() {
+  static const RenderSettings d;
+  static const PhotonParams& ph = d.photon;
+  static const LightParams& l = d.light;
   static const std::vector<ParamSpec> specs = {
-      {"integrator", ParamType::String, "photon", 0, 0, "path|photon",
+      {"integrator", ParamType::String, d.integrator, 0, 0, "path|photon",
        "light transport algorithm: photon (importance-driven photon maps, the default) or path (unbiased path tracing, the reference)"},
-      {"width", ParamType::Int, "640", 1, 1 << 20, "", "image width in pixels"},
-      {"height", ParamType::Int, "480", 1, 1 << 20, "", "image height in pixels"},
-      {"spp", ParamType::Int, "16", 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},
-      {"time_limit", ParamType::Float, "0", 0, 1e7, "", "stop after this many seconds of rendering; 0 = no limit"},
-      {"seed", ParamType::Int, "0", 0, 4294967295.0, "", "random seed; the same seed gives the same image at any thread count"},
-      {"threads", ParamType::Int, "0", 0, 4096, "", "worker threads for the whole render, preprocess included; 0 = all cores"},
-      {"memory_limit", ParamType::Float, "0", 0, 1e15, "",
+      {"width", ParamType::Int, num(d.width), 1, 1 << 20, "", "image width in pixels"},
+      {"height", ParamType::Int, num(d.height), 1, 1 << 20, "", "image height in pixels"},
+      {"spp", ParamType::Int, num(d.spp), 0, 1 << 24, "", "samples per pixel; 0 = no limit (needs time_limit)"},
+      {"time_limit", ParamType::Float, num(d.time_limit), 0, 1e7, "", "stop after this many seconds of rendering; 0 = no limit"},
+      {"seed", ParamType::Int, num(d.seed), 0, 4294967295.0, "", "random seed; the same seed gives the same image at any thread count"},
+      {"threads", ParamType::Int, num(d.threads), 0, 4096, "", "worker threads for the whole render, preprocess included; 0 = all cores"},
+      {"memory_limit", ParamType::Float, num(d.memory_limit), 0, 1e15, "",
        "bytes a render may allocate (image, photon maps); renders that would need more are refused; 0 = 3/4 of this machine's memory"},
-      {"texture.filter", ParamType::Bool, "1", 0, 1, "",
+      {"texture.filter", ParamType::Bool, flag(d.texture_filter), 0, 1, "",
        "filter textures over a pixel's footprint from their MIP pyramids (max(1/8, 1/sqrt(spp)) pixels wide, as pbrt-v4); "
        "off: read full resolution bilinearly, as Cycles"},
-      {"camera.edge_paths", ParamType::Int, "8", 1, 4096, "",
+      {"camera.edge_paths", ParamType::Int, num(d.edge_paths), 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
        "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "
        "their extra paths would exceed 35% of the image's; 1 = every pixel alike"},
-      {"path.max_depth", ParamType::Int, "32", 0, 100000, "", "maximum number of bounces of a camera path"},
-      {"path.rr_depth", ParamType::Int, "3", 1, 100000, "", "bounces before Russian roulette may end a path"},
-      {"photon.count", ParamType::Int, "500000", 0, 1e10, "", "photon trajectories traced from the lights (N)"},
-      {"photon.q", ParamType::Float, "0.25", 1e-6, 1, "", "share of trajectories that also fill the global map; the caustic map gets 1/q times its resolution"},
-      {"photon.importance", ParamType::Bool, "1", 0, 1, "", "store photons where the camera will see them (off: the standard photon map)"},
-      {"photon.guide_emission", ParamType::Bool, "1", 0, 1, "",
+      {"path.max_depth", ParamType::Int, num(d.max_depth), 0, 100000, "", "maximum number of bounces of a camera path"},
+      {"path.rr_depth", ParamType::Int, num(d.rr_depth), 1, 100000, "", "bounces before Russian roulette may end a path"},
+      {"photon.count", ParamType::Int, num(ph.count), 0, 1e10, "", "photon trajectories traced from the lights (N)"},
+      {"photon.q", ParamType::Float, num(ph.q), 1e-6, 1, "", "share of trajectories that also fill the global map; the caustic map gets 1/q times its resolution"},
+      {"photon.importance", ParamType::Bool, flag(ph.importance), 0, 1, "", "store photons where the camera will see them (off: the standard photon map)"},
+      {"photon.guide_emission", ParamType::Bool, flag(ph.guide_emission), 0, 1, "",
        "with importance on: emit from each light in proportion to the importance a pilot of its photons found, not by power alone (unbiased)"},
-      {"photon.importons", ParamType::Int, "0", 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
-      {"photon.importon_neighbours", ParamType::Int, "32", 1, 256, "", "importons in each importance density estimate"},
-      {"photon.eps", ParamType::Float, "0.01", 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps, so none carries more than 1/eps times its power)"},
-      {"photon.eps_mode", ParamType::String, "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
-      {"photon.gather_rays", ParamType::Int, "1", 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit (1 is best at equal time: more camera samples); 0 = read indirect light from the global map there (faster, biased)"},
-      {"photon.global_neighbours", ParamType::Int, "64", 1, 512, "", "photons in each global map radiance estimate"},
-      {"photon.caustic_neighbours", ParamType::Int, "48", 1, 512, "", "photons in each caustic map radiance estimate"},
-      {"photon.max_radius", ParamType::Float, "0", 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},
-      {"photon.precompute", ParamType::Bool, "1", 0, 1, "", "gather rays read precomputed radiance at photon sites (Christensen 1999) instead of two k-nearest queries"},
-      {"light.sampler", ParamType::String, "photon-guided", 0, 0, "uniform|power|bvh|photon|photon-guided",
+      {"photon.importons", ParamType::Int, num(ph.importons), 0, 1e9, "", "importon paths traced from the camera; 0 = one per pixel"},
+      {"photon.importon_neighbours", ParamType::Int, num(ph.importon_neighbours), 1, 256, "", "importons in each importance density estimate"},
+      {"photon.eps", ParamType::Float, num(ph.eps), 1e-9, 1, "", "smallest deposition probability (clamp: photons below it are kept with p = eps, so none carries more than 1/eps times its power)"},
+      {"photon.eps_mode", ParamType::String, ph.eps_discard ? "discard" : "clamp", 0, 0, "clamp|discard", "below eps: clamp p to eps (unbiased) or discard the photon (biased, fewer strong photons)"},
+      {"photon.gather_rays", ParamType::Int, num(ph.gather_rays), 0, 4096, "", "final gathering rays per camera sample at the first diffuse hit (1 is best at equal time: more camera samples); 0 = read indirect light from the global map there (faster, biased)"},
+      {"photon.global_neighbours", ParamType::Int, num(ph.global_neighbours), 1, 512, "", "photons in each global map radiance estimate"},
+      {"photon.caustic_neighbours", ParamType::Int, num(ph.caustic_neighbours), 1, 512, "", "photons in each caustic map radiance estimate"},
+      {"photon.max_radius", ParamType::Float, num(ph.max_radius), 0, 1e9, "", "largest radiance estimate radius; 0 = 5% of the scene's bounding radius"},
+      {"photon.precompute", ParamType::Bool, flag(ph.precompute), 0, 1, "", "gather rays read precomputed radiance at photon sites (Christensen 1999) instead of two k-nearest queries"},
+      {"light.sampler", ParamType::String, strategy_name(l.sampler), 0, 0, strategy_choices(),
        "how each shading point picks lights for shadow rays: uniform; power (as Cycles 3.4); bvh (a light tree, as "
        "Cycles 3.5 and pbrt-v4); photon (Keller & Wald: only lights whose photons reach the point, plus one ray for "
        "the rest); photon-guided (as photon, weighted by the light each lamp's photons bring)"},
-      {"light.shadow_rays", ParamType::Int, "2", 1, 4096, "", "shadow rays per shading point (S), whatever the number of lights"},
-      {"light.offset_rays", ParamType::Float, "1", 0.001, 4096, "",
+      {"light.shadow_rays", ParamType::Int, num(l.shadow_rays), 1, 4096, "", "shadow rays per shading point (S), whatever the number of lights"},
+      {"light.offset_rays", ParamType::Float, num(l.offset_rays), 0.001, 4096, "",
        "of those, rays for the lights no photon found near the point (keeps photon samplers unbiased); "
        "a fraction such as 0.25 traces that ray at a quarter of the points, with 4x the weight"},
-      {"light.biased", ParamType::Bool, "0", 0, 1, "",
+      {"light.biased", ParamType::Bool, flag(l.biased), 0, 1, "",
        "photon samplers: skip the lights no photon found (faster, slightly darker where photons were too sparse)"},
-      {"light.query_radius", ParamType::Float, "0", 0, 1e9, "",
+      {"light.query_radius", ParamType::Float, num(l.query_radius), 0, 1e9, "",
        "radius around a shading point in which photons tell which lights reach it; 0 = automatic from the photon density"},
-      {"light.photons", ParamType::Int, "200000", 0, 1e10, "",
+      {"light.photons", ParamType::Int, num(l.photons), 0, 1e10, "",
        "photon trajectories traced to find which lights reach where (photon samplers only)"},
-      {"photon.glossy_threshold", ParamType::Float, "0.5", 0, 1, "",
+      {"photon.glossy_threshold", ParamType::Float, num(ph.glossy_threshold), 0, 1, "",
        "photons are stored on surfaces at least this rough (and on every diffuse one); smoother glossy surfaces pass them on as specular ones do, so caustics through them stay"},
-      {"photon.retrace_spp", ParamType::Int, "0", 0, 1e6, "",
+      {"photon.retrace_spp", ParamType::Int, num(ph.retrace_spp), 0, 1e6, "",
        "samples per pixel rendered with one set of photon maps before photon.retrace_maps traces a new, independent "
        "one; the image averages the sets, so the maps' noise keeps falling with samples; 0 = automatic (a new set "
        "once rendering has traced 6 times the first set's rays)"},
-      {"photon.retrace_maps", ParamType::String, "caustic", 0, 0, "none|caustic|all",
+      {"photon.retrace_maps", ParamType::String, retrace_maps_name(ph.retrace_maps), 0, 0, retrace_maps_choices(),
        "which maps are retraced during the render: none (one set for the whole render), the caustic map alone "
        "(nothing to do in a scene without caustics), or both maps and the radiance cache"},
-      {"photon.visualize", ParamType::Bool, "0", 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
+      {"photon.visualize", ParamType::Bool, flag(ph.visualize), 0, 1, "", "show the photon maps' radiance estimate at the first diffuse hit (no gathering)"},
   };
   return specs;
 }
@@ -126,7 +146,7 @@ void ParamSet::set_string(const std::string& name, const std::string& value) {
 double ParamSet::number(const std::string& name) const {
   auto it = values_.find(name);
   if (it != values_.end()) return it->second.number;
-  return std::strtod(spec(name).default_value, nullptr);
+  return std::strtod(spec(name).default_value.c_str(), nullptr);
 }
 
 const std::string& ParamSet::text(const std::string& name) const {

@@ -15,9 +15,9 @@ enum class ParamType { Int = 0, Float = 1, String = 2, Bool = 3 };
 struct ParamSpec {
   const char* name;
   ParamType type;
-  const char* default_value;  // as text
+  std::string default_value;  // as text
   double min, max;            // numeric range (inclusive)
-  const char* choices;        // strings: '|'-separated allowed values, or "" for any
+  std::string choices;        // strings: '|'-separated allowed values, or "" for any
   const char* description;
 };
 

@@ -212,6 +212,29 @@ def test_install_and_enable():
           "Lantern is in the engine list with its panel")
 
 
+def test_settings_come_from_the_library():
+    """Every render setting's default, range and choices are the library's
+    (ltnGetParameterInfo), not numbers the add-on repeats."""
+    props = lantern_module("properties")
+    lib = props.library_parameters()
+    rna = bpy.types.Scene.bl_rna.properties["lantern"].fixed_type.bl_rna.properties
+    for prop, (param, *_rest) in props.SETTINGS.items():
+        kind, default, lo, hi, choices = lib[param]
+        p = rna[prop]
+        if kind == "string":
+            check(p.default == default and sorted(i.identifier for i in p.enum_items) == sorted(choices),
+                  "%s: default %s and choices %s as the library's %s" % (prop, p.default, [i.identifier for i in p.enum_items], param))
+        elif kind == "bool":
+            check(p.default == (default == "1"), "%s: default %s as the library's %s (%s)" % (prop, p.default, param, default))
+        else:
+            if kind == "int":  # Blender's ints are 32-bit
+                lo, hi = max(lo, -2 ** 31), min(hi, 2 ** 31 - 1)
+            close = lambda a, b: abs(a - b) <= 1e-6 * max(1.0, abs(b))  # noqa: E731 (floats are stored as float32)
+            check(close(p.default, float(default)) and close(p.hard_min, lo) and close(p.hard_max, hi),
+                  "%s: default %s, range [%s, %s] as the library's %s (%s, [%s, %s])" % (
+                      prop, p.default, p.hard_min, p.hard_max, param, default, lo, hi))
+
+
 def test_light_types():
     cases = {
         "point": lambda: add_light("POINT", (0, 0, 2.5), 300.0, shadow_soft_size=0.1),
@@ -581,7 +604,7 @@ def main():
     ap.add_argument("--only", default="")
     args = ap.parse_args(argv)
     os.makedirs(args.work, exist_ok=True)
-    tests = [test_install_and_enable, test_light_types, test_material_kinds, test_instancing,
+    tests = [test_install_and_enable, test_settings_come_from_the_library, test_light_types, test_material_kinds, test_instancing,
              test_split_normals, test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library,
              test_command_line]
     for t in tests:
