@@ -12,27 +12,11 @@ seconds of each run, and the ratio of the medians. Writes
 bench/results/<name>.md and prints the table last.
 """
 import argparse
-import json
 import os
 import statistics
 import sys
-import time
 
-from benchlib import LANTERN, RESULTS, TMP, run, scene_path  # noqa: E402
-
-
-def render(binary, scene, out, spp, sets):
-    stats = out + ".json"
-    cmd = [binary, "render", scene_path(scene), "-o", out, "--width", "256", "--height", "192", "--spp", str(spp), "--seed", "3",
-           "-q", "--stats-json", stats]
-    for s in sets:
-        cmd += ["--set", s]
-    t0 = time.time()
-    run(cmd)
-    with open(stats) as f:
-        st = json.load(f)
-    st["wall"] = time.time() - t0
-    return st
+from benchlib import LANTERN, TMP, render_lantern, write_table  # noqa: E402
 
 
 def main():
@@ -42,6 +26,7 @@ def main():
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--set", dest="sets", action="append", default=[])
+    ap.add_argument("--integrator", default="photon")
     ap.add_argument("--name", default="ab_time")
     ap.add_argument("--label", default="this build", help="what the run compares, for the table's header")
     args = ap.parse_args()
@@ -51,25 +36,22 @@ def main():
         times = {"baseline": [], "this": []}
         for i in range(args.runs):
             for who, binary in (("baseline", args.baseline), ("this", LANTERN)):
-                st = render(binary, scene, os.path.join(TMP, "ab_%s_%s.exr" % (scene, who)), args.spp, args.sets)
+                st = render_lantern(scene, os.path.join(TMP, "ab_%s_%s.exr" % (scene, who)), spp=args.spp,
+                                    integrator=args.integrator, sets=args.sets, binary=binary)
                 times[who].append((st["preprocess_seconds"], st["render_seconds"]))
                 print("%s %s run %d: preprocess %.3f s, render %.3f s" % (scene, who, i, st["preprocess_seconds"],
                                                                             st["render_seconds"]), flush=True)
         med = {w: (statistics.median(p for p, _ in t), statistics.median(r for _, r in t)) for w, t in times.items()}
         rows.append((scene, med["baseline"], med["this"], times))
     lines = ["# Render time: %s against a baseline build" % args.label, "",
-             "256x192, %d spp, seed 3, photon integrator unless --set says otherwise (%s), both binaries alternating, %d runs each, "
-             "medians; all cores of this machine." % (args.spp, " ".join(args.sets) or "defaults", args.runs), "",
+             "256x192, %d spp, seed 3, integrator %s (%s), both binaries alternating, %d runs each, medians; all cores of "
+             "this machine." % (args.spp, args.integrator, " ".join(args.sets) or "defaults", args.runs), "",
              "| scene | baseline preprocess s | this preprocess s | baseline render s | this render s | render this / baseline | total this / baseline |",
              "|---|---|---|---|---|---|---|"]
     for scene, b, t, _ in rows:
         lines.append("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (scene, b[0], t[0], b[1], t[1], t[1] / b[1],
                                                                       (t[0] + t[1]) / (b[0] + b[1])))
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
-        f.write(text)
-    print()
-    print(text)
+    write_table(args.name, lines)
 
 
 if __name__ == "__main__":

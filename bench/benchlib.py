@@ -41,10 +41,12 @@ def run(cmd):
     return p.stdout
 
 
-def render_lantern(scene, out, seconds=None, spp=None, integrator="path", sets=(), seed=3, width=256, height=192):
-    """Renders with the CLI; returns its statistics (dict, as --stats-json writes them) plus 'wall'."""
+def render_lantern(scene, out, seconds=None, spp=None, integrator="path", sets=(), seed=3, width=256, height=192,
+                   binary=LANTERN):
+    """Renders with the CLI (`binary`: another build's); returns its statistics (dict, as --stats-json writes
+    them) plus 'wall'."""
     stats = out + ".json"
-    cmd = [LANTERN, "render", scene_path(scene), "-o", out, "--width", str(width), "--height", str(height),
+    cmd = [binary, "render", scene_path(scene), "-o", out, "--width", str(width), "--height", str(height),
            "--seed", str(seed), "--integrator", integrator, "-q", "--stats-json", stats]
     if seconds is not None:
         cmd += ["--time", str(seconds)]
@@ -75,3 +77,12 @@ def cycles_version():
     text = run(["blender", "--version"])
     m = re.search(r"Blender (\d+\.\d+(\.\d+)?)", text)
     return m.group(1) if m else "unknown"
+
+
+def write_table(name, lines):
+    """Writes bench/results/<name>.md from the table's lines and prints it last, as every benchmark does."""
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(RESULTS, name + ".md"), "w") as f:
+        f.write(text)
+    print()
+    print(text)

@@ -21,7 +21,7 @@ import sys
 
 import numpy as np
 
-from benchlib import RESULTS, ROOT, TMP, read_rgb, render_lantern  # noqa: E402
+from benchlib import RESULTS, ROOT, TMP, read_rgb, render_lantern, write_table  # noqa: E402
 
 
 def reference(scene, spp_path, seed):
@@ -73,11 +73,7 @@ def main():
     for scene, seed, stored, share, rms, peak, rmse, ref_name in rows:
         lines.append("| %s | %d | %d | %.3f%% | %.5f | %.4f | %.5f | %s | %.2f |" % (
             scene, seed, stored, 100 * share, rms, peak, rmse, ref_name, rms / rmse if rmse > 0 else float("nan")))
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(RESULTS, "eps_photons.md"), "w") as f:
-        f.write(text)
-    print()
-    print(text)
+    write_table("eps_photons", lines)
 
 
 if __name__ == "__main__":

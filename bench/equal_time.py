@@ -29,7 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from benchlib import RESULTS, ROOT, TMP, cycles_reference, cycles_version, read_rgb, render_cycles, render_lantern  # noqa: E402
+from benchlib import RESULTS, ROOT, TMP, cycles_reference, cycles_version, read_rgb, render_cycles, render_lantern, write_table  # noqa: E402
 
 
 # Where each scene's caustic lives (pixel boxes x0, x1, y0, y1 at 256x192),
@@ -184,11 +184,7 @@ def main():
             lines.append("| %s | %g | %s | %s | %.5f | %.4f | %.2f | %.2f-%.2f | %s | %s | %s | %s |" % (
                 scene, budget, name, spp, rmse, np.mean([r[11] for r in rs]), rmse / cycles_rmse, min(per_seed), max(per_seed),
                 less_ref_noise(cycles_rmse ** 2, rmse ** 2, rs[0][8] ** 2), region, region_ratio, less_noise))
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(RESULTS, args.name + ".md"), "w") as f:
-        f.write(text)
-    print()
-    print(text)
+    write_table(args.name, lines)
 
 
 if __name__ == "__main__":

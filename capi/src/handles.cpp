@@ -20,6 +20,18 @@ void retain_device(DeviceImpl* d) {
   if (d) d->refs.fetch_add(1);
 }
 
+// Sets one of a device's callbacks and its user pointer, under the lock the
+// callers of callbacks hold.
+template <class Fn>
+void set_callback(LTNDevice device, Fn DeviceImpl::*fn_member, void* DeviceImpl::*user_member, Fn fn, void* user) {
+  guard(device, [&] {
+    auto* d = check<DeviceImpl>(device, Kind::Device);
+    std::lock_guard<std::mutex> lock(d->callback_mutex);
+    d->*fn_member = fn;
+    d->*user_member = user;
+  });
+}
+
 }  // namespace
 
 LTNObjectImpl::LTNObjectImpl(Kind k, DeviceImpl* d) : kind(k), device(d) { retain_device(d); }
@@ -138,21 +150,11 @@ LTN_API LTNDevice ltnNewDevice(void) {
 }
 
 LTN_API void ltnSetDeviceErrorFunction(LTNDevice device, LTNErrorFunction fn, void* user) {
-  guard(device, [&] {
-    auto* d = check<DeviceImpl>(device, Kind::Device);
-    std::lock_guard<std::mutex> lock(d->callback_mutex);
-    d->error_fn = fn;
-    d->error_user = user;
-  });
+  set_callback(device, &DeviceImpl::error_fn, &DeviceImpl::error_user, fn, user);
 }
 
 LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* user) {
-  guard(device, [&] {
-    auto* d = check<DeviceImpl>(device, Kind::Device);
-    std::lock_guard<std::mutex> lock(d->callback_mutex);
-    d->log_fn = fn;
-    d->log_user = user;
-  });
+  set_callback(device, &DeviceImpl::log_fn, &DeviceImpl::log_user, fn, user);
 }
 
 }  // extern "C"

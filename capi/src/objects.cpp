@@ -34,6 +34,20 @@ const std::vector<PSpec> kCameraParams = {{"transform", PType::Matrix}, {"fov", 
 const std::vector<PSpec> kSceneParams = {{"world_color", PType::Float3}};
 
 namespace {
+
+// The value a host's string names among `names`; throws naming `what` and
+// listing them all.
+template <class K>
+K named(const char* value, const char* what, std::initializer_list<std::pair<const char*, K>> names) {
+  const std::string v = str(value, what);
+  std::string known;
+  for (const auto& [name, k] : names) {
+    if (v == name) return k;
+    known += (known.empty() ? "" : ", ") + std::string(name);
+  }
+  throw Error(ErrorCode::InvalidArgument, "unknown " + std::string(what) + " '" + v + "' (" + known + ")");
+}
+
 Transform matrix_of(const PValue& v) {
   float m[16];
   for (int i = 0; i < 16; ++i) m[i] = float(v.v[i]);
@@ -54,12 +68,9 @@ void MaterialImpl::apply() {
   m.normal_scale = params.f("normal_strength", m.normal_scale);
   m.alpha = params.f("alpha", m.alpha);
   m.alpha_cutoff = params.f("alpha_cutoff", m.alpha_cutoff);
-  if (const PValue* a = params.get("alpha_mode")) {
-    if (a->s == "opaque") m.alpha_mode = AlphaMode::Opaque;
-    else if (a->s == "mask") m.alpha_mode = AlphaMode::Mask;
-    else if (a->s == "blend") m.alpha_mode = AlphaMode::Blend;
-    else throw Error(ErrorCode::InvalidArgument, "material alpha_mode must be opaque, mask or blend (got '" + a->s + "')");
-  }
+  if (const PValue* a = params.get("alpha_mode"))
+    m.alpha_mode = named<AlphaMode>(a->s.c_str(), "material alpha_mode",
+                                    {{"opaque", AlphaMode::Opaque}, {"mask", AlphaMode::Mask}, {"blend", AlphaMode::Blend}});
   check_material_values(m, "material", ErrorCode::InvalidArgument);
   // Image textures by path, each read once here. Colour images are
   // sRGB-decoded, normal maps are data.
@@ -131,12 +142,9 @@ void CameraImpl::apply() {
   c.shift_y = params.f("shift_y", c.shift_y);
   c.near_clip = params.f("near_clip", c.near_clip);
   c.aspect = params.f("aspect", c.aspect);
-  if (const PValue* f = params.get("sensor_fit")) {
-    if (f->s == "auto") c.fit = SensorFit::Auto;
-    else if (f->s == "horizontal") c.fit = SensorFit::Horizontal;
-    else if (f->s == "vertical") c.fit = SensorFit::Vertical;
-    else throw Error(ErrorCode::InvalidArgument, "sensor_fit must be auto, horizontal or vertical (got '" + f->s + "')");
-  }
+  if (const PValue* f = params.get("sensor_fit"))
+    c.fit = named<SensorFit>(f->s.c_str(), "camera sensor_fit",
+                             {{"auto", SensorFit::Auto}, {"horizontal", SensorFit::Horizontal}, {"vertical", SensorFit::Vertical}});
   if (!(c.fov > 0 && c.fov < kPi)) throw Error(ErrorCode::InvalidArgument, "camera fov must be in (0, pi) radians");
   if (!(c.ortho_size > 0)) throw Error(ErrorCode::InvalidArgument, "camera ortho_size must be > 0");
   if (c.near_clip < 0) throw Error(ErrorCode::InvalidArgument, "camera near_clip must not be negative");
@@ -177,6 +185,25 @@ void set_param(LTNObject o, const char* cname, PValue v) {
   else throw Error(ErrorCode::InvalidArgument, "renderer parameter '" + name + "' is not an array");
   r->committed = false;
 }
+
+namespace {
+
+// Appends a committed part's description to the scene's `list`; its index
+// there, or -1 (and the error recorded).
+template <class Part, class Desc>
+int attach(LTNScene scene, LTNObject part, Kind kind, std::vector<Desc> SceneDesc::*list) {
+  int index = -1;
+  guard(scene, [&] {
+    auto* s = check<SceneImpl>(scene, Kind::Scene);
+    auto* p = committed_part<Part>(part, kind);
+    (s->desc.*list).push_back(p->desc);
+    s->committed = false;
+    index = int((s->desc.*list).size() - 1);
+  });
+  return index;
+}
+
+}  // namespace
 
 }  // namespace lantern::capi
 
@@ -227,13 +254,9 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
   LTNObject out = nullptr;
   guard(device, [&] {
     auto* d = check<DeviceImpl>(device, Kind::Device);
-    std::string k = str(kind, "material kind");
-    MaterialKind mk;
-    if (k == "diffuse") mk = MaterialKind::Diffuse;
-    else if (k == "mirror" || k == "glossy") mk = MaterialKind::Glossy;
-    else if (k == "glass") mk = MaterialKind::Glass;
-    else if (k == "principled") mk = MaterialKind::Principled;
-    else throw Error(ErrorCode::InvalidArgument, "unknown material kind '" + k + "' (diffuse, mirror, glossy, glass, principled)");
+    const MaterialKind mk = named<MaterialKind>(kind, "material kind", {{"diffuse", MaterialKind::Diffuse},
+        {"mirror", MaterialKind::Glossy}, {"glossy", MaterialKind::Glossy}, {"glass", MaterialKind::Glass},
+        {"principled", MaterialKind::Principled}});
     out = make_object<MaterialImpl>(d, mk);
     if (mk == MaterialKind::Principled) static_cast<MaterialImpl*>(out)->desc.roughness = 0.5f;  // Blender's default
   });
@@ -272,14 +295,8 @@ LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind) {
   LTNObject out = nullptr;
   guard(device, [&] {
     auto* d = check<DeviceImpl>(device, Kind::Device);
-    std::string k = str(kind, "light kind");
-    LightKind lk;
-    if (k == "point") lk = LightKind::Point;
-    else if (k == "spot") lk = LightKind::Spot;
-    else if (k == "rect") lk = LightKind::Rect;
-    else if (k == "disk") lk = LightKind::Disk;
-    else if (k == "sun") lk = LightKind::Sun;
-    else throw Error(ErrorCode::InvalidArgument, "unknown light kind '" + k + "' (point, spot, rect, disk, sun)");
+    const LightKind lk = named<LightKind>(kind, "light kind", {{"point", LightKind::Point}, {"spot", LightKind::Spot},
+        {"rect", LightKind::Rect}, {"disk", LightKind::Disk}, {"sun", LightKind::Sun}});
     out = make_object<LightImpl>(d, lk);
   });
   return out;
@@ -324,27 +341,11 @@ LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
 }
 
 LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh) {
-  int index = -1;
-  guard(scene, [&] {
-    auto* s = check<SceneImpl>(scene, Kind::Scene);
-    auto* m = committed_part<MeshImpl>(mesh, Kind::Mesh);
-    s->desc.meshes.push_back(m->desc);
-    s->committed = false;
-    index = int(s->desc.meshes.size() - 1);
-  });
-  return index;
+  return attach<MeshImpl>(scene, mesh, Kind::Mesh, &SceneDesc::meshes);
 }
 
 LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light) {
-  int index = -1;
-  guard(scene, [&] {
-    auto* s = check<SceneImpl>(scene, Kind::Scene);
-    auto* l = committed_part<LightImpl>(light, Kind::Light);
-    s->desc.lights.push_back(l->desc);
-    s->committed = false;
-    index = int(s->desc.lights.size() - 1);
-  });
-  return index;
+  return attach<LightImpl>(scene, light, Kind::Light, &SceneDesc::lights);
 }
 
 LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera) {

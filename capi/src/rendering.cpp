@@ -53,8 +53,7 @@ LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {
 LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
-    auto* s = check<SceneImpl>(scene, Kind::Scene);
-    std::shared_ptr<RenderJob> job = new_job(r, s);
+    std::shared_ptr<RenderJob> job = new_job(r, check<SceneImpl>(scene, Kind::Scene));
     r->busy = true;
     try {
       job->run();
@@ -70,8 +69,7 @@ LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
 LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
-    auto* s = check<SceneImpl>(scene, Kind::Scene);
-    std::shared_ptr<RenderJob> job = new_job(r, s);
+    std::shared_ptr<RenderJob> job = new_job(r, check<SceneImpl>(scene, Kind::Scene));
     r->busy = true;
     r->async_result = LTN_ERROR_NONE;
     r->async_message.clear();

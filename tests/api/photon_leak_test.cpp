@@ -135,6 +135,22 @@ void point_lamp(const Device& d, Scene& s, float x, float y, float z, float stre
   s.attach_light(l);
 }
 
+// What the three scenes share: a closed room of white walls, lamps, and the
+// check from a camera.
+struct LeakScene {
+  Device d;
+  Scene s{d};
+  int white;
+  LeakScene(float sx, float sy, float sz) : white(diffuse(d, s, 0.7f)) { room(d, s, sx, sy, sz, white); }
+  void add(const Geometry& g) { attach(d, s, g, white); }
+  void lamp(float x, float y, float z, float strength) { point_lamp(d, s, x, y, z, strength); }
+  void check(const float eye[3], const float at[3], float fov, int path_spp, int photon_spp) {
+    s.set_camera(look_at(d, eye, at, fov));
+    s.commit();
+    expect_no_leak(d, s, path_spp, photon_spp);
+  }
+};
+
 }  // namespace
 
 // A closed box (a Blender cube: one single-sided quad per face) on the floor
@@ -142,17 +158,12 @@ void point_lamp(const Device& d, Scene& s, float x, float y, float z, float stre
 // No light leaves the box; before photons kept their side, the photons on its
 // inside faces lit its outside.
 TEST(PhotonLeak, LampInsideAClosedBox) {
-  Device d;
-  Scene s(d);
-  const int white = diffuse(d, s, 0.7f);
-  room(d, s, 6, 3, 6, white);
-  attach(d, s, box(2.6f, 0, 2.6f, 3.4f, 0.8f, 3.4f), white);
-  point_lamp(d, s, 3, 0.4f, 3, 100.0f);
-  point_lamp(d, s, 1.5f, 2.6f, 4.5f, 1.0f);
+  LeakScene t(6, 3, 6);
+  t.add(box(2.6f, 0, 2.6f, 3.4f, 0.8f, 3.4f));
+  t.lamp(3, 0.4f, 3, 100.0f);
+  t.lamp(1.5f, 2.6f, 4.5f, 1.0f);
   const float eye[3] = {1.2f, 1.6f, 5.6f}, at[3] = {3.0f, 0.4f, 3.0f};
-  s.set_camera(look_at(d, eye, at, 0.9f));
-  s.commit();
-  expect_no_leak(d, s, 256, 32);
+  t.check(eye, at, 0.9f, 256, 32);
 }
 
 // Two rooms that share one wall of zero thickness; the floor and the ceiling
@@ -160,16 +171,11 @@ TEST(PhotonLeak, LampInsideAClosedBox) {
 // lamp lights one room; the camera stands in the other, where the path
 // tracer's image is black: every photon the estimate counts there leaked.
 TEST(PhotonLeak, TwoRoomsShareAZeroThicknessWall) {
-  Device d;
-  Scene s(d);
-  const int white = diffuse(d, s, 0.7f);
-  room(d, s, 8, 2.5f, 4, white);
-  attach(d, s, quad(4, 0, 0, 4, 0, 4, 4, 2.5f, 4, 4, 2.5f, 0), white);  // the shared wall
-  point_lamp(d, s, 6.5f, 1.2f, 2, 30.0f);
+  LeakScene t(8, 2.5f, 4);
+  t.add(quad(4, 0, 0, 4, 0, 4, 4, 2.5f, 4, 4, 2.5f, 0));  // the shared wall
+  t.lamp(6.5f, 1.2f, 2, 30.0f);
   const float eye[3] = {0.4f, 1.4f, 2.0f}, at[3] = {4.0f, 0.4f, 2.0f};
-  s.set_camera(look_at(d, eye, at, 1.2f));
-  s.commit();
-  expect_no_leak(d, s, 64, 16);
+  t.check(eye, at, 1.2f, 64, 16);
 }
 
 // A shelf block with a closed box standing 1 mm above it, a lamp 100 times
@@ -178,16 +184,11 @@ TEST(PhotonLeak, TwoRoomsShareAZeroThicknessWall) {
 // box's foot) before visibility tests stopped raising their segments by a
 // tenth of the estimate's radius.
 TEST(PhotonLeak, BoxOneMillimetreAboveABlock) {
-  Device d;
-  Scene s(d);
-  const int white = diffuse(d, s, 0.7f);
-  room(d, s, 6, 3, 6, white);
-  attach(d, s, box(2.5f, 0, 2.5f, 3.5f, 0.7f, 3.5f), white);
-  attach(d, s, box(2.7f, 0.701f, 2.7f, 3.3f, 1.301f, 3.3f), white);
-  point_lamp(d, s, 3, 1.0f, 3, 100.0f);
-  point_lamp(d, s, 1.5f, 2.6f, 4.5f, 1.0f);
+  LeakScene t(6, 3, 6);
+  t.add(box(2.5f, 0, 2.5f, 3.5f, 0.7f, 3.5f));
+  t.add(box(2.7f, 0.701f, 2.7f, 3.3f, 1.301f, 3.3f));
+  t.lamp(3, 1.0f, 3, 100.0f);
+  t.lamp(1.5f, 2.6f, 4.5f, 1.0f);
   const float eye[3] = {1.6f, 1.5f, 4.6f}, at[3] = {3.0f, 0.8f, 3.0f};
-  s.set_camera(look_at(d, eye, at, 0.8f));
-  s.commit();
-  expect_no_leak(d, s, 256, 32);
+  t.check(eye, at, 0.8f, 256, 32);
 }
