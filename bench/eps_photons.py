@@ -21,7 +21,7 @@ import sys
 
 import numpy as np
 
-from benchlib import RESULTS, ROOT, TMP, read_rgb, render_lantern, write_table  # noqa: E402
+from benchlib import LANTERN, RESULTS, ROOT, TMP, read_rgb, render_lantern, write_table  # noqa: E402
 
 
 def reference(scene, spp_path, seed):
@@ -40,6 +40,8 @@ def main():
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--spp-path", type=int, default=1024)
     ap.add_argument("--seeds", nargs="+", type=int, default=[3, 4, 5])
+    ap.add_argument("--binary", default=LANTERN, help="another build's lantern, to measure it the same way")
+    ap.add_argument("--name", default="eps_photons")
     args = ap.parse_args()
     os.makedirs(TMP, exist_ok=True)
     os.makedirs(RESULTS, exist_ok=True)
@@ -51,7 +53,7 @@ def main():
             for mode in ("clamp", "discard"):
                 out = os.path.join(TMP, "%s_eps_%s_%d.exr" % (scene, mode, seed))
                 st = render_lantern(scene, out, spp=args.spp, integrator="photon", seed=seed,
-                                    sets=["photon.eps_mode=" + mode])
+                                    sets=["photon.eps_mode=" + mode], binary=args.binary)
                 img[mode] = read_rgb(out)
                 if mode == "clamp":
                     stored = st["global_photons"] + st["caustic_photons"]
@@ -67,13 +69,13 @@ def main():
              "256x192, photon integrator, %d spp, photon.eps 0.01 (the default); the same seed renders with photon.eps_mode "
              "clamp (default: kept with p = eps, up to 100x their power) and discard (dropped). The difference is exactly the "
              "eps photons' contribution: 'share' is the light they carry, 'RMS' and 'peak' its per-pixel size (RGB mean), "
-             "against the clamp image's own RMSE." % args.spp, "",
+             "against the clamp image's own RMSE. Binary: %s." % (args.spp, args.binary), "",
              "| scene | seed | stored photons | share of the light | RMS of their contribution | peak pixel | image RMSE | against | RMS / RMSE |",
              "|---|---|---|---|---|---|---|---|---|"]
     for scene, seed, stored, share, rms, peak, rmse, ref_name in rows:
         lines.append("| %s | %d | %d | %.3f%% | %.5f | %.4f | %.5f | %s | %.2f |" % (
             scene, seed, stored, 100 * share, rms, peak, rmse, ref_name, rms / rmse if rmse > 0 else float("nan")))
-    write_table("eps_photons", lines)
+    write_table(args.name, lines)
 
 
 if __name__ == "__main__":

@@ -578,12 +578,16 @@ def glass_cube():
     """Issue 39's caustic check: a glass cube and a mirror ball in a closed
     box room, lit by a small bulb and a ceiling panel. The cube's top edge
     and the caustic under it are where photon maps blur and leak.
-    The bulb is a 3 cm emissive sphere, not a point light: a path tracer
-    reaches a point light only by shadow rays, which glass stops, so Cycles
-    (and Lantern's path) render no caustic of a point light under the cube
-    and a reference made with one would call the photon map's caustic an
-    error (the photon image was 2% brighter than the path tracer's, all of
-    it seen through the glass). The bulb's power is a 1.5 W/sr point's."""
+    The bulb is an emissive sphere of 10 cm radius (a Blender point lamp's
+    default radius), not a point light: a path tracer reaches a point light
+    only by shadow rays, which glass stops, so Cycles (and Lantern's path)
+    render no caustic of a point light under the cube, and a reference made
+    with one would call the photon map's caustic an error (the photon image
+    was 2% brighter than the path tracer's, all of it seen through the
+    glass). The bulb's power is a 1.5 W/sr point's. The cube stands 1 cm
+    above the floor: with its bottom face on the floor's plane, which of
+    the two a ray from inside meets first is the renderers' to choose, and
+    Cycles let such rays leave through the floor into the black world."""
     s = Scene("glass-cube")
     white = s.material("white", WHITE)
     # Closed all round: the wall behind the camera too, so every photon stays in.
@@ -592,11 +596,11 @@ def glass_cube():
     s.quads("left", [rect_x(-1, 0, 2, -1, 4.2, 1)], s.material("red", RED))
     s.quads("right", [rect_x(1, 0, 2, -1, 4.2, -1)], s.material("green", GREEN))
     s.quads("panel", [rect_y(1.99, -0.6, -0.4, 0.3, 0.5, -1)], s.material("panel", (0, 0, 0), emission=(30.0, 28.0, 25.0)))
-    bulb_radius = 0.03
+    bulb_radius = 0.1
     bulb = 4 * math.pi * 1.5 / (4 * math.pi ** 2 * bulb_radius ** 2)  # radiance: power 4 pi I over pi x area
     s.sphere("bulb", (0.25, 1.75, 0.2), bulb_radius, s.material("bulb", (0, 0, 0), emission=(bulb, bulb, bulb)),
              rings=12, segments=24)
-    s.quads("glass_cube", box((-0.05, 0.0, -0.25), (0.55, 0.6, 0.35)), s.material("glass", (1, 1, 1), "glass", ior=1.5))
+    s.quads("glass_cube", box((-0.05, 0.01, -0.25), (0.55, 0.61, 0.35)), s.material("glass", (1, 1, 1), "glass", ior=1.5))
     s.sphere("mirror_ball", (-0.5, 0.3, -0.4), 0.3, s.material("mirror", (0.9, 0.9, 0.9), "mirror"))
     s.look_at((-0.1, 1.25, 2.7), (0.15, 0.35, 0.0), 45, 4 / 3)
     return s

@@ -27,6 +27,6 @@ render occluded-lights 8192
 render glossy-interior 1024
 # Issue 39's scenes: 64 lamps in closed boxes (the hall's noise is the light
 # tree's, as in the other many-light scenes), and a bulb's caustics through a
-# glass cube, which Cycles finds only by BSDF rays that hit the 3 cm bulb.
-render shop-hall 8192
-render glass-cube 8192
+# glass cube, which Cycles finds only by BSDF rays that hit the 10 cm bulb.
+render shop-hall 4096
+render glass-cube 4096
