@@ -119,6 +119,7 @@ struct RendererImpl : LTNObjectImpl {
   ~RendererImpl() override {
     std::shared_ptr<RenderJob> j = job();
     if (j) j->cancel();
+    std::lock_guard<std::mutex> lock(worker_mutex);
     if (worker.joinable()) worker.join();
   }
   std::shared_ptr<RenderJob> job() const {
@@ -130,8 +131,9 @@ struct RendererImpl : LTNObjectImpl {
   RenderSettings settings;
   mutable std::mutex mutex;
   std::shared_ptr<RenderJob> current;
+  std::mutex worker_mutex;  // guards worker and async_message: ltnWait may run on another thread
   std::thread worker;
-  std::atomic<bool> busy{false};
+  std::atomic<bool> busy{false};  // claimed by one compare-exchange in new_job, cleared when the render ends
   std::atomic<LTNError> async_result{LTN_ERROR_NONE};  // written by the worker, read by progress queries
   std::string async_message;
 };

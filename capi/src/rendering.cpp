@@ -15,15 +15,27 @@ namespace lantern::capi {
 std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
   if (!r->committed) throw Error(ErrorCode::InvalidOperation, "the renderer was not committed (call ltnCommit first)");
   if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
-  if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is already rendering (ltnWait or ltnCancel first)");
-  if (r->worker.joinable()) r->worker.join();
-  // The scene is already allocated; it counts against memory_limit with the render.
-  const SceneStats& st = s->committed_scene->stats();
-  check_memory_budget(r->settings, double(st.bytes) + 64.0 * double(st.triangles));  // + Embree's BVH
-  auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
-  std::lock_guard<std::mutex> lock(r->mutex);
-  r->current = job;
-  return job;
+  // One render per renderer: of two threads calling at once, exactly one
+  // wins this exchange (a load then a store let both through).
+  bool idle = false;
+  if (!r->busy.compare_exchange_strong(idle, true))
+    throw Error(ErrorCode::InvalidOperation, "the renderer is already rendering (ltnWait or ltnCancel first)");
+  try {
+    {
+      std::lock_guard<std::mutex> lock(r->worker_mutex);
+      if (r->worker.joinable()) r->worker.join();
+    }
+    // The scene is already allocated; it counts against memory_limit with the render.
+    const SceneStats& st = s->committed_scene->stats();
+    check_memory_budget(r->settings, double(st.bytes) + 64.0 * double(st.triangles));  // + Embree's BVH
+    auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
+    std::lock_guard<std::mutex> lock(r->mutex);
+    r->current = job;
+    return job;
+  } catch (...) {
+    r->busy = false;
+    throw;
+  }
 }
 
 std::shared_ptr<RenderJob> rendered_job(RendererImpl* r) {
@@ -54,7 +66,6 @@ LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
     std::shared_ptr<RenderJob> job = new_job(r, check<SceneImpl>(scene, Kind::Scene));
-    r->busy = true;
     try {
       job->run();
     } catch (...) {
@@ -70,28 +81,37 @@ LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
     std::shared_ptr<RenderJob> job = new_job(r, check<SceneImpl>(scene, Kind::Scene));
-    r->busy = true;
+    std::lock_guard<std::mutex> lock(r->worker_mutex);
     r->async_result = LTN_ERROR_NONE;
     r->async_message.clear();
-    r->worker = std::thread([r, job] {
-      try {
-        job->run();
-        if (job->cancelled()) {
-          r->async_result = LTN_ERROR_CANCELLED;
-          r->async_message = "the render was cancelled";
+    try {
+      r->worker = std::thread([r, job] {
+        // Nothing may escape a thread of its own: an escaping exception ends the host.
+        try {
+          job->run();
+          if (job->cancelled()) {
+            r->async_result = LTN_ERROR_CANCELLED;
+            r->async_message = "the render was cancelled";
+          }
+        } catch (const Error& e) {
+          r->async_result = to_code(e.code());
+          r->async_message = e.what();
+        } catch (const std::bad_alloc&) {
+          r->async_result = LTN_ERROR_OUT_OF_MEMORY;
+          r->async_message = "out of memory";
+        } catch (const std::exception& e) {
+          r->async_result = LTN_ERROR_UNKNOWN;
+          r->async_message = e.what();
+        } catch (...) {
+          r->async_result = LTN_ERROR_UNKNOWN;
+          r->async_message = "the render failed with an unknown exception";
         }
-      } catch (const Error& e) {
-        r->async_result = to_code(e.code());
-        r->async_message = e.what();
-      } catch (const std::bad_alloc&) {
-        r->async_result = LTN_ERROR_OUT_OF_MEMORY;
-        r->async_message = "out of memory";
-      } catch (const std::exception& e) {
-        r->async_result = LTN_ERROR_UNKNOWN;
-        r->async_message = e.what();
-      }
+        r->busy = false;
+      });
+    } catch (...) {  // no thread could be started
       r->busy = false;
-    });
+      throw;
+    }
   });
 }
 
@@ -106,9 +126,14 @@ LTN_API LTNError ltnWait(LTNRenderer renderer) {
   LTNError result = LTN_ERROR_NONE;
   LTNError e = guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
-    if (r->worker.joinable()) r->worker.join();
-    result = r->async_result;
-    if (result != LTN_ERROR_NONE) record(r->device, result, r->async_message);
+    std::string message;
+    {
+      std::lock_guard<std::mutex> lock(r->worker_mutex);
+      if (r->worker.joinable()) r->worker.join();
+      result = r->async_result;
+      message = r->async_message;
+    }
+    if (result != LTN_ERROR_NONE) record(r->device, result, message);
   });
   return e != LTN_ERROR_NONE ? e : result;
 }

@@ -3,9 +3,13 @@
 // (the 50 ms cancel target is measured in bench/, not asserted here).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <thread>
+#include <vector>
 
 #include "test_scenes.h"
 
@@ -163,4 +167,56 @@ TEST(RenderControl, CancelInEveryPreprocessPhaseStopsPromptly) {
     EXPECT_EQ(r.progress().phase, LTN_PHASE_CANCELLED);
     for (float v : r.framebuffer()) ASSERT_TRUE(std::isfinite(v));
   }
+}
+
+// Eight threads call ltnRender on one renderer at once, round after round.
+// The accepted renders must never overlap in time and every other call must
+// be refused as a renderer that is already rendering: the check was a load
+// and a later store, and about one run in twelve let two renders through.
+TEST(RenderControl, ThreadsRacingToRenderGetOneRenderAtATime) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r(d);
+  r.set("integrator", "path").set("width", 64).set("height", 48).set("spp", 4).commit();
+  constexpr int kThreads = 8, kRounds = 40;
+  struct Call {
+    Clock::time_point start, end;
+    LTNError result;
+  };
+  int accepted = 0, overlaps = 0, other_errors = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<Call> calls(kThreads);
+    std::atomic<int> ready{0};
+    std::atomic<bool> go{false};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t)
+      threads.emplace_back([&, t] {
+        ready.fetch_add(1);
+        while (!go.load()) std::this_thread::yield();
+        calls[t].start = Clock::now();
+        calls[t].result = ltnRender(r.get(), s.get());
+        calls[t].end = Clock::now();
+        const char* message = "";
+        ltnGetError(&message);  // and clears this thread's slot
+        if (calls[t].result == LTN_ERROR_INVALID_OPERATION && !std::strstr(message, "already rendering"))
+          calls[t].result = LTN_ERROR_UNKNOWN;
+      });
+    while (ready.load() < kThreads) std::this_thread::yield();
+    go = true;
+    for (std::thread& t : threads) t.join();
+    for (int a = 0; a < kThreads; ++a) {
+      if (calls[a].result == LTN_ERROR_NONE) ++accepted;
+      else if (calls[a].result != LTN_ERROR_INVALID_OPERATION) ++other_errors;
+      for (int b = a + 1; b < kThreads; ++b)
+        if (calls[a].result == LTN_ERROR_NONE && calls[b].result == LTN_ERROR_NONE && calls[a].start < calls[b].end &&
+            calls[b].start < calls[a].end)
+          ++overlaps;
+    }
+  }
+  std::printf("%d rounds of %d threads: %d renders accepted, %d overlapping pairs\n", kRounds, kThreads, accepted, overlaps);
+  EXPECT_EQ(overlaps, 0) << "two renders ran at once on one renderer";
+  EXPECT_EQ(other_errors, 0) << "a refused call gave another code or message than 'already rendering'";
+  EXPECT_GE(accepted, kRounds);
+  std::vector<float> px = r.framebuffer();
+  for (float v : px) ASSERT_TRUE(std::isfinite(v));
 }

@@ -205,7 +205,12 @@ typedef struct LTNParameterInfo {
 /* Enumerates the renderer's parameters: index from 0; returns 0 past the end. */
 LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info);
 
-/* Renders the committed scene with the committed renderer; blocks. */
+/* Renders the committed scene with the committed renderer; blocks. A renderer
+ * renders one scene at a time: while it renders (ltnRender or ltnRenderAsync,
+ * from any thread) another ltnRender or ltnRenderAsync on it fails with
+ * LTN_ERROR_INVALID_OPERATION and leaves the running render as it is; of two
+ * threads calling at once exactly one starts. ltnWait may be called from any
+ * thread. Different renderers render concurrently. */
 LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene);
 /* Starts rendering on a background thread and returns at once. */
 LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene);
