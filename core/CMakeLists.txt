@@ -3,6 +3,7 @@
 add_library(lantern_core STATIC
   # the layers, lowest first (docs/ARCHITECTURE.md; tools/check_layers.py keeps them)
   util/memory.cpp
+  util/number_text.cpp
   sample/distribution.cpp
   scene/camera.cpp
   scene/light.cpp

@@ -120,7 +120,7 @@ LTN_API LTNError ltnGetError(const char** message) {
 
 LTN_API void ltnRetain(LTNObject o) {
   guard(o, [&] {
-    if (!o) throw Error(ErrorCode::InvalidArgument, "NULL handle");
+    if (!o) return;  // like ltnRelease(NULL)
     std::lock_guard<std::mutex> lock(g_registry_mutex);
     if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "ltnRetain on a handle that is not a live object");
     o->refs.fetch_add(1);

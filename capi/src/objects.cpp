@@ -377,9 +377,10 @@ LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo
     if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
     const std::vector<Light>& lights = s->committed_scene->lights();
     if (light_id >= lights.size())
-      throw Error(ErrorCode::InvalidArgument, "light id " + std::to_string(light_id) + " is out of range: the scene has " +
-                                                  std::to_string(lights.size()) + " lights (ids 0 to " +
-                                                  std::to_string(lights.size()) + " - 1)");
+      throw Error(ErrorCode::InvalidArgument, "light id " + std::to_string(light_id) + " is out of range: " +
+                                                  (lights.empty() ? std::string("the scene has no lights")
+                                                                  : "the scene has " + std::to_string(lights.size()) + " lights, ids 0 to " +
+                                                                        std::to_string(lights.size() - 1)));
     const Light& l = lights[light_id];
     *info = LTNLightInfo{};
     info->kind = LTNLightKind(int(l.kind));

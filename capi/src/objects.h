@@ -16,6 +16,7 @@
 #include "render/settings.h"
 #include "scene/scene.h"
 #include "scene/scene_desc.h"
+#include "util/number_text.h"
 
 namespace lantern::capi {
 
@@ -51,7 +52,7 @@ struct ParamStore {
     for (double x : v.v) {
       if (!std::isfinite(x)) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' is NaN or infinite");
       if (std::abs(x) > double(std::numeric_limits<float>::max()))
-        throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' = " + std::to_string(x) +
+        throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' = " + number_text(x) +
                                                     " is beyond the float range");
     }
     v.type = p.type;

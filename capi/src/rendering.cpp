@@ -55,11 +55,16 @@ LTN_API LTNRenderer ltnNewRenderer(LTNDevice device) {
 }
 
 LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {
-  const auto& specs = renderer_param_specs();
-  if (index < 0 || size_t(index) >= specs.size() || !info) return 0;
-  const ParamSpec& s = specs[size_t(index)];
-  *info = LTNParameterInfo{s.name, LTNParameterType(int(s.type)), s.default_value.c_str(), s.min, s.max, s.choices.c_str(), s.description};
-  return 1;
+  int found = 0;
+  guard(nullptr, [&] {
+    const auto& specs = renderer_param_specs();
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (index < 0 || size_t(index) >= specs.size()) return;
+    const ParamSpec& s = specs[size_t(index)];
+    *info = LTNParameterInfo{s.name, LTNParameterType(int(s.type)), s.default_value.c_str(), s.min, s.max, s.choices.c_str(), s.description};
+    found = 1;
+  });
+  return found;
 }
 
 LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "integrator/settings.h"
+#include "util/number_text.h"
 
 namespace lantern {
 
@@ -114,9 +115,8 @@ void ParamSet::set_number(const std::string& name, ParamType type, double value)
   if (!ok) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' is " + type_name(s.type));
   if (!std::isfinite(value)) throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' must be finite");
   if (value < s.min || value > s.max) {
-    std::ostringstream o;
-    o << "parameter '" << name << "' = " << value << " is outside [" << s.min << ", " << s.max << "]";
-    throw Error(ErrorCode::InvalidArgument, o.str());
+    throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' = " + number_text(value) + " is outside [" +
+                                                number_text(s.min) + ", " + number_text(s.max) + "]");
   }
   if (s.type == ParamType::Int && value != std::floor(value))
     throw Error(ErrorCode::InvalidArgument, "parameter '" + name + "' must be a whole number");

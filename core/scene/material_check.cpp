@@ -1,4 +1,5 @@
 #include "scene/material_check.h"
+#include "util/number_text.h"
 
 #include <cmath>
 #include <utility>
@@ -11,12 +12,12 @@ void check_material_values(const MaterialDesc& m, const std::string& what, Error
   if (min_component(m.base_color) < 0 || min_component(m.emission) < 0)
     throw Error(code, what + " has a negative colour or emission");
   if ((m.kind == MaterialKind::Glass || (m.kind == MaterialKind::Principled && m.transmission > 0)) && !(m.ior > 0))
-    throw Error(code, what + " has IOR " + std::to_string(m.ior) + "; it must be > 0");
+    throw Error(code, what + " has IOR " + number_text(m.ior) + "; it must be > 0");
   for (auto [name, v] : {std::pair<const char*, float>{"roughness", m.roughness}, {"metallic", m.metallic},
                          {"specular", m.specular}, {"transmission", m.transmission},
                          {"transmission_roughness", m.transmission_roughness}, {"alpha", m.alpha},
                          {"alpha_cutoff", m.alpha_cutoff}})
-    if (!(v >= 0 && v <= 1)) throw Error(code, what + ": " + name + " = " + std::to_string(v) + " is outside [0, 1]");
+    if (!(v >= 0 && v <= 1)) throw Error(code, what + ": " + name + " = " + number_text(v) + " is outside [0, 1]");
   if (!std::isfinite(m.normal_scale)) throw Error(code, what + " has a NaN or infinite normal_strength");
   if (int(m.alpha_mode) > int(AlphaMode::Blend)) throw Error(code, what + " has an unknown alpha mode");
 }

@@ -10,6 +10,7 @@
 #include "util/memory.h"
 #include "scene/material_check.h"
 #include "sample/warp.h"
+#include "util/number_text.h"
 
 namespace lantern {
 
@@ -469,8 +470,8 @@ void Scene::build_lights(const SceneDesc& desc, const Warnings& warnings) {
     if (d.kind == LightKind::Mesh)
       throw Error(ErrorCode::InvalidScene, what + ": mesh lights come from emissive materials, not light objects");
     if ((d.kind == LightKind::Rect || d.kind == LightKind::Disk) && !(d.size_x > 0 && d.size_y > 0))
-      throw Error(ErrorCode::InvalidScene, what + " has size " + std::to_string(d.size_x) + " x " +
-                                               std::to_string(d.size_y) + "; both must be > 0");
+      throw Error(ErrorCode::InvalidScene, what + " has size " + number_text(d.size_x) + " x " +
+                                               number_text(d.size_y) + "; both must be > 0");
     if (d.radius < 0) throw Error(ErrorCode::InvalidScene, what + " has a negative radius");
     if (d.angle < 0 || d.angle >= kPi) throw Error(ErrorCode::InvalidScene, what + ": the sun angle must be in [0, pi)");
     if (d.kind != LightKind::Point && !(length(d.direction) > 0))

@@ -90,6 +90,13 @@ TEST(Misuse, NullAndWrongKindHandles) {
   EXPECT_NE(take_error().find("velvet"), std::string::npos);
   EXPECT_EQ(ltnNewLight(nullptr, "point"), nullptr);
   take_error();
+  ltnRetain(nullptr);  // both as free(NULL), as the header says
+  ltnRelease(nullptr);
+  EXPECT_EQ(take_error(&code), "");
+  EXPECT_EQ(code, LTN_ERROR_NONE);
+  EXPECT_EQ(ltnGetParameterInfo(0, nullptr), 0);
+  EXPECT_NE(take_error(&code).find("info is NULL"), std::string::npos);
+  EXPECT_EQ(code, LTN_ERROR_INVALID_ARGUMENT);
   ltnRelease(m);
   ltnRelease(s);
   ltnRelease(d);
@@ -139,6 +146,31 @@ TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   take_error();
   ltnRelease(l);
   ltnRelease(glass);
+  ltnRelease(r);
+  ltnRelease(d);
+}
+
+// Numbers in messages as a person writes them: a huge value in a few
+// characters, whole numbers whole (a value and its bound that print alike
+// told nothing), a float in its own digits.
+TEST(Misuse, NumbersInMessagesReadAsWritten) {
+  LTNDevice d = ltnNewDevice();
+  LTNRenderer r = ltnNewRenderer(d);
+  EXPECT_EQ(ltnSetInt(r, "width", 1048577), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'width' = 1048577 is outside [1, 1048576]"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat(r, "time_limit", -0.1f), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("= -0.1 is outside"), std::string::npos);
+  LTNLight l = ltnNewLight(d, "point");
+  EXPECT_EQ(ltnSetFloat(l, "strength", 1e300), LTN_ERROR_INVALID_ARGUMENT);
+  std::string huge = take_error();
+  EXPECT_NE(huge.find("= 1e+300 is beyond"), std::string::npos) << huge;
+  EXPECT_LT(huge.size(), 100u) << huge;
+  LTNMaterial m = ltnNewMaterial(d, "principled");
+  ltnSetFloat(m, "roughness", 1.25f);
+  EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("roughness = 1.25 is outside [0, 1]"), std::string::npos);
+  ltnRelease(m);
+  ltnRelease(l);
   ltnRelease(r);
   ltnRelease(d);
 }

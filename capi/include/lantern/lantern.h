@@ -74,9 +74,11 @@ typedef void (*LTNLogFunction)(void* user, const char* message);
 
 /* ---- objects ------------------------------------------------------------- */
 
+/* Adds one reference. */
 LTN_API void ltnRetain(LTNObject object);
 /* Drops one reference; the object is destroyed at zero. Releasing an object
- * that is already gone is detected and reported, never a crash. */
+ * that is already gone is detected and reported, never a crash. ltnRetain
+ * and ltnRelease of NULL do nothing and report nothing, as free(NULL). */
 LTN_API void ltnRelease(LTNObject object);
 
 /* Named parameters. Unknown names fail with LTN_ERROR_UNKNOWN_PARAMETER,
@@ -202,7 +204,8 @@ typedef struct LTNParameterInfo {
   const char* choices; /* '|'-separated, or "" */
   const char* description;
 } LTNParameterInfo;
-/* Enumerates the renderer's parameters: index from 0; returns 0 past the end. */
+/* Enumerates the renderer's parameters: index from 0; returns 0 past the end
+ * (no error), and 0 with LTN_ERROR_INVALID_ARGUMENT recorded when `info` is NULL. */
 LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info);
 
 /* Renders the committed scene with the committed renderer; blocks. A renderer
