@@ -68,7 +68,8 @@ LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {
 }
 
 LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
-  return guard(renderer, [&] {
+  bool cancelled = false;
+  LTNError e = guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
     std::shared_ptr<RenderJob> job = new_job(r, check<SceneImpl>(scene, Kind::Scene));
     try {
@@ -78,8 +79,10 @@ LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene) {
       throw;
     }
     r->busy = false;
-    if (job->cancelled()) throw Error(ErrorCode::Cancelled, "the render was cancelled");
+    cancelled = job->cancelled();
   });
+  // A cancel is the outcome the host asked for: returned, not recorded.
+  return e != LTN_ERROR_NONE ? e : cancelled ? LTN_ERROR_CANCELLED : LTN_ERROR_NONE;
 }
 
 LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene) {
@@ -138,7 +141,7 @@ LTN_API LTNError ltnWait(LTNRenderer renderer) {
       result = r->async_result;
       message = r->async_message;
     }
-    if (result != LTN_ERROR_NONE) record(r->device, result, message);
+    if (result != LTN_ERROR_NONE && result != LTN_ERROR_CANCELLED) record(r->device, result, message);
   });
   return e != LTN_ERROR_NONE ? e : result;
 }

@@ -47,6 +47,7 @@ TEST(RenderControl, ProgressThenCancelLeavesAValidImage) {
   auto t0 = Clock::now();
   r.cancel();
   EXPECT_EQ(r.wait(), LTN_ERROR_CANCELLED);
+  EXPECT_EQ(take_error(), "") << "a cancel is returned, not left as this thread's error";
   double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::printf("cancel took %.1f ms\n", ms);
   EXPECT_LT(ms, 500);
@@ -177,7 +178,8 @@ TEST(RenderControl, ThreadsRacingToRenderGetOneRenderAtATime) {
   Device d;
   Scene s = cornell(d);
   Renderer r(d);
-  r.set("integrator", "path").set("width", 64).set("height", 48).set("spp", 4).commit();
+  // Every integer type a host may hold a count in (these overloads were ambiguous).
+  r.set("integrator", "path").set("width", 64u).set("height", size_t(48)).set("spp", uint32_t(4)).set("seed", 7LL).commit();
   constexpr int kThreads = 8, kRounds = 40;
   struct Call {
     Clock::time_point start, end;
@@ -219,4 +221,30 @@ TEST(RenderControl, ThreadsRacingToRenderGetOneRenderAtATime) {
   EXPECT_GE(accepted, kRounds);
   std::vector<float> px = r.framebuffer();
   for (float v : px) ASSERT_TRUE(std::isfinite(v));
+}
+
+// A blocking render stopped by ltnCancel from another thread returns
+// LTN_ERROR_CANCELLED and leaves no error behind: the C++ wrapper's next
+// call on that thread does not throw "the render was cancelled".
+TEST(RenderControl, CancelIsAnOutcomeNotAPendingError) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r(d);
+  r.set("width", 64).set("height", 48).set("spp", 1 << 20).commit();
+  LTNError outcome = LTN_ERROR_NONE;
+  std::string pending = "unset";
+  std::thread renderer_thread([&] {
+    outcome = r.render(s);
+    pending = take_error();
+    try {
+      r.statistics();  // throws if anything were pending
+    } catch (const std::exception& e) {
+      pending = e.what();
+    }
+  });
+  for (int i = 0; i < 200 && r.progress().phase != LTN_PHASE_RENDER; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  r.cancel();
+  renderer_thread.join();
+  EXPECT_EQ(outcome, LTN_ERROR_CANCELLED);
+  EXPECT_EQ(pending, "");
 }

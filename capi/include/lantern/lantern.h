@@ -45,7 +45,8 @@ typedef enum LTNError {
   LTN_ERROR_UNSUPPORTED_FEATURE = 5,
   LTN_ERROR_IO = 6,                 /* a file could not be read or written */
   LTN_ERROR_INVALID_SCENE = 7,      /* the scene data is inconsistent (NaN, index out of range, ...) */
-  LTN_ERROR_CANCELLED = 8,
+  LTN_ERROR_CANCELLED = 8,          /* ltnRender / ltnWait: ltnCancel stopped the render; returned only,
+                                       never recorded (ltnGetError and the error callback do not see it) */
   LTN_ERROR_UNKNOWN_PARAMETER = 9
 } LTNError;
 
@@ -219,7 +220,9 @@ LTN_API LTNError ltnRender(LTNRenderer renderer, LTNScene scene);
 LTN_API LTNError ltnRenderAsync(LTNRenderer renderer, LTNScene scene);
 /* Asks a render to stop; it stops within milliseconds, leaving a valid image. */
 LTN_API LTNError ltnCancel(LTNRenderer renderer);
-/* Waits for an asynchronous render; returns its outcome (LTN_ERROR_NONE, or the error it failed with). */
+/* Waits for an asynchronous render; returns its outcome: LTN_ERROR_NONE,
+ * LTN_ERROR_CANCELLED (not recorded), or the error it failed with (recorded
+ * as this thread's error, and passed to the error callback, here). */
 LTN_API LTNError ltnWait(LTNRenderer renderer);
 
 typedef enum LTNPhase {

@@ -3,8 +3,10 @@
 #pragma once
 #include <lantern/lantern.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -46,8 +48,14 @@ class Object {
   }
   LTNObject get() const { return h_; }
 
-  Object& set(const char* name, int v) { return call(ltnSetInt(h_, name, v)); }
-  Object& set(const char* name, int64_t v) { return call(ltnSetInt(h_, name, v)); }
+  // Every integer type (int, unsigned, size_t, long long, ...): one overload,
+  // so none is ambiguous; bool is a boolean, not an integer.
+  template <class T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<T, bool>, int> = 0>
+  Object& set(const char* name, T v) {
+    if constexpr (std::is_unsigned_v<T> && sizeof(T) >= sizeof(int64_t))
+      if (v > T(INT64_MAX)) throw Error(LTN_ERROR_INVALID_ARGUMENT, std::string("parameter '") + name + "' is beyond int64_t");
+    return call(ltnSetInt(h_, name, int64_t(v)));
+  }
   Object& set(const char* name, double v) { return call(ltnSetFloat(h_, name, v)); }
   Object& set(const char* name, float v) { return call(ltnSetFloat(h_, name, v)); }
   Object& set(const char* name, bool v) { return call(ltnSetBool(h_, name, v ? 1 : 0)); }
@@ -105,10 +113,12 @@ class Scene : public Object {
 class Renderer : public Object {
  public:
   explicit Renderer(const Device& d) : Object(ltnNewRenderer(d.get())) {}
-  void render(const Scene& s) { call(ltnRender(h_, s.get())); }
+  // LTN_ERROR_NONE, or LTN_ERROR_CANCELLED when ltnCancel stopped it (an
+  // outcome the host asked for, not thrown); any other error throws.
+  LTNError render(const Scene& s) { return outcome(ltnRender(h_, s.get())); }
   void render_async(const Scene& s) { call(ltnRenderAsync(h_, s.get())); }
   void cancel() { call(ltnCancel(h_)); }
-  LTNError wait() { return ltnWait(h_); }
+  LTNError wait() { return outcome(ltnWait(h_)); }
   LTNProgress progress() const {
     LTNProgress p;
     check(ltnGetProgress(h_, &p));
@@ -126,6 +136,12 @@ class Renderer : public Object {
     return px;
   }
   void write_image(const std::string& path) { call(ltnWriteImage(h_, path.c_str())); }
+
+ private:
+  LTNError outcome(LTNError e) {
+    if (e != LTN_ERROR_CANCELLED) check(e);
+    return e;
+  }
 };
 
 inline Object new_material(const Device& d, const char* kind) { return Object(ltnNewMaterial(d.get(), kind)); }
