@@ -3,6 +3,7 @@
 #include "capi/src/handles.h"
 
 #include <string>
+#include <vector>
 
 using namespace lantern;
 using namespace lantern::capi;
@@ -59,16 +60,53 @@ void DeviceImpl::log_trampoline(void* user, const char* message) {
 
 std::mutex g_registry_mutex;
 
-std::unordered_set<const LTNObjectImpl*>& registry() {
-  static std::unordered_set<const LTNObjectImpl*> live;
-  return live;
+namespace {
+
+// A handle's bits: the low half is the slot + 1 (so no handle is NULL), the
+// high half the slot's generation (never 0).
+constexpr int kSlotBits = int(sizeof(uintptr_t)) * 4;
+constexpr uintptr_t kSlotMask = (uintptr_t(1) << kSlotBits) - 1;
+
+struct Slot {
+  LTNObjectImpl* object = nullptr;
+  uintptr_t generation = 1;
+};
+std::vector<Slot> g_slots;           // guarded by g_registry_mutex
+std::vector<uint32_t> g_free_slots;  // likewise
+
+}  // namespace
+
+LTNObject register_object(LTNObjectImpl* o) {
+  std::lock_guard<std::mutex> lock(g_registry_mutex);
+  if (g_free_slots.empty()) {
+    if (g_slots.size() >= kSlotMask - 1) throw Error(ErrorCode::OutOfMemory, "too many live objects");
+    g_free_slots.push_back(uint32_t(g_slots.size()));
+    g_slots.emplace_back();
+  }
+  o->slot = g_free_slots.back();
+  g_free_slots.pop_back();
+  Slot& s = g_slots[o->slot];
+  s.object = o;
+  return reinterpret_cast<LTNObject>((s.generation << kSlotBits) | (uintptr_t(o->slot) + 1));
+}
+
+LTNObjectImpl* find_live(LTNObject h) {
+  const uintptr_t bits = reinterpret_cast<uintptr_t>(h);
+  const uintptr_t index = (bits & kSlotMask) - 1;  // NULL wraps to past the end
+  if (index >= g_slots.size()) return nullptr;
+  const Slot& s = g_slots[index];
+  return s.object && s.generation == bits >> kSlotBits ? s.object : nullptr;
 }
 
 void release_object(LTNObjectImpl* o) {
   if (o->refs.fetch_sub(1) != 1) return;
   {
     std::lock_guard<std::mutex> lock(g_registry_mutex);
-    registry().erase(o);
+    Slot& s = g_slots[o->slot];
+    s.object = nullptr;
+    s.generation = (s.generation + 1) & (~uintptr_t(0) >> kSlotBits);
+    if (s.generation == 0) s.generation = 1;
+    g_free_slots.push_back(o->slot);
   }
   DeviceImpl* d = o->kind == Kind::Device ? nullptr : o->device;
   delete o;
@@ -87,15 +125,18 @@ LTNError record(DeviceImpl* device, LTNError code, const std::string& message) {
   return code;
 }
 
-void require_live(LTNObject o, const std::string& noun) {
-  if (!o) throw Error(ErrorCode::InvalidArgument, "NULL " + noun);
-  if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "the " + noun + " is not a live object (released already?)");
+LTNObjectImpl* live(LTNObject h, const std::string& noun) {
+  if (!h) throw Error(ErrorCode::InvalidArgument, "NULL " + noun);
+  std::lock_guard<std::mutex> lock(g_registry_mutex);
+  LTNObjectImpl* o = find_live(h);
+  if (!o) throw Error(ErrorCode::InvalidOperation, "the " + noun + " is not a live object (released already?)");
+  return o;
 }
 
-DeviceImpl* device_of(LTNObject o) {
-  if (!o) return nullptr;
+DeviceImpl* device_of(LTNObject h) {
   std::lock_guard<std::mutex> lock(g_registry_mutex);
-  return registry().count(o) ? o->device : nullptr;
+  LTNObjectImpl* o = find_live(h);
+  return o ? o->device : nullptr;
 }
 
 std::string str(const char* s, const char* what) {
@@ -122,19 +163,22 @@ LTN_API void ltnRetain(LTNObject o) {
   guard(o, [&] {
     if (!o) return;  // like ltnRelease(NULL)
     std::lock_guard<std::mutex> lock(g_registry_mutex);
-    if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "ltnRetain on a handle that is not a live object");
-    o->refs.fetch_add(1);
+    LTNObjectImpl* impl = find_live(o);
+    if (!impl) throw Error(ErrorCode::InvalidOperation, "ltnRetain on a handle that is not a live object");
+    impl->refs.fetch_add(1);
   });
 }
 
 LTN_API void ltnRelease(LTNObject o) {
   guard(nullptr, [&] {
     if (!o) return;  // like free(NULL)
+    LTNObjectImpl* impl;
     {
       std::lock_guard<std::mutex> lock(g_registry_mutex);
-      if (!registry().count(o)) throw Error(ErrorCode::InvalidOperation, "ltnRelease on a handle that is not a live object (released twice?)");
+      impl = find_live(o);
+      if (!impl) throw Error(ErrorCode::InvalidOperation, "ltnRelease on a handle that is not a live object (released twice?)");
     }
-    release_object(o);
+    release_object(impl);
   });
 }
 
@@ -142,9 +186,12 @@ LTN_API LTNDevice ltnNewDevice(void) {
   LTNDevice d = nullptr;
   guard(nullptr, [&] {
     auto* impl = new DeviceImpl();
-    std::lock_guard<std::mutex> lock(g_registry_mutex);
-    registry().insert(impl);
-    d = impl;
+    try {
+      d = register_object(impl);
+    } catch (...) {
+      delete impl;
+      throw;
+    }
   });
   return d;
 }

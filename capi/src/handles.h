@@ -1,8 +1,9 @@
 // The C API's handles and errors: every object a host holds is an
-// LTNObjectImpl in a registry of live objects; every entry point validates
-// its handles against it, and turns every C++ exception into an error code
-// (the first per thread is kept for ltnGetError) that it also reports to the
-// device's error callback. Internal to liblantern.so.
+// LTNObjectImpl in a table of live objects, and a handle names a slot of the
+// table and the slot's generation, not the object's address; every entry
+// point looks its handles up there, and turns every C++ exception into an
+// error code (the first per thread is kept for ltnGetError) that it also
+// reports to the device's error callback. Internal to liblantern.so.
 #pragma once
 #include <embree3/rtcore.h>
 
@@ -11,7 +12,6 @@
 #include <mutex>
 #include <new>
 #include <string>
-#include <unordered_set>
 
 #include "lantern/lantern.h"
 #include "util/error.h"
@@ -44,6 +44,7 @@ struct LTNObjectImpl {
   lantern::capi::Kind kind;
   std::atomic<int> refs{1};
   lantern::capi::DeviceImpl* device;  // retained by every object but the device itself
+  uint32_t slot = 0;                  // in the table of live objects (handles.cpp)
 };
 
 namespace lantern::capi {
@@ -71,9 +72,16 @@ int enum_value(const E& e) {
   return v;
 }
 
-// The live objects, and the mutex every look-up holds.
+// The mutex every look-up in the table of live objects holds.
 extern std::mutex g_registry_mutex;
-std::unordered_set<const LTNObjectImpl*>& registry();
+
+// Enters a new object into the table: its handle. A slot freed by a release
+// and used again gets a new generation, so a stale handle never names the
+// newer object in its slot (the address of a freed object was reused).
+LTNObject register_object(LTNObjectImpl* o);
+// The live object a handle names, or null (NULL, never issued, released).
+// Call with g_registry_mutex held.
+LTNObjectImpl* find_live(LTNObject h);
 
 // Drops one reference; the last frees the object (and its device's reference).
 void release_object(LTNObjectImpl* o);
@@ -82,16 +90,15 @@ void release_object(LTNObjectImpl* o);
 LTNError record(DeviceImpl* device, LTNError code, const std::string& message);
 inline LTNError to_code(ErrorCode c) { return LTNError(int(c)); }
 
-// Throws for NULL and for handles that are not (or no longer) live objects;
-// `noun` names the handle in the message. Call with g_registry_mutex held.
-void require_live(LTNObject o, const std::string& noun);
+// The live object behind a handle; throws for NULL and for handles that are
+// not (or no longer) live objects, `noun` naming the handle in the message.
+LTNObjectImpl* live(LTNObject h, const std::string& noun);
 
 // The live object of kind `kind` behind a handle (throws when NULL, released
 // or of another kind).
 template <typename T>
-T* check(LTNObject o, Kind kind) {
-  std::lock_guard<std::mutex> lock(g_registry_mutex);
-  require_live(o, std::string(kind_name(kind)) + " handle");
+T* check(LTNObject h, Kind kind) {
+  LTNObjectImpl* o = live(h, std::string(kind_name(kind)) + " handle");
   if (o->kind != kind)
     throw Error(ErrorCode::InvalidArgument, std::string("expected a ") + kind_name(kind) + " handle, got a " + kind_name(o->kind));
   return static_cast<T*>(o);
@@ -124,9 +131,12 @@ std::string str(const char* s, const char* what);
 template <typename T, typename... Args>
 LTNObject make_object(DeviceImpl* d, Args&&... args) {
   T* o = new T(d, std::forward<Args>(args)...);
-  std::lock_guard<std::mutex> lock(g_registry_mutex);
-  registry().insert(o);
-  return o;
+  try {
+    return register_object(o);
+  } catch (...) {
+    delete o;
+    throw;
+  }
 }
 
 }  // namespace lantern::capi

@@ -162,15 +162,14 @@ void SceneImpl::apply() {
   committed_scene = std::make_shared<const Scene>(device->rtc, d, device->warnings);
 }
 
-ConfigurableImpl* configurable(LTNObject o) {
-  std::lock_guard<std::mutex> lock(g_registry_mutex);
-  require_live(o, "handle");
+ConfigurableImpl* configurable(LTNObjectImpl* o) {
   if (o->kind == Kind::Device || o->kind == Kind::Renderer) return nullptr;
   return static_cast<ConfigurableImpl*>(o);
 }
 
-void set_param(LTNObject o, const char* cname, PValue v) {
+void set_param(LTNObject handle, const char* cname, PValue v) {
   std::string name = str(cname, "parameter name");
+  LTNObjectImpl* o = live(handle, "handle");
   if (ConfigurableImpl* c = configurable(o)) {
     c->params.set(name, kind_name(c->kind), std::move(v));
     c->committed = false;
@@ -235,8 +234,9 @@ LTN_API LTNError ltnSetString(LTNObject o, const char* name, const char* value) 
   return guard(o, [&] { set_param(o, name, PValue{PType::String, {}, str(value, "value")}); });
 }
 
-LTN_API LTNError ltnCommit(LTNObject o) {
-  return guard(o, [&] {
+LTN_API LTNError ltnCommit(LTNObject handle) {
+  return guard(handle, [&] {
+    LTNObjectImpl* o = live(handle, "handle");
     if (ConfigurableImpl* c = configurable(o)) {
       c->apply();
       c->committed = true;
@@ -258,7 +258,6 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
         {"mirror", MaterialKind::Glossy}, {"glossy", MaterialKind::Glossy}, {"glass", MaterialKind::Glass},
         {"principled", MaterialKind::Principled}});
     out = make_object<MaterialImpl>(d, mk);
-    if (mk == MaterialKind::Principled) static_cast<MaterialImpl*>(out)->desc.roughness = 0.5f;  // Blender's default
   });
   return out;
 }

@@ -84,7 +84,10 @@ struct ConfigurableImpl : LTNObjectImpl {
 };
 
 struct MaterialImpl : ConfigurableImpl {
-  MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) { desc.kind = k; }
+  MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) {
+    desc.kind = k;
+    if (k == MaterialKind::Principled) desc.roughness = 0.5f;  // Blender's default
+  }
   void apply() override;
   MaterialDesc desc;
   std::map<std::string, std::shared_ptr<const TextureDesc>> textures;  // slot name -> image
@@ -148,8 +151,8 @@ T* committed_part(LTNObject o, Kind k) {
   return p;
 }
 
-// The scene object behind a live handle; null for devices and renderers.
-ConfigurableImpl* configurable(LTNObject o);
+// A live object as a scene object; null for devices and renderers.
+ConfigurableImpl* configurable(LTNObjectImpl* o);
 
 // Sets a parameter on any object: scene objects through their ParamStore,
 // renderers through the core's ParamSet (validated at once).

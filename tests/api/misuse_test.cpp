@@ -116,6 +116,31 @@ TEST(Misuse, ReleaseTwiceAndUseAfterReleaseAreReported) {
   ltnRelease(d);
 }
 
+// A released handle never names a newer object, though the newer one may
+// reuse the freed one's memory (handles were addresses: a stale handle then
+// set, committed and released the newer object). 100 rounds of release and
+// new, each checked.
+TEST(Misuse, StaleHandlesNeverNameANewerObject) {
+  LTNDevice d = ltnNewDevice();
+  int confused = 0;
+  for (int i = 0; i < 100; ++i) {
+    LTNMaterial old_one = ltnNewMaterial(d, "diffuse");
+    ltnRelease(old_one);
+    LTNMaterial new_one = ltnNewMaterial(d, "diffuse");
+    if (old_one == new_one) ++confused;
+    if (ltnSetFloat3(old_one, "base_color", 1, 0, 0) != LTN_ERROR_INVALID_OPERATION) ++confused;
+    take_error();
+    ltnRelease(old_one);  // must not release new_one
+    take_error();
+    if (ltnCommit(new_one) != LTN_ERROR_NONE) ++confused;
+    take_error();
+    ltnRelease(new_one);
+  }
+  EXPECT_EQ(confused, 0);
+  EXPECT_EQ(take_error(), "");
+  ltnRelease(d);
+}
+
 TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   LTNDevice d = ltnNewDevice();
   LTNRenderer r = ltnNewRenderer(d);

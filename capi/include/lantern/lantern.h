@@ -51,7 +51,10 @@ typedef enum LTNError {
 } LTNError;
 
 /* Every handle is an LTNObject; the typedefs document which kind a call wants.
- * A call given the wrong kind fails with LTN_ERROR_INVALID_ARGUMENT. */
+ * A call given the wrong kind fails with LTN_ERROR_INVALID_ARGUMENT. A handle
+ * is a name, not an address (never dereference it): a released handle stays
+ * invalid for good, and a call given one fails with
+ * LTN_ERROR_INVALID_OPERATION, whatever objects were made since. */
 typedef struct LTNObjectImpl* LTNObject;
 typedef LTNObject LTNDevice;
 typedef LTNObject LTNScene;
