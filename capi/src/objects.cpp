@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
@@ -15,23 +16,115 @@ using namespace lantern::capi;
 
 namespace lantern::capi {
 
-const std::vector<PSpec> kMaterialParams = {{"base_color", PType::Float3}, {"base_color_texture", PType::String},
-                                            {"normal_texture", PType::String}, {"normal_strength", PType::Float},
-                                            {"emission_texture", PType::String}, {"alpha", PType::Float},
-                                            {"alpha_mode", PType::String}, {"alpha_cutoff", PType::Float},
-                                            {"ior", PType::Float}, {"emission", PType::Float3},
-                                            {"emission_strength", PType::Float}, {"roughness", PType::Float},
-                                            {"metallic", PType::Float}, {"specular", PType::Float},
-                                            {"transmission", PType::Float}, {"transmission_roughness", PType::Float}};
-const std::vector<PSpec> kMeshParams = {{"transform", PType::Matrix}, {"material", PType::Int}};
-const std::vector<PSpec> kLightParams = {{"color", PType::Float3}, {"strength", PType::Float}, {"position", PType::Float3},
-                                         {"direction", PType::Float3}, {"up", PType::Float3}, {"radius", PType::Float},
-                                         {"size_x", PType::Float}, {"size_y", PType::Float}, {"spot_size", PType::Float},
-                                         {"spot_blend", PType::Float}, {"angle", PType::Float}};
-const std::vector<PSpec> kCameraParams = {{"transform", PType::Matrix}, {"fov", PType::Float}, {"sensor_fit", PType::String},
-                                          {"ortho_size", PType::Float}, {"shift_x", PType::Float}, {"shift_y", PType::Float},
-                                          {"near_clip", PType::Float}, {"aspect", PType::Float}};
-const std::vector<PSpec> kSceneParams = {{"world_color", PType::Float3}};
+namespace {
+constexpr double kMax = double(std::numeric_limits<float>::max());  // "any": the float range is checked for all
+constexpr double kPiF = double(float(3.14159265358979323846));       // pi as the float a host passes
+constexpr bool O = true, C = false;                                   // a bound open or closed
+}  // namespace
+
+// Each kind's parameters: name, type, default, range (each end closed C or
+// open O), choices, meaning. Defaults follow Blender where it has the
+// parameter, glTF otherwise.
+const std::vector<PSpec> kMaterialParams = {
+    {"base_color", PType::Float3, "0.8 0.8 0.8", 0, kMax, C, C, "", "diffuse colour, glossy reflectance or glass tint"},
+    {"base_color_texture", PType::String, "", 0, 0, C, C, "", "image path: sRGB colour times base_color; its alpha times alpha"},
+    {"roughness", PType::Float, "0", 0, 1, C, C, "", "microfacet alpha = roughness^2; principled materials start at 0.5, as in Blender"},
+    {"metallic", PType::Float, "0", 0, 1, C, C, "", "principled: the metal's share"},
+    {"specular", PType::Float, "0.5", 0, 1, C, C, "", "principled: dielectric F0 = 0.08 x specular"},
+    {"transmission", PType::Float, "0", 0, 1, C, C, "", "principled: the glass's share"},
+    {"transmission_roughness", PType::Float, "0", 0, 1, C, C, "", "principled: roughness of the transmitted lobe"},
+    {"ior", PType::Float, "1.5", 0, kMax, O, C, "", "index of refraction: glass, principled transmission"},
+    {"emission", PType::Float3, "0 0 0", 0, kMax, C, C, "", "emitted radiance (W/m^2/sr, both sides), times emission_strength"},
+    {"emission_strength", PType::Float, "1", 0, kMax, C, C, "", "scales emission"},
+    {"emission_texture", PType::String, "", 0, 0, C, C, "", "image path: sRGB colour multiplying the emission"},
+    {"normal_texture", PType::String, "", 0, 0, C, C, "", "image path: tangent-space normal map, +Y up, read as data"},
+    {"normal_strength", PType::Float, "1", -kMax, kMax, C, C, "", "scales the normal map's X and Y"},
+    {"alpha", PType::Float, "1", 0, 1, C, C, "", "coverage, times the base colour texture's alpha"},
+    {"alpha_mode", PType::String, "opaque", 0, 0, C, C, "opaque|mask|blend",
+     "mask: covered where alpha >= alpha_cutoff; blend: a ray passes with probability 1 - alpha"},
+    {"alpha_cutoff", PType::Float, "0.5", 0, 1, C, C, "", "alpha_mode mask: the coverage threshold"}};
+const std::vector<PSpec> kMeshParams = {
+    {"transform", PType::Matrix, "identity", -kMax, kMax, C, C, "", "object to world, float[16] column-major"},
+    {"material", PType::Int, "0", 0, double(UINT32_MAX), C, C, "", "the scene's material index for triangles without a MATERIAL buffer"}};
+const std::vector<PSpec> kLightParams = {
+    {"color", PType::Float3, "1 1 1", 0, kMax, C, C, "", "linear Rec.709 colour, times strength"},
+    {"strength", PType::Float, "1", 0, kMax, C, C, "", "W/sr point and spot, W/m^2/sr rect and disk, W/m^2 sun"},
+    {"position", PType::Float3, "0 0 0", -kMax, kMax, C, C, "", "point, spot, rect and disk: the centre"},
+    {"direction", PType::Float3, "0 0 -1", -kMax, kMax, C, C, "", "spot axis, area normal (the emitting side), the sun's light's travel; not zero"},
+    {"up", PType::Float3, "0 1 0", -kMax, kMax, C, C, "", "rect and disk: size_y runs along it"},
+    {"radius", PType::Float, "0", 0, kMax, C, C, "", "point and spot: sphere radius (0: a true point)"},
+    {"size_x", PType::Float, "1", 0, kMax, O, C, "", "rect: edge length; disk: diameter"},
+    {"size_y", PType::Float, "1", 0, kMax, O, C, "", "rect: edge length; disk: diameter, along up"},
+    {"spot_size", PType::Float, "0.785398", 0, kPiF, O, C, "", "spot: full cone angle (radians, Blender's spot_size)"},
+    {"spot_blend", PType::Float, "0.15", 0, 1, C, C, "", "spot: Blender's spot_blend"},
+    {"angle", PType::Float, "0", 0, kPiF, C, O, "", "sun: angular diameter (radians)"}};
+const std::vector<PSpec> kCameraParams = {
+    {"transform", PType::Matrix, "identity", -kMax, kMax, C, C, "", "camera to world, float[16] column-major; looks down -Z, +Y up"},
+    {"fov", PType::Float, "0.6911", 0, kPiF, O, O, "", "perspective: angle across the fitted side (radians; Blender's 50 mm lens)"},
+    {"sensor_fit", PType::String, "auto", 0, 0, C, C, "auto|horizontal|vertical", "which side fov and ortho_size span (auto: the longer)"},
+    {"ortho_size", PType::Float, "2", 0, kMax, O, C, "", "orthographic: extent of the fitted side (Blender's ortho_scale)"},
+    {"shift_x", PType::Float, "0", -kMax, kMax, C, C, "", "lens shift, in units of the fitted side"},
+    {"shift_y", PType::Float, "0", -kMax, kMax, C, C, "", "lens shift, in units of the fitted side"},
+    {"near_clip", PType::Float, "0", 0, kMax, C, C, "", "nothing nearer is seen"},
+    {"aspect", PType::Float, "0", 0, kMax, C, C, "", "width / height the camera was made for (0: unknown)"}};
+const std::vector<PSpec> kSceneParams = {
+    {"world_color", PType::Float3, "0 0 0", 0, kMax, C, C, "", "the background's constant radiance"}};
+
+namespace {
+
+// A table default as a value ("identity", or numbers separated by spaces).
+PValue default_of(const PSpec& p) {
+  PValue v{p.type, {}, {}};
+  if (p.type == PType::String) {
+    v.s = p.default_value;
+  } else if (p.type == PType::Matrix) {
+    for (int i = 0; i < 16; ++i) v.v.push_back(i % 5 == 0 ? 1.0 : 0.0);
+  } else {
+    std::istringstream in(p.default_value);
+    for (double x; in >> x;) v.v.push_back(x);
+  }
+  return v;
+}
+
+std::string range_text(const PSpec& p) {
+  return std::string(p.open_min ? "(" : "[") + number_text(p.min) + ", " + number_text(p.max) + (p.open_max ? ")" : "]");
+}
+
+}  // namespace
+
+ParamStore::ParamStore(const std::vector<PSpec>* table, const char* k) : specs(table), kind(k) {
+  for (const PSpec& p : *specs)
+    if (*p.default_value) values[p.name] = default_of(p);
+}
+
+void ParamStore::set(const std::string& name, PValue v) {
+  const PSpec* p = nullptr;
+  std::string known;
+  for (const PSpec& q : *specs) {
+    if (name == q.name) p = &q;
+    known += std::string(known.empty() ? "" : ", ") + q.name;
+  }
+  const std::string what = std::string(kind) + " parameter '" + name + "'";
+  if (!p) throw Error(ErrorCode::UnknownParameter, "unknown " + what + " (known: " + known + ")");
+  bool ok = p->type == v.type || (p->type == PType::Float && v.type == PType::Int) ||
+            (p->type == PType::Bool && v.type == PType::Int);
+  if (!ok) throw Error(ErrorCode::InvalidArgument, what + " has another type");
+  for (double x : v.v) {
+    if (!std::isfinite(x)) throw Error(ErrorCode::InvalidArgument, what + " is NaN or infinite");
+    if (std::abs(x) > kMax) throw Error(ErrorCode::InvalidArgument, what + " = " + number_text(x) + " is beyond the float range");
+    if (x < p->min || x > p->max || (p->open_min && x == p->min) || (p->open_max && x == p->max))
+      throw Error(ErrorCode::InvalidArgument, what + " = " + number_text(x) + " is outside " + range_text(*p));
+    if (p->type == PType::Int && x != std::floor(x)) throw Error(ErrorCode::InvalidArgument, what + " must be a whole number");
+  }
+  if (*p->choices) {
+    bool found = false;
+    std::istringstream names(p->choices);
+    for (std::string c; std::getline(names, c, '|');) found |= c == v.s;
+    if (!found) throw Error(ErrorCode::InvalidArgument, what + " is '" + v.s + "', not one of " + p->choices);
+  }
+  v.type = p->type;
+  values[name] = std::move(v);
+}
 
 namespace {
 
@@ -71,6 +164,8 @@ void MaterialImpl::apply() {
   if (const PValue* a = params.get("alpha_mode"))
     m.alpha_mode = named<AlphaMode>(a->s.c_str(), "material alpha_mode",
                                     {{"opaque", AlphaMode::Opaque}, {"mask", AlphaMode::Mask}, {"blend", AlphaMode::Blend}});
+  // The core's own check, shared with the glTF loader (each value here was
+  // already checked at its set, against kMaterialParams).
   check_material_values(m, "material", ErrorCode::InvalidArgument);
   // Image textures by path, each read once here. Colour images are
   // sRGB-decoded, normal maps are data.
@@ -100,11 +195,7 @@ void MaterialImpl::apply() {
 
 void MeshImpl::apply() {
   if (const PValue* t = params.get("transform")) desc.transform = matrix_of(*t);
-  if (const PValue* m = params.get("material")) {
-    if (m->v[0] < 0 || m->v[0] > double(UINT32_MAX))
-      throw Error(ErrorCode::InvalidArgument, "mesh material index must be in [0, 2^32)");
-    desc.material = uint32_t(m->v[0]);
-  }
+  if (const PValue* m = params.get("material")) desc.material = uint32_t(m->v[0]);
   if (desc.positions.empty()) throw Error(ErrorCode::InvalidArgument, "the mesh has no POSITION buffer");
   if (desc.indices.empty()) throw Error(ErrorCode::InvalidArgument, "the mesh has no INDEX buffer");
 }
@@ -122,14 +213,8 @@ void LightImpl::apply() {
   l.spot_size = params.f("spot_size", l.spot_size);
   l.spot_blend = params.f("spot_blend", l.spot_blend);
   l.angle = params.f("angle", l.angle);
-  if (l.strength < 0 || min_component(l.color) < 0) throw Error(ErrorCode::InvalidArgument, "light strength and colour must not be negative");
-  if (l.radius < 0) throw Error(ErrorCode::InvalidArgument, "light radius must not be negative");
-  if ((l.kind == LightKind::Rect || l.kind == LightKind::Disk) && !(l.size_x > 0 && l.size_y > 0))
-    throw Error(ErrorCode::InvalidArgument, "area light sizes must be > 0");
+  // Each value's range was checked when it was set (kLightParams).
   if (l.kind != LightKind::Point && !(length(l.direction) > 0)) throw Error(ErrorCode::InvalidArgument, "light direction must not be zero");
-  if (l.angle < 0 || l.angle >= kPi) throw Error(ErrorCode::InvalidArgument, "sun angle must be in [0, pi)");
-  if (l.spot_size <= 0 || l.spot_size > kPi || l.spot_blend < 0 || l.spot_blend > 1)
-    throw Error(ErrorCode::InvalidArgument, "spot_size must be in (0, pi] and spot_blend in [0, 1]");
   desc = l;
 }
 
@@ -145,9 +230,7 @@ void CameraImpl::apply() {
   if (const PValue* f = params.get("sensor_fit"))
     c.fit = named<SensorFit>(f->s.c_str(), "camera sensor_fit",
                              {{"auto", SensorFit::Auto}, {"horizontal", SensorFit::Horizontal}, {"vertical", SensorFit::Vertical}});
-  if (!(c.fov > 0 && c.fov < kPi)) throw Error(ErrorCode::InvalidArgument, "camera fov must be in (0, pi) radians");
-  if (!(c.ortho_size > 0)) throw Error(ErrorCode::InvalidArgument, "camera ortho_size must be > 0");
-  if (c.near_clip < 0) throw Error(ErrorCode::InvalidArgument, "camera near_clip must not be negative");
+  // Each value's range was checked when it was set (kCameraParams).
   if (std::abs(c.to_world.determinant()) < 1e-12f) throw Error(ErrorCode::InvalidArgument, "camera transform is singular");
   desc = c;
 }
@@ -171,7 +254,7 @@ void set_param(LTNObject handle, const char* cname, PValue v) {
   std::string name = str(cname, "parameter name");
   LTNObjectImpl* o = live(handle, "handle");
   if (ConfigurableImpl* c = configurable(o)) {
-    c->params.set(name, kind_name(c->kind), std::move(v));
+    c->params.set(name, std::move(v));
     c->committed = false;
     return;
   }
@@ -196,6 +279,7 @@ int attach(LTNScene scene, LTNObject part, Kind kind, std::vector<Desc> SceneDes
     auto* s = check<SceneImpl>(scene, Kind::Scene);
     auto* p = committed_part<Part>(part, kind);
     (s->desc.*list).push_back(p->desc);
+    p->attached = true;
     s->committed = false;
     index = int((s->desc.*list).size() - 1);
   });
@@ -234,12 +318,38 @@ LTN_API LTNError ltnSetString(LTNObject o, const char* name, const char* value) 
   return guard(o, [&] { set_param(o, name, PValue{PType::String, {}, str(value, "value")}); });
 }
 
+LTN_API int ltnGetObjectParameterInfo(const char* kind, int index, LTNParameterInfo* info) {
+  int found = 0;
+  guard(nullptr, [&] {
+    const std::string k = str(kind, "kind");
+    if (!info) throw Error(ErrorCode::InvalidArgument, "info is NULL");
+    if (k == "renderer") {
+      found = ltnGetParameterInfo(index, info);
+      return;
+    }
+    const std::vector<PSpec>* table = named<const std::vector<PSpec>*>(kind, "object kind",
+        {{"material", &kMaterialParams}, {"mesh", &kMeshParams}, {"light", &kLightParams}, {"camera", &kCameraParams},
+         {"scene", &kSceneParams}, {"renderer", nullptr}});
+    if (index < 0 || size_t(index) >= table->size()) return;
+    const PSpec& p = (*table)[size_t(index)];
+    static constexpr LTNParameterType kTypes[] = {LTN_TYPE_INT, LTN_TYPE_FLOAT, LTN_TYPE_FLOAT3, LTN_TYPE_MATRIX, LTN_TYPE_STRING, LTN_TYPE_BOOL};
+    *info = LTNParameterInfo{p.name, kTypes[int(p.type)], p.default_value, p.min, p.max, p.choices, p.description};
+    found = 1;
+  });
+  return found;
+}
+
 LTN_API LTNError ltnCommit(LTNObject handle) {
   return guard(handle, [&] {
     LTNObjectImpl* o = live(handle, "handle");
     if (ConfigurableImpl* c = configurable(o)) {
       c->apply();
       c->committed = true;
+      // Attach copies (lantern.h): say so rather than let the edit vanish.
+      if (c->attached)
+        o->device->warnings.warn(std::string("a ") + kind_name(o->kind) +
+                                 " was committed after it was attached: the scene keeps the copy made at attach "
+                                 "(attach it again to add the new state as another object)");
       return;
     }
     if (o->kind == Kind::Renderer) {
@@ -333,6 +443,7 @@ LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
       s->desc.textures.push_back(*it->second);
     }
     s->desc.materials.push_back(d);
+    m->attached = true;
     s->committed = false;
     index = int(s->desc.materials.size() - 1);
   });
@@ -351,6 +462,7 @@ LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera) {
   return guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
     auto* c = committed_part<CameraImpl>(camera, Kind::Camera);
+    c->attached = true;
     s->desc.camera = c->desc;
     s->desc.has_camera = true;
     s->committed = false;

@@ -22,9 +22,17 @@ namespace lantern::capi {
 
 // ---- named parameters of scene objects -------------------------------------
 enum class PType { Int, Float, Float3, Matrix, String, Bool };
+// One row of a kind's parameter table (objects.cpp): the one place a scene
+// object's parameter is declared. It feeds validation at the set, the
+// object's starting values and ltnGetObjectParameterInfo.
 struct PSpec {
   const char* name;
   PType type;
+  const char* default_value;  // what a new object holds ("identity" for matrices; "": unset, e.g. no texture)
+  double min, max;            // every number set is checked against them
+  bool open_min, open_max;    // the bound itself is outside: (0, pi) rather than [0, pi]
+  const char* choices;        // strings: the '|'-separated values taken, or "" for any
+  const char* description;
 };
 struct PValue {
   PType type;
@@ -32,32 +40,16 @@ struct PValue {
   std::string s;
 };
 
-// Parameters given since the last commit, checked against the kind's table.
+// An object's parameter values: its table's defaults, then what was set,
+// each value checked on its own when set (what depends on several values
+// is checked at commit).
 struct ParamStore {
-  const std::vector<PSpec>* specs = nullptr;
+  ParamStore(const std::vector<PSpec>* table, const char* kind);
+  void set(const std::string& name, PValue v);
+  const std::vector<PSpec>* specs;
+  const char* kind;
   std::map<std::string, PValue> values;
 
-  const PSpec& find(const std::string& name, const char* kind) const {
-    for (const PSpec& p : *specs)
-      if (name == p.name) return p;
-    std::string known;
-    for (const PSpec& p : *specs) known += std::string(known.empty() ? "" : ", ") + p.name;
-    throw Error(ErrorCode::UnknownParameter, std::string("unknown ") + kind + " parameter '" + name + "' (known: " + known + ")");
-  }
-  void set(const std::string& name, const char* kind, PValue v) {
-    const PSpec& p = find(name, kind);
-    bool ok = p.type == v.type || (p.type == PType::Float && v.type == PType::Int) ||
-              (p.type == PType::Bool && v.type == PType::Int);
-    if (!ok) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' has another type");
-    for (double x : v.v) {
-      if (!std::isfinite(x)) throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' is NaN or infinite");
-      if (std::abs(x) > double(std::numeric_limits<float>::max()))
-        throw Error(ErrorCode::InvalidArgument, std::string(kind) + " parameter '" + name + "' = " + number_text(x) +
-                                                    " is beyond the float range");
-    }
-    v.type = p.type;
-    values[name] = std::move(v);
-  }
   const PValue* get(const char* name) const {
     auto it = values.find(name);
     return it == values.end() ? nullptr : &it->second;
@@ -77,16 +69,17 @@ extern const std::vector<PSpec> kMaterialParams, kMeshParams, kLightParams, kCam
 
 // An object configured by a ParamStore; `apply` turns committed values into its description.
 struct ConfigurableImpl : LTNObjectImpl {
-  ConfigurableImpl(Kind k, DeviceImpl* d, const std::vector<PSpec>* specs) : LTNObjectImpl(k, d) { params.specs = specs; }
+  ConfigurableImpl(Kind k, DeviceImpl* d, const std::vector<PSpec>* specs) : LTNObjectImpl(k, d), params(specs, kind_name(k)) {}
   virtual void apply() = 0;
   ParamStore params;
   bool committed = false;
+  bool attached = false;  // copied into a scene at least once
 };
 
 struct MaterialImpl : ConfigurableImpl {
   MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) {
     desc.kind = k;
-    if (k == MaterialKind::Principled) desc.roughness = 0.5f;  // Blender's default
+    if (k == MaterialKind::Principled) params.set("roughness", PValue{PType::Float, {0.5}, {}});  // Blender's default
   }
   void apply() override;
   MaterialDesc desc;

@@ -155,6 +155,8 @@ LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress) {
     if (!j) return;
     ProgressInfo p = j->progress();
     Phase ph = p.phase;
+    // The worker may not have started the job yet: the render has begun for the host.
+    if (ph == Phase::Idle && r->busy.load()) ph = Phase::Preprocess;
     if (!r->busy.load() && r->async_result != LTN_ERROR_NONE && r->async_result != LTN_ERROR_CANCELLED) ph = Phase::Failed;
     *progress = LTNProgress{LTNPhase(int(ph)), p.fraction, p.elapsed, p.remaining, p.samples};
   });

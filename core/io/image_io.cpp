@@ -43,8 +43,9 @@ void write_image(const std::string& path, int width, int height, const float* rg
   std::string ext = lower_extension(path);
   bool eight_bit = ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tga";
   auto out = OIIO_NS::ImageOutput::create(path);
-  if (!out) throw Error(ErrorCode::Io, no_format_message(path));
-  int channels = (ext == "jpg" || ext == "jpeg") ? 3 : 4;
+  // The name is the problem, not the disk: the code ltnCheckImagePath gives.
+  if (!out) throw Error(ErrorCode::InvalidArgument, no_format_message(path));
+  int channels = (ext == "jpg" || ext == "jpeg" || ext == "hdr") ? 3 : 4;  // these formats hold no alpha
   OIIO_NS::ImageSpec spec(width, height, channels, eight_bit ? OIIO_NS::TypeDesc::UINT8 : OIIO_NS::TypeDesc::FLOAT);
   for (const auto& [k, v] : metadata) spec.attribute(k, v);
   if (ext == "exr") spec.attribute("compression", "zip");

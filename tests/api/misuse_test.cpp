@@ -141,6 +141,27 @@ TEST(Misuse, StaleHandlesNeverNameANewerObject) {
   ltnRelease(d);
 }
 
+// Attach copies an object into the scene (lantern.h). An edit committed
+// after the attach does not reach the scene: the device's log says so.
+TEST(Misuse, CommitsAfterAttachAreReportedNotSilent) {
+  LTNDevice d = ltnNewDevice();
+  Log log;
+  ltnSetDeviceLogFunction(d, Log::fn, &log);
+  LTNScene s = ltnNewScene(d);
+  LTNLight l = ltnNewLight(d, "point");
+  ASSERT_EQ(ltnCommit(l), LTN_ERROR_NONE);
+  ltnSetFloat(l, "strength", 2);
+  ASSERT_EQ(ltnCommit(l), LTN_ERROR_NONE);
+  EXPECT_FALSE(log.contains("after it was attached")) << "not attached yet";
+  EXPECT_EQ(ltnSceneAttachLight(s, l), 0);
+  ltnSetFloat(l, "strength", 3);
+  EXPECT_EQ(ltnCommit(l), LTN_ERROR_NONE);
+  EXPECT_TRUE(log.contains("a light was committed after it was attached: the scene keeps the copy made at attach"));
+  ltnRelease(l);
+  ltnRelease(s);
+  ltnRelease(d);
+}
+
 TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   LTNDevice d = ltnNewDevice();
   LTNRenderer r = ltnNewRenderer(d);
@@ -162,13 +183,15 @@ TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   EXPECT_EQ(ltnCommit(r), LTN_ERROR_INVALID_ARGUMENT) << "spp 0 needs a time limit";
   EXPECT_NE(take_error().find("time_limit"), std::string::npos);
   LTNMaterial glass = ltnNewMaterial(d, "glass");
-  ltnSetFloat(glass, "ior", -1);
-  EXPECT_EQ(ltnCommit(glass), LTN_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(take_error().find("IOR"), std::string::npos);
+  // Scene objects' values are checked at the set too, as the renderer's.
+  EXPECT_EQ(ltnSetFloat(glass, "ior", -1), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'ior'"), std::string::npos);
   LTNLight l = ltnNewLight(d, "rect");
-  ltnSetFloat(l, "size_x", 0);
+  EXPECT_EQ(ltnSetFloat(l, "size_x", 0), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("light parameter 'size_x' = 0 is outside (0, "), std::string::npos);
+  ltnSetFloat3(l, "direction", 0, 0, 0);  // valid alone; with the others, at the commit
   EXPECT_EQ(ltnCommit(l), LTN_ERROR_INVALID_ARGUMENT);
-  take_error();
+  EXPECT_NE(take_error().find("direction must not be zero"), std::string::npos);
   ltnRelease(l);
   ltnRelease(glass);
   ltnRelease(r);
@@ -191,9 +214,8 @@ TEST(Misuse, NumbersInMessagesReadAsWritten) {
   EXPECT_NE(huge.find("= 1e+300 is beyond"), std::string::npos) << huge;
   EXPECT_LT(huge.size(), 100u) << huge;
   LTNMaterial m = ltnNewMaterial(d, "principled");
-  ltnSetFloat(m, "roughness", 1.25f);
-  EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(take_error().find("roughness = 1.25 is outside [0, 1]"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat(m, "roughness", 1.25f), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'roughness' = 1.25 is outside [0, 1]"), std::string::npos);
   ltnRelease(m);
   ltnRelease(l);
   ltnRelease(r);
@@ -248,10 +270,19 @@ TEST(Misuse, ImagePathsAreCheckedByTheWritersOwnRule) {
     EXPECT_EQ(ltnCheckImagePath(b.path.c_str()), LTN_ERROR_INVALID_ARGUMENT) << b.path;
     const std::string checked = take_error();
     EXPECT_NE(checked.find(b.message), std::string::npos) << checked;
-    EXPECT_NE(ltnWriteImage(r, b.path.c_str()), LTN_ERROR_NONE) << b.path;
+    EXPECT_EQ(ltnWriteImage(r, b.path.c_str()), LTN_ERROR_INVALID_ARGUMENT) << b.path << ": the same code as the check";
     const std::string written = take_error();
     EXPECT_NE(written.find(b.message), std::string::npos) << written;
   }
+  // Every format the header names is written.
+  for (const char* ext : {"exr", "hdr", "tif", "tiff", "png", "jpg", "bmp", "tga"}) {
+    const std::string path = dir + "/formats." + ext;
+    EXPECT_EQ(ltnWriteImage(r, path.c_str()), LTN_ERROR_NONE) << path << ": " << take_error();
+    std::ifstream written(path, std::ios::binary | std::ios::ate);
+    EXPECT_GT(written.tellg(), 0) << path;
+  }
+  EXPECT_EQ(ltnWriteImage(r, "/nonexistent-directory/frame.exr"), LTN_ERROR_IO);
+  take_error();
   ltnRelease(r);
   ltnRelease(s);
   ltnRelease(d);
@@ -504,9 +535,8 @@ TEST(BadParameters, NaNOrInfAnywhereAndNonPositiveIORAreRefusedByName) {
   EXPECT_EQ(ltnSetFloat(m, "emission_strength", INFINITY), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("emission_strength"), std::string::npos);
   LTNMaterial g = ltnNewMaterial(d, "glass");
-  ltnSetFloat(g, "ior", 0.0);
-  EXPECT_EQ(ltnCommit(g), LTN_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(take_error().find("IOR"), std::string::npos);
+  EXPECT_EQ(ltnSetFloat(g, "ior", 0.0), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'ior' = 0 is outside (0, "), std::string::npos);
   LTNLight l = ltnNewLight(d, "point");
   EXPECT_EQ(ltnSetFloat(l, "strength", NAN), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("strength"), std::string::npos);
@@ -561,11 +591,11 @@ TEST(FuzzFindings, EachCrashIsNowAClearError) {
   EXPECT_EQ(ltnSetFloat(g, "ior", 1e300), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("beyond the float range"), std::string::npos);
   LTNMesh m = ltnNewMesh(d);
-  ltnSetInt(m, "material", int64_t(1) << 40);
+  EXPECT_EQ(ltnSetInt(m, "material", int64_t(1) << 40), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("'material' = 1099511627776 is outside [0, 4294967295]"), std::string::npos);
   ltnSetMeshBuffer(m, LTN_BUFFER_POSITION, far_pos, 3);
   ltnSetMeshBuffer(m, LTN_BUFFER_INDEX, idx, 1);
-  EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT);
-  EXPECT_NE(take_error().find("material index"), std::string::npos);
+  EXPECT_EQ(ltnCommit(m), LTN_ERROR_NONE) << "the refused index left the mesh's own";
   // Enum arguments outside their values, as a C host may pass them.
   LTNScene s = ltnNewScene(d);
   ltnCommit(s);
@@ -709,9 +739,9 @@ TEST(BadMaterials, RangesAndMissingTextures) {
   ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
   for (const char* name : {"roughness", "metallic", "specular", "transmission", "transmission_roughness"}) {
     LTNMaterial m = ltnNewMaterial(dev.get(), "principled");
-    ltnSetFloat(m, name, 1.5);
-    EXPECT_EQ(ltnCommit(m), LTN_ERROR_INVALID_ARGUMENT) << name;
+    EXPECT_EQ(ltnSetFloat(m, name, 1.5), LTN_ERROR_INVALID_ARGUMENT) << name;
     EXPECT_NE(take_error().find(name), std::string::npos) << name;
+    EXPECT_EQ(ltnCommit(m), LTN_ERROR_NONE) << name << ": the material keeps its value";
     ltnRelease(m);
   }
   Scene s(dev);

@@ -248,3 +248,20 @@ TEST(RenderControl, CancelIsAnOutcomeNotAPendingError) {
   EXPECT_EQ(outcome, LTN_ERROR_CANCELLED);
   EXPECT_EQ(pending, "");
 }
+
+// From ltnRenderAsync's return the render has begun, for the host: its
+// progress never reads IDLE (the worker thread may not have started yet).
+TEST(RenderControl, ProgressIsNeverIdleOnceRenderAsyncReturned) {
+  Device d;
+  Scene s = cornell(d);
+  Renderer r(d);
+  r.set("width", 32).set("height", 24).set("spp", 1 << 20).commit();
+  int idle = 0;
+  for (int round = 0; round < 20; ++round) {
+    r.render_async(s);
+    if (r.progress().phase == LTN_PHASE_IDLE) ++idle;
+    r.cancel();
+    EXPECT_EQ(r.wait(), LTN_ERROR_CANCELLED);
+  }
+  EXPECT_EQ(idle, 0);
+}

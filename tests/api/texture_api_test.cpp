@@ -155,14 +155,14 @@ TEST(MaterialTextures, AlphaMaskCutsOutAndBlendIsStochasticCoverage) {
 
 TEST(MaterialTextures, BadTextureParametersAreRefused) {
   Device d;
+  // Refused at the set, as every value on its own (lantern.h).
   Object m = new_material(d, "principled");
-  m.set("alpha_mode", "sometimes");
-  EXPECT_EQ(ltnCommit(m.get()), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ltnSetString(m.get(), "alpha_mode", "sometimes"), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("alpha_mode"), std::string::npos);
   Object a = new_material(d, "principled");
-  a.set("alpha", 1.5f);
-  EXPECT_EQ(ltnCommit(a.get()), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ltnSetFloat(a.get(), "alpha", 1.5f), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("alpha"), std::string::npos);
+  EXPECT_EQ(ltnCommit(a.get()), LTN_ERROR_NONE) << "the material keeps alpha 1";
 }
 
 }  // namespace

@@ -6,7 +6,11 @@
  *    and take effect at ltnCommit, so new parameters never change the ABI;
  *  - every call returns or records an error; the first error of each thread
  *    is kept until ltnGetError reads it, and the device's error callback sees
- *    every error; no C++ exception ever crosses this boundary;
+ *    every error of a call that names a live object of that device. Errors
+ *    that name no device (a NULL or released handle, ltnNewDevice,
+ *    ltnCheckImagePath, ltnGetParameterInfo) are this thread's only, as in
+ *    Embree and Open Image Denoise; no C++ exception ever crosses this
+ *    boundary;
  *  - enum values are explicit and never reused.
  *
  * Units: metres; radiance in W/m^2/sr; point/spot intensity in W/sr; sun
@@ -85,8 +89,13 @@ LTN_API void ltnRetain(LTNObject object);
  * and ltnRelease of NULL do nothing and report nothing, as free(NULL). */
 LTN_API void ltnRelease(LTNObject object);
 
-/* Named parameters. Unknown names fail with LTN_ERROR_UNKNOWN_PARAMETER,
- * wrong types or out-of-range values with LTN_ERROR_INVALID_ARGUMENT. */
+/* Named parameters (every kind's table: ltnGetObjectParameterInfo). Each
+ * value is checked on its own when it is set, for every kind of object:
+ * unknown names fail with LTN_ERROR_UNKNOWN_PARAMETER, wrong types,
+ * NaN, infinities and out-of-range values with LTN_ERROR_INVALID_ARGUMENT,
+ * and the object keeps its previous value. What depends on several values
+ * (a zero light direction, a singular camera transform, a mesh without
+ * indices, spp 0 without a time limit) is checked at ltnCommit. */
 LTN_API LTNError ltnSetInt(LTNObject object, const char* name, int64_t value);
 LTN_API LTNError ltnSetFloat(LTNObject object, const char* name, double value);
 LTN_API LTNError ltnSetFloat3(LTNObject object, const char* name, float x, float y, float z);
@@ -125,7 +134,7 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind);
 typedef enum LTNBufferType {
   LTN_BUFFER_POSITION = 0, /* float x3 per vertex */
   LTN_BUFFER_NORMAL = 1,   /* float x3 per vertex (optional) */
-  LTN_BUFFER_UV = 2,       /* float x2 per vertex (optional) */
+  LTN_BUFFER_UV = 2,       /* float x2 per vertex (optional); as glTF: u = 0 the image's left column, v = 0 its top row */
   LTN_BUFFER_INDEX = 3,    /* uint32 x3 per triangle */
   LTN_BUFFER_MATERIAL = 4  /* uint32 per triangle: index into the scene's materials (optional) */
 } LTNBufferType;
@@ -146,18 +155,27 @@ LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind);
 /* Cameras: kind "perspective" or "orthographic". Parameters:
  *   transform (float[16] camera-to-world; the camera looks down -Z, +Y up),
  *   fov (radians across the fitted side), sensor_fit ("auto", "horizontal", "vertical"),
- *   ortho_size, shift_x, shift_y, near_clip. */
+ *   ortho_size, shift_x, shift_y, near_clip, aspect (the width / height the
+ *   camera was made for, 0: unknown; `lantern` sizes images by it). */
 LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind);
 
-/* Scenes. Attach* returns the index of the attached object (materials: the
- * index meshes refer to) or -1 on error. Parameters: world_color (float3). */
+/* Scenes. Parameters: world_color (float3). Attach* copies a committed
+ * object's state into the scene (an uncommitted or changed-since-commit
+ * object is refused) and returns its index among the scene's objects of
+ * that kind (materials: the index meshes refer to), or -1 on error. Edits
+ * committed to the object afterwards do not reach the scene (the device's
+ * log says so); attaching it again adds a second object. Light indices are
+ * not light ids (ltnGetLightInfo): ids count emissive mesh primitives first. */
 LTN_API LTNScene ltnNewScene(LTNDevice device);
 LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material);
 LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh);
 LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light);
 LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera);
 /* Adds a glTF 2.0 file's content (.gltf or .glb). `camera` picks a camera by
- * node or camera name (NULL or "": the first one; none: a framing default). */
+ * node or camera name, replacing the scene's. With NULL or "" the file's first
+ * camera is taken only if the scene has none yet (ltnSceneSetCamera or an
+ * earlier load gave it one); a scene that then still has none gets a default
+ * camera that frames it. ltnSceneSetCamera always replaces the camera. */
 LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera);
 
 typedef enum LTNLightKind {
@@ -199,7 +217,11 @@ LTN_API int ltnGetSceneExtension(LTNScene scene, int index, LTNExtensionInfo* in
  * spp, time_limit, seed, threads, path.*, photon.* */
 LTN_API LTNRenderer ltnNewRenderer(LTNDevice device);
 
-typedef enum LTNParameterType { LTN_TYPE_INT = 0, LTN_TYPE_FLOAT = 1, LTN_TYPE_STRING = 2, LTN_TYPE_BOOL = 3 } LTNParameterType;
+typedef enum LTNParameterType {
+  LTN_TYPE_INT = 0, LTN_TYPE_FLOAT = 1, LTN_TYPE_STRING = 2, LTN_TYPE_BOOL = 3,
+  LTN_TYPE_FLOAT3 = 4, /* ltnSetFloat3 (or a 3-float array) */
+  LTN_TYPE_MATRIX = 5  /* a 16-float array, column-major */
+} LTNParameterType;
 typedef struct LTNParameterInfo {
   const char* name;
   LTNParameterType type;
@@ -211,6 +233,14 @@ typedef struct LTNParameterInfo {
 /* Enumerates the renderer's parameters: index from 0; returns 0 past the end
  * (no error), and 0 with LTN_ERROR_INVALID_ARGUMENT recorded when `info` is NULL. */
 LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info);
+/* The same for every kind of object: `kind` is "renderer", "material", "mesh",
+ * "light", "camera" or "scene" (an unknown kind records
+ * LTN_ERROR_INVALID_ARGUMENT). A new object holds each default_value
+ * ("identity" for a matrix, numbers separated by spaces for a float3, "" for
+ * none, e.g. no texture); min and max bound every number set (for some, the
+ * bound itself is refused: ior, sizes, ortho_size, spot_size and fov above 0,
+ * fov and a sun's angle below pi). */
+LTN_API int ltnGetObjectParameterInfo(const char* kind, int index, LTNParameterInfo* info);
 
 /* Renders the committed scene with the committed renderer; blocks. A renderer
  * renders one scene at a time: while it renders (ltnRender or ltnRenderAsync,
@@ -249,8 +279,11 @@ typedef enum LTNRowOrder { LTN_ROWS_TOP_DOWN = 0, LTN_ROWS_BOTTOM_UP = 1 } LTNRo
 /* Copies the current image as RGBA float32 (linear); `size` must be at least
  * width * height * 4 * sizeof(float). Safe to call while rendering. */
 LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order);
-/* Writes the current image: .exr linear float, .png sRGB 8-bit (by extension),
- * with the render settings in the file's metadata. */
+/* Writes the current image, in the format its extension names: .exr (linear
+ * float, zip), .hdr, .tif/.tiff (linear float), .png, .jpg, .bmp, .tga (sRGB
+ * 8-bit), with the render settings in the file's metadata. An extension with
+ * no format fails with LTN_ERROR_INVALID_ARGUMENT (as ltnCheckImagePath
+ * says), a file that cannot be written with LTN_ERROR_IO. */
 LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path);
 /* Checks, before a render, that ltnWriteImage and ltnWritePhotonTopView have
  * a format for `path` (chosen by its extension): LTN_ERROR_NONE if so, else
@@ -264,7 +297,8 @@ typedef struct LTNStatistics {
   uint64_t rays;             /* camera, bounce and shadow rays */
   uint64_t invalid_samples;  /* NaN/Inf/negative samples discarded */
   double preprocess_seconds, render_seconds;
-  uint64_t film_bytes, scene_bytes, peak_memory_bytes;
+  uint64_t film_bytes, scene_bytes;
+  uint64_t peak_memory_bytes; /* the whole process's peak resident memory so far (getrusage), the host's included */
   int spp_done;              /* complete passes over every pixel */
   int width, height;
   /* photon integrator (0 otherwise) */
