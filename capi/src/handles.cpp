@@ -159,6 +159,22 @@ LTN_API LTNError ltnGetError(const char** message) {
   return code;
 }
 
+LTN_API const char* ltnGetErrorName(LTNError code) {
+  switch (enum_value(code)) {
+    case LTN_ERROR_NONE: return "LTN_ERROR_NONE";
+    case LTN_ERROR_UNKNOWN: return "LTN_ERROR_UNKNOWN";
+    case LTN_ERROR_INVALID_ARGUMENT: return "LTN_ERROR_INVALID_ARGUMENT";
+    case LTN_ERROR_INVALID_OPERATION: return "LTN_ERROR_INVALID_OPERATION";
+    case LTN_ERROR_OUT_OF_MEMORY: return "LTN_ERROR_OUT_OF_MEMORY";
+    case LTN_ERROR_UNSUPPORTED_FEATURE: return "LTN_ERROR_UNSUPPORTED_FEATURE";
+    case LTN_ERROR_IO: return "LTN_ERROR_IO";
+    case LTN_ERROR_INVALID_SCENE: return "LTN_ERROR_INVALID_SCENE";
+    case LTN_ERROR_CANCELLED: return "LTN_ERROR_CANCELLED";
+    case LTN_ERROR_UNKNOWN_PARAMETER: return "LTN_ERROR_UNKNOWN_PARAMETER";
+  }
+  return "LTN_ERROR_UNKNOWN_CODE";
+}
+
 LTN_API void ltnRetain(LTNObject o) {
   guard(o, [&] {
     if (!o) return;  // like ltnRelease(NULL)

@@ -162,6 +162,25 @@ TEST(Misuse, CommitsAfterAttachAreReportedNotSilent) {
   ltnRelease(d);
 }
 
+// Every code has its header name; a value the header does not define is
+// named as such, not a crash (C lets any int through).
+TEST(Misuse, ErrorNamesAreTheHeadersSpelling) {
+  EXPECT_STREQ(ltnGetErrorName(LTN_ERROR_NONE), "LTN_ERROR_NONE");
+  EXPECT_STREQ(ltnGetErrorName(LTN_ERROR_INVALID_ARGUMENT), "LTN_ERROR_INVALID_ARGUMENT");
+  EXPECT_STREQ(ltnGetErrorName(LTN_ERROR_CANCELLED), "LTN_ERROR_CANCELLED");
+  EXPECT_STREQ(ltnGetErrorName(LTN_ERROR_UNKNOWN_PARAMETER), "LTN_ERROR_UNKNOWN_PARAMETER");
+  LTNError strange;
+  const int value = 77;
+  std::memcpy(&strange, &value, sizeof value);
+  EXPECT_STREQ(ltnGetErrorName(strange), "LTN_ERROR_UNKNOWN_CODE");
+  for (int c = 0; c <= 9; ++c) {
+    LTNError e;
+    std::memcpy(&e, &c, sizeof c);
+    EXPECT_STRNE(ltnGetErrorName(e), "LTN_ERROR_UNKNOWN_CODE") << c;
+  }
+  EXPECT_EQ(take_error(), "");
+}
+
 TEST(Misuse, ParametersAreCheckedByNameTypeAndRange) {
   LTNDevice d = ltnNewDevice();
   LTNRenderer r = ltnNewRenderer(d);

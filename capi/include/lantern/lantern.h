@@ -27,7 +27,9 @@
 #define LANTERN_VERSION_PATCH 0
 #define LANTERN_VERSION (LANTERN_VERSION_MAJOR * 10000 + LANTERN_VERSION_MINOR * 100 + LANTERN_VERSION_PATCH)
 
-#if defined(_WIN32)
+#if defined(_WIN32) && defined(LANTERN_BUILDING_LIBRARY)
+#define LTN_API __declspec(dllexport)
+#elif defined(_WIN32)
 #define LTN_API __declspec(dllimport)
 #elif defined(LANTERN_BUILDING_LIBRARY)
 #define LTN_API __attribute__((visibility("default")))
@@ -76,6 +78,10 @@ LTN_API int ltnGetVersion(void);
 /* Returns the first error this thread recorded since the last call, and its
  * message (valid until the thread's next Lantern call); clears it. */
 LTN_API LTNError ltnGetError(const char** message);
+/* The code's name as this header spells it ("LTN_ERROR_INVALID_ARGUMENT"), or
+ * "LTN_ERROR_UNKNOWN_CODE" for a value it does not define. Static storage;
+ * records nothing. */
+LTN_API const char* ltnGetErrorName(LTNError code);
 
 typedef void (*LTNErrorFunction)(void* user, LTNError code, const char* message);
 typedef void (*LTNLogFunction)(void* user, const char* message);

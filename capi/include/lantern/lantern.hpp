@@ -26,7 +26,7 @@ inline void check(LTNError e = LTN_ERROR_NONE) {
   const char* message = nullptr;
   LTNError pending = ltnGetError(&message);
   if (pending != LTN_ERROR_NONE) throw Error(pending, message ? message : "");
-  if (e != LTN_ERROR_NONE) throw Error(e, "Lantern call failed");
+  if (e != LTN_ERROR_NONE) throw Error(e, std::string("Lantern call failed: ") + ltnGetErrorName(e));
 }
 
 class Object {
