@@ -181,7 +181,7 @@ float ImportanceMap::density(Vec3 x, Vec3 n, float* disc_r2) const {
   // block under a closed box, lie near a photon that no camera path reaches.
   // (Up to kSightTries, nearest first: one hidden by a chair leg does not
   // make x unimportant.)
-  std::sort(nearest, nearest + agreeing);
+  std::sort_heap(nearest, nearest + agreeing);  // `nearest` is a max-heap: this sorts it nearest first
   bool seen = false;
   for (int i = 0; i < agreeing && !seen; ++i) {
     const Importon& imp = tree_.items()[nearest[i].index];
