@@ -71,21 +71,31 @@ struct Slot {
   LTNObjectImpl* object = nullptr;
   uintptr_t generation = 1;
 };
-std::vector<Slot> g_slots;           // guarded by g_registry_mutex
-std::vector<uint32_t> g_free_slots;  // likewise
+// The table, guarded by g_registry_mutex. Never destroyed: a host may
+// release handles from its own static destructors, after ours have run.
+struct SlotTable {
+  std::vector<Slot> slots;
+  std::vector<uint32_t> free;
+};
+SlotTable& table() {
+  static SlotTable* t = new SlotTable;
+  return *t;
+}
 
 }  // namespace
 
 LTNObject register_object(LTNObjectImpl* o) {
   std::lock_guard<std::mutex> lock(g_registry_mutex);
-  if (g_free_slots.empty()) {
-    if (g_slots.size() >= kSlotMask - 1) throw Error(ErrorCode::OutOfMemory, "too many live objects");
-    g_free_slots.push_back(uint32_t(g_slots.size()));
-    g_slots.emplace_back();
+  std::vector<Slot>& slots = table().slots;
+  std::vector<uint32_t>& free_slots = table().free;
+  if (free_slots.empty()) {
+    if (slots.size() >= kSlotMask - 1) throw Error(ErrorCode::OutOfMemory, "too many live objects");
+    free_slots.push_back(uint32_t(slots.size()));
+    slots.emplace_back();
   }
-  o->slot = g_free_slots.back();
-  g_free_slots.pop_back();
-  Slot& s = g_slots[o->slot];
+  o->slot = free_slots.back();
+  free_slots.pop_back();
+  Slot& s = slots[o->slot];
   s.object = o;
   return reinterpret_cast<LTNObject>((s.generation << kSlotBits) | (uintptr_t(o->slot) + 1));
 }
@@ -93,8 +103,9 @@ LTNObject register_object(LTNObjectImpl* o) {
 LTNObjectImpl* find_live(LTNObject h) {
   const uintptr_t bits = reinterpret_cast<uintptr_t>(h);
   const uintptr_t index = (bits & kSlotMask) - 1;  // NULL wraps to past the end
-  if (index >= g_slots.size()) return nullptr;
-  const Slot& s = g_slots[index];
+  const std::vector<Slot>& slots = table().slots;
+  if (index >= slots.size()) return nullptr;
+  const Slot& s = slots[index];
   return s.object && s.generation == bits >> kSlotBits ? s.object : nullptr;
 }
 
@@ -102,11 +113,11 @@ void release_object(LTNObjectImpl* o) {
   if (o->refs.fetch_sub(1) != 1) return;
   {
     std::lock_guard<std::mutex> lock(g_registry_mutex);
-    Slot& s = g_slots[o->slot];
+    Slot& s = table().slots[o->slot];
     s.object = nullptr;
     s.generation = (s.generation + 1) & (~uintptr_t(0) >> kSlotBits);
     if (s.generation == 0) s.generation = 1;
-    g_free_slots.push_back(o->slot);
+    table().free.push_back(o->slot);
   }
   DeviceImpl* d = o->kind == Kind::Device ? nullptr : o->device;
   delete o;
