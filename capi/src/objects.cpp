@@ -99,13 +99,14 @@ ParamStore::ParamStore(const std::vector<PSpec>* table, const char* k) : specs(t
 
 void ParamStore::set(const std::string& name, PValue v) {
   const PSpec* p = nullptr;
-  std::string known;
-  for (const PSpec& q : *specs) {
+  for (const PSpec& q : *specs)
     if (name == q.name) p = &q;
-    known += std::string(known.empty() ? "" : ", ") + q.name;
-  }
   const std::string what = std::string(kind) + " parameter '" + name + "'";
-  if (!p) throw Error(ErrorCode::UnknownParameter, "unknown " + what + " (known: " + known + ")");
+  if (!p) {  // the list of names is built only for the message
+    std::string known;
+    for (const PSpec& q : *specs) known += std::string(known.empty() ? "" : ", ") + q.name;
+    throw Error(ErrorCode::UnknownParameter, "unknown " + what + " (known: " + known + ")");
+  }
   bool ok = p->type == v.type || (p->type == PType::Float && v.type == PType::Int) ||
             (p->type == PType::Bool && v.type == PType::Int);
   if (!ok) throw Error(ErrorCode::InvalidArgument, what + " has another type");
