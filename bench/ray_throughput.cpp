@@ -49,15 +49,15 @@ int measure(const std::string& path, int width, int height, int spp, int threads
   scene.load_gltf(path);
   scene.commit();
   // Best of three for both sides: this machine's speed drifts between runs.
-  LTNStatistics st{};
+  uint64_t lantern_rays = 0;
   double lantern_mrays = 0;
   for (int run = 0; run < 3; ++run) {
     lantern_api::Renderer renderer(device);
     renderer.set("integrator", "path").set("width", width).set("height", height).set("spp", spp).set("threads", threads).commit();
     renderer.render(scene);
-    st = renderer.statistics();
+    lantern_rays = uint64_t(renderer.stat_int("rays"));
     const double probe_rays = 4.0 * width * height;  // camera.edge_paths is 8 by default: the probe runs
-    lantern_mrays = std::max(lantern_mrays, (double(st.rays) - probe_rays) / st.render_seconds * 1e-6);
+    lantern_mrays = std::max(lantern_mrays, (double(lantern_rays) - probe_rays) / renderer.stat_float("render_seconds") * 1e-6);
   }
 
   // --- 2. raw Embree on the same geometry -------------------------------------
@@ -69,12 +69,12 @@ int measure(const std::string& path, int width, int height, int spp, int threads
   // Record the rays of a Lantern render of the same image (one thread, so the
   // log needs no lock; the ray sequence is what any thread count traces).
   std::vector<RecordedRay> rays;
-  rays.reserve(std::min<uint64_t>(st.rays, 20000000));
+  rays.reserve(std::min<uint64_t>(lantern_rays, 20000000));
   {
     RenderSettings rs;
     rs.width = width;
     rs.height = height;
-    rs.spp = std::max(1, int(std::min<uint64_t>(spp, 20000000ull * spp / std::max<uint64_t>(st.rays, 1))));
+    rs.spp = std::max(1, int(std::min<uint64_t>(spp, 20000000ull * spp / std::max<uint64_t>(lantern_rays, 1))));
     rs.threads = 1;
     RenderJob job(std::shared_ptr<const Scene>(&core, [](const Scene*) {}), rs);
     core.record_rays(&rays);

@@ -1,8 +1,8 @@
 # liblantern.so: the stable C API over lantern_core. Only ltn* symbols are
 # exported (version script + hidden visibility); SOVERSION = major version.
-# One file a job: handles and errors, objects, rendering, inspection; and
+# One file a job: handles and errors, objects, rendering, statistics, inspection; and
 # enums.cpp, which only checks that the C enums are the core's.
-add_library(lantern SHARED src/handles.cpp src/objects.cpp src/rendering.cpp src/inspection.cpp src/enums.cpp)
+add_library(lantern SHARED src/handles.cpp src/objects.cpp src/rendering.cpp src/inspection.cpp src/statistics.cpp src/enums.cpp)
 target_include_directories(lantern PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(lantern PRIVATE ${PROJECT_SOURCE_DIR})  # capi/src/*.h
 target_compile_definitions(lantern PRIVATE LANTERN_BUILDING_LIBRARY)

@@ -18,7 +18,7 @@ PHASE_NAMES = {0: "starting", 1: "preprocess", 2: "rendering", 3: "done", 4: "ca
                6: "importons", 7: "photons", 8: "building photon maps", 9: "light-id photons"}
 PHASE_DONE, PHASE_CANCELLED, PHASE_FAILED = 3, 4, 5
 
-BUFFER_POSITION, BUFFER_NORMAL, BUFFER_UV, BUFFER_INDEX, BUFFER_MATERIAL = 0, 1, 2, 3, 4
+BUFFER_POSITION, BUFFER_NORMAL, BUFFER_UV, BUFFER_INDEX, BUFFER_MATERIAL, BUFFER_UV1 = 0, 1, 2, 3, 4, 5
 ROWS_TOP_DOWN, ROWS_BOTTOM_UP = 0, 1
 
 
@@ -49,23 +49,15 @@ class ParameterInfo(ctypes.Structure):
                 ("max", ctypes.c_double), ("choices", c_str), ("description", c_str)]
 
 
-class Statistics(ctypes.Structure):
-    _fields_ = [("samples", ctypes.c_uint64), ("rays", ctypes.c_uint64), ("invalid_samples", ctypes.c_uint64),
-                ("preprocess_seconds", ctypes.c_double), ("render_seconds", ctypes.c_double),
-                ("film_bytes", ctypes.c_uint64), ("scene_bytes", ctypes.c_uint64),
-                ("peak_memory_bytes", ctypes.c_uint64), ("spp_done", ctypes.c_int), ("width", ctypes.c_int),
-                ("height", ctypes.c_int), ("importons", ctypes.c_uint64), ("photons_traced", ctypes.c_uint64),
-                ("global_photons", ctypes.c_uint64), ("caustic_photons", ctypes.c_uint64),
-                ("photon_map_bytes", ctypes.c_uint64), ("importon_map_bytes", ctypes.c_uint64),
-                ("photon_record_bytes", ctypes.c_uint32), ("importance_scale", ctypes.c_float),
-                ("photon_trace_seconds", ctypes.c_double), ("photon_build_seconds", ctypes.c_double),
-                ("light_sampler", c_str), ("shading_points", ctypes.c_uint64), ("average_lights_on", ctypes.c_double),
-                ("light_id_photons", ctypes.c_uint64), ("light_id_bytes", ctypes.c_uint64),
-                ("light_query_radius", ctypes.c_float)]
+class StatisticInfo(ctypes.Structure):
+    _fields_ = [("name", c_str), ("type", ctypes.c_int), ("unit", c_str), ("description", c_str)]
 
+
+TYPE_INT, TYPE_FLOAT, TYPE_STRING = 0, 1, 2
 
 ErrorFunction = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, c_str)
 LogFunction = ctypes.CFUNCTYPE(None, ctypes.c_void_p, c_str)
+ProgressFunction = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(Progress))
 
 # name: (restype, argtypes)
 _SIGNATURES = {
@@ -79,11 +71,19 @@ _SIGNATURES = {
     "ltnSetFloatArray": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t]),
     "ltnSetString": (c_err, [c_obj, c_str, c_str]),
     "ltnSetBool": (c_err, [c_obj, c_str, ctypes.c_int]),
+    "ltnGetInt": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_int64)]),
+    "ltnGetFloat": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_double)]),
+    "ltnGetBool": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_int)]),
+    "ltnGetFloatArray": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t,
+                                 ctypes.POINTER(ctypes.c_size_t)]),
+    "ltnGetString": (c_err, [c_obj, c_str, ctypes.POINTER(c_str)]),
     "ltnCommit": (c_err, [c_obj]),
     "ltnNewDevice": (c_obj, []),
     "ltnSetDeviceErrorFunction": (None, [c_obj, ErrorFunction, ctypes.c_void_p]),
     "ltnSetDeviceLogFunction": (None, [c_obj, LogFunction, ctypes.c_void_p]),
     "ltnNewMaterial": (c_obj, [c_obj, c_str]),
+    "ltnSetMaterialImage": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_float), ctypes.c_int, ctypes.c_int,
+                                    ctypes.c_int, ctypes.c_int, ctypes.c_int]),
     "ltnNewMesh": (c_obj, [c_obj]),
     "ltnSetMeshBuffer": (c_err, [c_obj, ctypes.c_int, ctypes.c_void_p, ctypes.c_size_t]),
     "ltnNewLight": (c_obj, [c_obj, c_str]),
@@ -94,9 +94,12 @@ _SIGNATURES = {
     "ltnSceneAttachLight": (ctypes.c_int, [c_obj, c_obj]),
     "ltnSceneSetCamera": (c_err, [c_obj, c_obj]),
     "ltnSceneLoadGLTF": (c_err, [c_obj, c_str, c_str]),
+    "ltnSceneLoadGLTFTransformed": (c_err, [c_obj, c_str, c_str, ctypes.POINTER(ctypes.c_float)]),
     "ltnGetLightInfo": (c_err, [c_obj, ctypes.c_uint32, ctypes.POINTER(LightInfo)]),
     "ltnGetSceneInfo": (c_err, [c_obj, ctypes.POINTER(SceneInfo)]),
     "ltnNewRenderer": (c_obj, [c_obj]),
+    "ltnRendererSetCamera": (c_err, [c_obj, c_obj]),
+    "ltnSetRendererProgressFunction": (c_err, [c_obj, ProgressFunction, ctypes.c_void_p]),
     "ltnGetParameterInfo": (ctypes.c_int, [ctypes.c_int, ctypes.POINTER(ParameterInfo)]),
     "ltnRender": (c_err, [c_obj, c_obj]),
     "ltnRenderAsync": (c_err, [c_obj, c_obj]),
@@ -105,7 +108,10 @@ _SIGNATURES = {
     "ltnGetProgress": (c_err, [c_obj, ctypes.POINTER(Progress)]),
     "ltnReadFramebuffer": (c_err, [c_obj, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t, ctypes.c_int]),
     "ltnWriteImage": (c_err, [c_obj, c_str]),
-    "ltnGetStatistics": (c_err, [c_obj, ctypes.POINTER(Statistics)]),
+    "ltnGetStatisticInfo": (ctypes.c_int, [ctypes.c_int, ctypes.POINTER(StatisticInfo)]),
+    "ltnGetStatisticInt": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_int64)]),
+    "ltnGetStatisticFloat": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_double)]),
+    "ltnGetStatisticString": (c_err, [c_obj, c_str, ctypes.POINTER(c_str)]),
     "ltnReadPhotons": (c_err, [c_obj, ctypes.c_int, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t,
                                ctypes.POINTER(ctypes.c_size_t)]),
     "ltnWritePhotonTopView": (c_err, [c_obj, c_str, ctypes.c_int]),
@@ -178,3 +184,27 @@ def check(code, what):
 def version():
     v = load().ltnGetVersion()
     return (v // 10000, v // 100 % 100, v % 100)
+
+
+def statistic(renderer, name):
+    """One statistic of the renderer's last render, by name (int, float or str)."""
+    lib = load()
+    info = StatisticInfo()
+    i = 0
+    while lib.ltnGetStatisticInfo(i, ctypes.byref(info)):
+        if info.name.decode() == name:
+            break
+        i += 1
+    else:
+        raise KeyError("Lantern has no statistic %r" % name)
+    if info.type == TYPE_INT:
+        v = ctypes.c_int64()
+        check(lib.ltnGetStatisticInt(renderer, info.name, ctypes.byref(v)), "statistic " + name)
+        return v.value
+    if info.type == TYPE_FLOAT:
+        v = ctypes.c_double()
+        check(lib.ltnGetStatisticFloat(renderer, info.name, ctypes.byref(v)), "statistic " + name)
+        return v.value
+    v = c_str()
+    check(lib.ltnGetStatisticString(renderer, info.name, ctypes.byref(v)), "statistic " + name)
+    return v.value.decode("utf-8", "replace") if v.value else ""

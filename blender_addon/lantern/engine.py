@@ -109,14 +109,14 @@ class LanternRenderEngine(bpy.types.RenderEngine):
             self._deliver(lib, renderer, width, height, border, result)
             if code not in (_lib.ERROR_NONE, _lib.ERROR_CANCELLED):
                 _lib.check(code, "render")
-            st = _lib.Statistics()
-            lib.ltnGetStatistics(renderer, ctypes.byref(st))
-            last_render.update(spp=st.spp_done, render_seconds=st.render_seconds,
-                               preprocess_seconds=st.preprocess_seconds, cancelled=code == _lib.ERROR_CANCELLED,
+            spp = _lib.statistic(renderer, "spp_done")
+            render_seconds = _lib.statistic(renderer, "render_seconds")
+            preprocess_seconds = _lib.statistic(renderer, "preprocess_seconds")
+            last_render.update(spp=spp, render_seconds=render_seconds,
+                               preprocess_seconds=preprocess_seconds, cancelled=code == _lib.ERROR_CANCELLED,
                                total_seconds=time.perf_counter() - t0)
             self.update_stats("", "Lantern | %s%d spp in %.1f s" % (
-                "cancelled: " if code == _lib.ERROR_CANCELLED else "", st.spp_done,
-                st.preprocess_seconds + st.render_seconds))
+                "cancelled: " if code == _lib.ERROR_CANCELLED else "", spp, preprocess_seconds + render_seconds))
         finally:
             if renderer:
                 lib.ltnRelease(renderer)
@@ -131,7 +131,6 @@ class LanternRenderEngine(bpy.types.RenderEngine):
 
     def _poll(self, lib, renderer, width, height, border, result, info):
         progress = _lib.Progress()
-        st = _lib.Statistics()
         last_update = time.perf_counter()
         cancelled_at = None
         while True:
@@ -147,9 +146,9 @@ class LanternRenderEngine(bpy.types.RenderEngine):
                 self.update_progress(min(1.0, progress.fraction))
                 if progress.remaining >= 0:
                     text += " | %.0f s left" % progress.remaining
-            lib.ltnGetStatistics(renderer, ctypes.byref(st))
-            if st.photons_traced:
-                text += " | %d photons stored" % (st.global_photons + st.caustic_photons)
+            if _lib.statistic(renderer, "photons_traced"):
+                text += " | %d photons stored" % (_lib.statistic(renderer, "global_photons") +
+                                                  _lib.statistic(renderer, "caustic_photons"))
             self.update_stats("", text)
             now = time.perf_counter()
             first = info["first_pixels_seconds"] is None

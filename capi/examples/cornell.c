@@ -22,6 +22,18 @@ static void quad(float* p, unsigned* idx, unsigned* mat, int* nq, const float c[
   *nq = q + 1;
 }
 
+/* A diffuse material attached to the scene (lamp: a warm emitter); its index. */
+static int diffuse(LTNDevice device, LTNScene scene, float r, float g, float b, int lamp) {
+  int index;
+  LTNMaterial m = ltnNewMaterial(device, "diffuse");
+  ltnSetFloat3(m, "base_color", r, g, b);
+  if (lamp) ltnSetFloat3(m, "emission", 17, 12, 4);
+  ltnCommit(m);
+  index = ltnSceneAttachMaterial(scene, m);
+  ltnRelease(m); /* the scene holds it */
+  return index;
+}
+
 int main(int argc, char** argv) {
   const char* out = argc > 1 ? argv[1] : "cornell.png";
   int spp = argc > 2 ? atoi(argv[2]) : 64;
@@ -37,32 +49,22 @@ int main(int argc, char** argv) {
   const float cam[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 3.9f, 1};
   LTNDevice device;
   LTNScene scene;
-  LTNMaterial m;
   LTNMesh mesh;
   LTNCamera camera;
   LTNRenderer renderer;
-  LTNStatistics st;
+  int64_t spp_done = 0, rays = 0;
+  double seconds = 0;
 
   printf("Lantern %d (header %d)\n", ltnGetVersion(), LANTERN_VERSION);
   device = ltnNewDevice();
   if (!device) return fail("ltnNewDevice");
   scene = ltnNewScene(device);
 
-  m = ltnNewMaterial(device, "diffuse");
-  ltnSetFloat3(m, "base_color", 0.725f, 0.71f, 0.68f);
-  ltnCommit(m);
-  white = ltnSceneAttachMaterial(scene, m);
-  ltnSetFloat3(m, "base_color", 0.63f, 0.065f, 0.05f);
-  ltnCommit(m);
-  red = ltnSceneAttachMaterial(scene, m);
-  ltnSetFloat3(m, "base_color", 0.14f, 0.45f, 0.091f);
-  ltnCommit(m);
-  green = ltnSceneAttachMaterial(scene, m);
-  ltnSetFloat3(m, "base_color", 0, 0, 0);
-  ltnSetFloat3(m, "emission", 17, 12, 4);
-  ltnCommit(m);
-  light = ltnSceneAttachMaterial(scene, m);
-  ltnRelease(m);
+  /* Objects are live: each material is an object of its own. */
+  white = diffuse(device, scene, 0.725f, 0.71f, 0.68f, 0);
+  red = diffuse(device, scene, 0.63f, 0.065f, 0.05f, 0);
+  green = diffuse(device, scene, 0.14f, 0.45f, 0.091f, 0);
+  light = diffuse(device, scene, 0, 0, 0, 1);
   if (light < 0) return fail("materials");
 
   quad(pos, idx, mat, &nq, floor_, (unsigned)white);
@@ -93,9 +95,10 @@ int main(int argc, char** argv) {
   if (ltnCommit(renderer) != LTN_ERROR_NONE) return fail("ltnCommit(renderer)");
   if (ltnRender(renderer, scene) != LTN_ERROR_NONE) return fail("ltnRender");
   if (ltnWriteImage(renderer, out) != LTN_ERROR_NONE) return fail("ltnWriteImage");
-  ltnGetStatistics(renderer, &st);
-  printf("wrote %s: %d spp, %.2f s, %.1f Mrays/s\n", out, st.spp_done, st.render_seconds,
-         st.render_seconds > 0 ? (double)st.rays / st.render_seconds * 1e-6 : 0.0);
+  ltnGetStatisticInt(renderer, "spp_done", &spp_done);
+  ltnGetStatisticInt(renderer, "rays", &rays);
+  ltnGetStatisticFloat(renderer, "render_seconds", &seconds);
+  printf("wrote %s: %d spp, %.2f s, %.1f Mrays/s\n", out, (int)spp_done, seconds, seconds > 0 ? (double)rays / seconds * 1e-6 : 0.0);
   ltnRelease(renderer);
   ltnRelease(scene);
   ltnRelease(device);

@@ -214,7 +214,7 @@ LTN_API LTNDevice ltnNewDevice(void) {
   guard(nullptr, [&] {
     auto* impl = new DeviceImpl();
     try {
-      d = register_object(impl);
+      d = static_cast<LTNDevice>(register_object(impl));
     } catch (...) {
       delete impl;
       throw;

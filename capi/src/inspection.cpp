@@ -1,5 +1,6 @@
-// What a finished render can tell a host: statistics, the lights the
-// light-id photons found at a point, the photons themselves and their top view.
+// What a finished render can tell a host beyond its statistics
+// (statistics.cpp): the lights the light-id photons found at a point, the
+// photons themselves and their top view.
 #include <string>
 #include <vector>
 
@@ -14,24 +15,6 @@ using namespace lantern;
 using namespace lantern::capi;
 
 extern "C" {
-
-LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats) {
-  return guard(renderer, [&] {
-    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
-    if (!stats) throw Error(ErrorCode::InvalidArgument, "stats is NULL");
-    std::shared_ptr<RenderJob> j = rendered_job(r);
-    RenderStats s = j->stats();
-    *stats = LTNStatistics{s.samples, s.rays, s.invalid_samples, s.preprocess_seconds, s.render_seconds,
-                           s.film_bytes, s.scene_bytes, s.peak_rss_bytes, s.spp_done, j->settings().width, j->settings().height,
-                           s.integrator.importons, s.integrator.photons_traced, s.integrator.global_photons,
-                           s.integrator.caustic_photons, s.integrator.photon_bytes, s.integrator.importon_bytes,
-                           uint32_t(sizeof(Photon)), s.integrator.importance_scale,
-                           s.integrator.photon_trace_seconds, s.integrator.photon_build_seconds,
-                           s.integrator.light_sampler, s.shading_points,
-                           s.shading_points ? double(s.lights_on) / double(s.shading_points) : 0.0,
-                           s.integrator.light_id_photons, s.integrator.light_id_bytes, s.integrator.light_query_radius};
-  });
-}
 
 LTN_API LTNError ltnQueryLights(LTNRenderer renderer, const float p[3], const float n[3], uint32_t* ids, size_t capacity,
                                 size_t* count) {

@@ -42,7 +42,14 @@ const std::vector<PSpec> kMaterialParams = {
     {"alpha", PType::Float, "1", 0, 1, C, C, "", "coverage, times the base colour texture's alpha"},
     {"alpha_mode", PType::String, "opaque", 0, 0, C, C, "opaque|mask|blend",
      "mask: covered where alpha >= alpha_cutoff; blend: a ray passes with probability 1 - alpha"},
-    {"alpha_cutoff", PType::Float, "0.5", 0, 1, C, C, "", "alpha_mode mask: the coverage threshold"}};
+    {"alpha_cutoff", PType::Float, "0.5", 0, 1, C, C, "", "alpha_mode mask: the coverage threshold"},
+    {"metallic_roughness_texture", PType::String, "", 0, 0, C, C, "", "image path, data as glTF packs it: G multiplies roughness, B metallic"},
+    {"transmission_texture", PType::String, "", 0, 0, C, C, "", "image path, data: R multiplies transmission"},
+    {"base_color_texture_uv", PType::Int, "0", 0, 1, C, C, "", "the UV set base_color_texture reads (0: UV, 1: UV1)"},
+    {"emission_texture_uv", PType::Int, "0", 0, 1, C, C, "", "the UV set emission_texture reads"},
+    {"normal_texture_uv", PType::Int, "0", 0, 1, C, C, "", "the UV set normal_texture reads"},
+    {"metallic_roughness_texture_uv", PType::Int, "0", 0, 1, C, C, "", "the UV set metallic_roughness_texture reads"},
+    {"transmission_texture_uv", PType::Int, "0", 0, 1, C, C, "", "the UV set transmission_texture reads"}};
 const std::vector<PSpec> kMeshParams = {
     {"transform", PType::Matrix, "identity", -kMax, kMax, C, C, "", "object to world, float[16] column-major"},
     {"material", PType::Int, "0", 0, double(UINT32_MAX), C, C, "", "the scene's material index for triangles without a MATERIAL buffer"}};
@@ -149,6 +156,13 @@ Transform matrix_of(const PValue& v) {
 }
 }  // namespace
 
+const TextureSlot kTextureSlots[5] = {
+    {"base_color_texture", "base_color_texture_uv", &MaterialDesc::base_color_texture, true},
+    {"emission_texture", "emission_texture_uv", &MaterialDesc::emission_texture, true},
+    {"normal_texture", "normal_texture_uv", &MaterialDesc::normal_texture, false},
+    {"metallic_roughness_texture", "metallic_roughness_texture_uv", &MaterialDesc::metallic_roughness_texture, false},
+    {"transmission_texture", "transmission_texture_uv", &MaterialDesc::transmission_texture, false}};
+
 void MaterialImpl::apply() {
   MaterialDesc m = desc;
   m.base_color = params.f3("base_color", m.base_color);
@@ -168,29 +182,35 @@ void MaterialImpl::apply() {
   // The core's own check, shared with the glTF loader (each value here was
   // already checked at its set, against kMaterialParams).
   check_material_values(m, "material", ErrorCode::InvalidArgument);
-  // Image textures by path, each read once here. Colour images are
-  // sRGB-decoded, normal maps are data.
-  for (auto [slot, color] : {std::pair<const char*, bool>{"base_color_texture", true}, {"emission_texture", true},
-                             {"normal_texture", false}}) {
-    const PValue* t = params.get(slot);
-    if (!t) continue;
-    textures.erase(slot);
-    if (t->s.empty()) continue;
+  // Image textures: from memory (ltnSetMaterialImage) or by path, each read
+  // once here. Colour images are sRGB-decoded, the others are data.
+  std::map<std::string, std::shared_ptr<const TextureDesc>> read;
+  for (const TextureSlot& slot : kTextureSlots) {
+    (m.*slot.ref).uv_set = uint8_t(params.f(slot.uv_param, 0));
+    const PValue* t = params.get(slot.name);
+    if (!t || t->s.empty()) continue;
+    auto image = images.find(slot.name);
+    if (t->s == kMemoryImage && image != images.end()) {
+      read[slot.name] = image->second;
+      continue;
+    }
     try {
-      textures[slot] = std::make_shared<TextureDesc>(texture_from_file(t->s, color));
+      if (t->s == kMemoryImage) throw Error(ErrorCode::InvalidArgument, std::string(slot.name) + " names no image given by ltnSetMaterialImage");
+      read[slot.name] = std::make_shared<TextureDesc>(texture_from_file(t->s, slot.color));
     } catch (const Error& e) {
       if (e.code() == ErrorCode::OutOfMemory) throw;
       // A missing or broken image must not stop the render: magenta shows
-      // where a colour is missing; a missing normal map leaves the surface flat.
-      device->warnings.warn(std::string(e.what()) + (color ? ": using magenta instead" : ": ignoring the normal map"));
-      if (!color) continue;
+      // where a colour is missing; a missing data image leaves the value untextured.
+      device->warnings.warn(std::string(e.what()) + (slot.color ? ": using magenta instead" : ": ignoring the " + std::string(slot.name)));
+      if (!slot.color) continue;
       TextureDesc magenta;
       magenta.name = t->s + " (missing)";
       magenta.width = magenta.height = 1;
       magenta.rgb = {1.0f, 0.0f, 1.0f};
-      textures[slot] = std::make_shared<TextureDesc>(std::move(magenta));
+      read[slot.name] = std::make_shared<TextureDesc>(std::move(magenta));
     }
   }
+  textures = std::move(read);
   desc = m;
 }
 
@@ -236,14 +256,92 @@ void CameraImpl::apply() {
   desc = c;
 }
 
+void CommitState::require(const std::string& noun) const {
+  if (committed) return;
+  throw Error(ErrorCode::InvalidOperation, "the " + noun + (pending.empty() ? " was never committed" : " has changes not committed (" + pending + ")") +
+                                               ": call ltnCommit on it first");
+}
+
+namespace {
+std::string part_name(const PartRef& p) { return std::string(kind_name(p.object->kind)) + " " + std::to_string(p.index); }
+}  // namespace
+
+SceneImpl::~SceneImpl() {
+  for (const PartRef& p : parts) release_object(p.object);
+  if (camera.object) release_object(camera.object);
+}
+
+size_t SceneImpl::attach(ConfigurableImpl* part) {
+  size_t index = 0;
+  for (const PartRef& p : parts) {
+    if (p.object == part) throw Error(ErrorCode::InvalidOperation, "the " + part_name(p) + " is already attached to this scene (objects are live: make another object for a second one)");
+  }
+  switch (part->kind) {
+    case Kind::Material: index = desc.materials.size(), desc.materials.emplace_back(); break;
+    case Kind::Mesh: index = desc.meshes.size(), desc.meshes.emplace_back(); break;
+    case Kind::Light: index = desc.lights.size(), desc.lights.emplace_back(); break;
+    default: throw Error(ErrorCode::InvalidArgument, std::string("a ") + kind_name(part->kind) + " cannot be attached");
+  }
+  part->refs.fetch_add(1);
+  parts.push_back(PartRef{part, index, 0});
+  state.changed(std::string("a ") + kind_name(part->kind) + " was attached");
+  return index;
+}
+
+void SceneImpl::set_camera(CameraImpl* c) {
+  c->refs.fetch_add(1);
+  if (camera.object) release_object(camera.object);
+  camera = PartRef{c, 0, 0};
+  desc.has_camera = true;  // a later glTF load keeps it unless it names a camera
+  state.changed("the camera was set");
+}
+
+void SceneImpl::require_current() const {
+  state.require("scene");
+  for (const PartRef& p : parts) {
+    p.object->state.require("scene's " + part_name(p));
+    if (p.object->state.version != p.version)
+      throw Error(ErrorCode::InvalidOperation, "the scene's " + part_name(p) + " was committed after the scene: commit the scene again");
+  }
+  if (camera.object) {
+    camera.object->state.require("scene's camera");
+    if (camera.object->state.version != camera.version)
+      throw Error(ErrorCode::InvalidOperation, "the scene's camera was committed after the scene: commit the scene again");
+  }
+}
+
 void SceneImpl::apply() {
+  // The attached objects' committed state, at their indices among the
+  // loaded content (lantern.h: objects are live).
+  for (const PartRef& p : parts) p.object->state.require("scene's " + part_name(p));
+  if (camera.object) camera.object->state.require("scene's camera");
   desc.world_color = params.f3("world_color", desc.world_color);
   SceneDesc d = desc;
+  for (PartRef& p : parts) {
+    if (p.object->kind == Kind::Material) {
+      auto* m = static_cast<MaterialImpl*>(p.object);
+      MaterialDesc md = m->desc;
+      for (const TextureSlot& slot : kTextureSlots) {
+        auto it = m->textures.find(slot.name);
+        if (it == m->textures.end()) continue;
+        (md.*slot.ref).texture = int32_t(d.textures.size());
+        d.textures.push_back(*it->second);
+      }
+      d.materials[p.index] = md;
+    } else if (p.object->kind == Kind::Mesh) {
+      d.meshes[p.index] = static_cast<MeshImpl*>(p.object)->desc;
+    } else {
+      d.lights[p.index] = static_cast<LightImpl*>(p.object)->desc;
+    }
+  }
+  if (camera.object) d.camera = static_cast<CameraImpl*>(camera.object)->desc;
   if (!d.has_camera) {
     d.camera = default_camera(d);
     device->warnings.warn("the scene has no camera: using a default camera that frames the scene");
   }
   committed_scene = std::make_shared<const Scene>(device->rtc, d, device->warnings);
+  for (PartRef& p : parts) p.version = p.object->state.version;
+  if (camera.object) camera.version = camera.object->state.version;
 }
 
 ConfigurableImpl* configurable(LTNObjectImpl* o) {
@@ -256,7 +354,7 @@ void set_param(LTNObject handle, const char* cname, PValue v) {
   LTNObjectImpl* o = live(handle, "handle");
   if (ConfigurableImpl* c = configurable(o)) {
     c->params.set(name, std::move(v));
-    c->committed = false;
+    c->state.changed("'" + name + "' was set");
     return;
   }
   if (o->kind == Kind::Device) throw Error(ErrorCode::UnknownParameter, "devices have no parameter '" + name + "'");
@@ -266,23 +364,56 @@ void set_param(LTNObject handle, const char* cname, PValue v) {
   else if (v.type == PType::Int) r->params.set_number(name, ParamType::Int, v.v[0]);
   else if (v.type == PType::Float) r->params.set_number(name, ParamType::Float, v.v[0]);
   else throw Error(ErrorCode::InvalidArgument, "renderer parameter '" + name + "' is not an array");
-  r->committed = false;
+  r->state.changed("'" + name + "' was set");
+}
+
+const PValue& get_param(LTNObject handle, const char* cname) {
+  std::string name = str(cname, "parameter name");
+  LTNObjectImpl* o = live(handle, "handle");
+  if (ConfigurableImpl* c = configurable(o)) {
+    ParamStore& ps = c->params;
+    for (const PSpec& p : *ps.specs) {
+      if (name != p.name) continue;
+      auto it = ps.values.find(name);
+      if (it == ps.values.end()) it = ps.values.emplace(name, default_of(p)).first;  // "": no texture
+      return it->second;
+    }
+    throw Error(ErrorCode::UnknownParameter, "unknown " + std::string(ps.kind) + " parameter '" + name + "'");
+  }
+  if (o->kind == Kind::Device) throw Error(ErrorCode::UnknownParameter, "devices have no parameter '" + name + "'");
+  auto* r = static_cast<RendererImpl*>(o);
+  const ParamSpec& spec = r->params.spec(name);
+  static constexpr PType kTypes[] = {PType::Int, PType::Float, PType::String, PType::Bool};
+  thread_local PValue out;  // the renderer's table stores numbers and text, not PValues
+  out = PValue{kTypes[int(spec.type)], {}, {}};
+  if (spec.type == ParamType::String) out.s = r->params.text(name);
+  else out.v = {r->params.number(name)};
+  return out;
 }
 
 namespace {
 
-// Appends a committed part's description to the scene's `list`; its index
-// there, or -1 (and the error recorded).
-template <class Part, class Desc>
-int attach(LTNScene scene, LTNObject part, Kind kind, std::vector<Desc> SceneDesc::*list) {
+// The value of a parameter of one of `types`; throws naming the getter.
+const PValue& typed(LTNObject o, const char* name, std::initializer_list<PType> types, const char* getter) {
+  const PValue& v = get_param(o, name);
+  for (PType t : types)
+    if (v.type == t) return v;
+  throw Error(ErrorCode::InvalidArgument, std::string("parameter '") + name + "' has another type than " + getter + " reads");
+}
+
+template <class T>
+T* out_arg(T* p, const char* what) {
+  if (!p) throw Error(ErrorCode::InvalidArgument, std::string(what) + " is NULL");
+  return p;
+}
+
+// Attaches a committed part to the scene; its index there, or -1 (and the error recorded).
+template <class Part>
+int attach(LTNScene scene, LTNObject part, Kind kind) {
   int index = -1;
   guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
-    auto* p = committed_part<Part>(part, kind);
-    (s->desc.*list).push_back(p->desc);
-    p->attached = true;
-    s->committed = false;
-    index = int((s->desc.*list).size() - 1);
+    index = int(s->attach(committed_part<Part>(part, kind)));
   });
   return index;
 }
@@ -319,6 +450,73 @@ LTN_API LTNError ltnSetString(LTNObject o, const char* name, const char* value) 
   return guard(o, [&] { set_param(o, name, PValue{PType::String, {}, str(value, "value")}); });
 }
 
+LTN_API LTNError ltnGetInt(LTNObject o, const char* name, int64_t* value) {
+  return guard(o, [&] { *out_arg(value, "value") = int64_t(typed(o, name, {PType::Int, PType::Bool}, "ltnGetInt").v[0]); });
+}
+LTN_API LTNError ltnGetFloat(LTNObject o, const char* name, double* value) {
+  return guard(o, [&] { *out_arg(value, "value") = typed(o, name, {PType::Float, PType::Int}, "ltnGetFloat").v[0]; });
+}
+LTN_API LTNError ltnGetBool(LTNObject o, const char* name, int* value) {
+  return guard(o, [&] { *out_arg(value, "value") = typed(o, name, {PType::Bool}, "ltnGetBool").v[0] != 0; });
+}
+LTN_API LTNError ltnGetFloatArray(LTNObject o, const char* name, float* values, size_t capacity, size_t* count) {
+  return guard(o, [&] {
+    if (!values && capacity) throw Error(ErrorCode::InvalidArgument, "values is NULL");
+    const PValue& v = typed(o, name, {PType::Float, PType::Float3, PType::Matrix}, "ltnGetFloatArray");
+    for (size_t i = 0; i < std::min(capacity, v.v.size()); ++i) values[i] = float(v.v[i]);
+    if (count) *count = v.v.size();
+  });
+}
+LTN_API LTNError ltnGetString(LTNObject o, const char* name, const char** value) {
+  return guard(o, [&] { *out_arg(value, "value") = typed(o, name, {PType::String}, "ltnGetString").s.c_str(); });
+}
+
+LTN_API LTNError ltnSetMaterialImage(LTNMaterial material, const char* cslot, const float* pixels, int width, int height, int channels,
+                                     LTNRowOrder order, LTNColorSpace space) {
+  return guard(material, [&] {
+    auto* m = check<MaterialImpl>(material, Kind::Material);
+    const std::string slot = str(cslot, "slot");
+    const TextureSlot* found = nullptr;
+    for (const TextureSlot& t : kTextureSlots)
+      if (slot == t.name) found = &t;
+    if (!found) {
+      std::string known;
+      for (const TextureSlot& t : kTextureSlots) known += std::string(known.empty() ? "" : ", ") + t.name;
+      throw Error(ErrorCode::UnknownParameter, "unknown texture slot '" + slot + "' (known: " + known + ")");
+    }
+    if (!pixels) throw Error(ErrorCode::InvalidArgument, "pixels is NULL");
+    if (width < 1 || height < 1 || width > 65536 || height > 65536)
+      throw Error(ErrorCode::InvalidArgument, "image size " + std::to_string(width) + " x " + std::to_string(height) + " is outside [1, 65536]");
+    if (channels < 1 || channels > 4) throw Error(ErrorCode::InvalidArgument, "channels = " + std::to_string(channels) + " is not 1, 2, 3 or 4");
+    const int o = enum_value(order), cs = enum_value(space);
+    if (o != LTN_ROWS_TOP_DOWN && o != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order " + std::to_string(o));
+    if (cs != LTN_COLORSPACE_SRGB && cs != LTN_COLORSPACE_LINEAR) throw Error(ErrorCode::InvalidArgument, "unknown colour space " + std::to_string(cs));
+    const size_t n = size_t(width) * size_t(height);
+    check_scene_allocation(double(n) * 16.0, "an image of " + std::to_string(width) + " x " + std::to_string(height), "its size");
+    TextureDesc t;
+    t.name = slot + " (memory)";
+    t.width = width;
+    t.height = height;
+    t.srgb = cs == LTN_COLORSPACE_SRGB;
+    t.rgb.resize(3 * n);
+    if (channels == 2 || channels == 4) t.alpha.resize(n);
+    for (int y = 0; y < height; ++y) {
+      const float* row = pixels + size_t(o == LTN_ROWS_TOP_DOWN ? y : height - 1 - y) * size_t(width) * size_t(channels);
+      for (int x = 0; x < width; ++x) {
+        const float* px = row + size_t(x) * size_t(channels);
+        const size_t i = size_t(y) * size_t(width) + size_t(x);
+        for (int c = 0; c < channels; ++c)
+          if (!std::isfinite(px[c])) throw Error(ErrorCode::InvalidArgument, "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is NaN or infinite");
+        const bool grey = channels < 3;
+        for (int c = 0; c < 3; ++c) t.rgb[3 * i + size_t(c)] = std::max(0.0f, grey ? px[0] : px[c]);
+        if (!t.alpha.empty()) t.alpha[i] = std::min(1.0f, std::max(0.0f, px[channels - 1]));
+      }
+    }
+    m->images[slot] = std::make_shared<const TextureDesc>(std::move(t));
+    set_param(material, cslot, PValue{PType::String, {}, kMemoryImage});
+  });
+}
+
 LTN_API int ltnGetObjectParameterInfo(const char* kind, int index, LTNParameterInfo* info) {
   int found = 0;
   guard(nullptr, [&] {
@@ -345,18 +543,13 @@ LTN_API LTNError ltnCommit(LTNObject handle) {
     LTNObjectImpl* o = live(handle, "handle");
     if (ConfigurableImpl* c = configurable(o)) {
       c->apply();
-      c->committed = true;
-      // Attach copies (lantern.h): say so rather than let the edit vanish.
-      if (c->attached)
-        o->device->warnings.warn(std::string("a ") + kind_name(o->kind) +
-                                 " was committed after it was attached: the scene keeps the copy made at attach "
-                                 "(attach it again to add the new state as another object)");
+      c->state.commit();
       return;
     }
     if (o->kind == Kind::Renderer) {
       auto* r = static_cast<RendererImpl*>(o);
       r->settings = render_settings(r->params);
-      r->committed = true;
+      r->state.commit();
     }
   });
 }
@@ -370,13 +563,13 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
         {"principled", MaterialKind::Principled}});
     out = make_object<MaterialImpl>(d, mk);
   });
-  return out;
+  return static_cast<LTNMaterial>(out);
 }
 
 LTN_API LTNMesh ltnNewMesh(LTNDevice device) {
   LTNObject out = nullptr;
   guard(device, [&] { out = make_object<MeshImpl>(check<DeviceImpl>(device, Kind::Device)); });
-  return out;
+  return static_cast<LTNMesh>(out);
 }
 
 LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* data, size_t count) {
@@ -384,9 +577,9 @@ LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* 
     auto* m = check<MeshImpl>(mesh, Kind::Mesh);
     if (!data && count) throw Error(ErrorCode::InvalidArgument, "buffer data is NULL");
     if (count > (size_t(1) << 32)) throw Error(ErrorCode::InvalidArgument, "buffer has more than 2^32 elements");
-    static const size_t kElementBytes[] = {12, 12, 8, 12, 4};
+    static const size_t kElementBytes[] = {12, 12, 8, 12, 4, 8};
     int t = enum_value(type);
-    if (t >= 0 && t < 5) check_scene_allocation(double(count) * double(kElementBytes[t]), "a mesh buffer of " + std::to_string(count) + " elements", "the buffer's size");
+    if (t >= 0 && t < 6) check_scene_allocation(double(count) * double(kElementBytes[t]), "a mesh buffer of " + std::to_string(count) + " elements", "the buffer's size");
     const float* f = static_cast<const float*>(data);
     const uint32_t* u = static_cast<const uint32_t*>(data);
     switch (enum_value(type)) {
@@ -395,9 +588,10 @@ LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* 
       case LTN_BUFFER_UV: m->desc.uvs.assign(reinterpret_cast<const Vec2*>(f), reinterpret_cast<const Vec2*>(f) + count); break;
       case LTN_BUFFER_INDEX: m->desc.indices.assign(u, u + 3 * count); break;
       case LTN_BUFFER_MATERIAL: m->desc.materials.assign(u, u + count); break;
+      case LTN_BUFFER_UV1: m->desc.uvs1.assign(reinterpret_cast<const Vec2*>(f), reinterpret_cast<const Vec2*>(f) + count); break;
       default: throw Error(ErrorCode::InvalidArgument, "unknown buffer type " + std::to_string(enum_value(type)));
     }
-    m->committed = false;
+    m->state.changed("a buffer was set");
   });
 }
 
@@ -409,7 +603,7 @@ LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind) {
         {"rect", LightKind::Rect}, {"disk", LightKind::Disk}, {"sun", LightKind::Sun}});
     out = make_object<LightImpl>(d, lk);
   });
-  return out;
+  return static_cast<LTNLight>(out);
 }
 
 LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind) {
@@ -421,65 +615,55 @@ LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind) {
       throw Error(ErrorCode::InvalidArgument, "unknown camera kind '" + k + "' (perspective, orthographic)");
     out = make_object<CameraImpl>(d, k == "orthographic");
   });
-  return out;
+  return static_cast<LTNCamera>(out);
 }
 
 LTN_API LTNScene ltnNewScene(LTNDevice device) {
   LTNObject out = nullptr;
   guard(device, [&] { out = make_object<SceneImpl>(check<DeviceImpl>(device, Kind::Device)); });
-  return out;
+  return static_cast<LTNScene>(out);
 }
 
 LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material) {
-  int index = -1;
-  guard(scene, [&] {
-    auto* s = check<SceneImpl>(scene, Kind::Scene);
-    auto* m = committed_part<MaterialImpl>(material, Kind::Material);
-    MaterialDesc d = m->desc;
-    for (auto [slot, ref] : {std::pair<const char*, TextureRef*>{"base_color_texture", &d.base_color_texture},
-                             {"emission_texture", &d.emission_texture}, {"normal_texture", &d.normal_texture}}) {
-      auto it = m->textures.find(slot);
-      if (it == m->textures.end()) continue;
-      ref->texture = int32_t(s->desc.textures.size());
-      s->desc.textures.push_back(*it->second);
-    }
-    s->desc.materials.push_back(d);
-    m->attached = true;
-    s->committed = false;
-    index = int(s->desc.materials.size() - 1);
-  });
-  return index;
+  return attach<MaterialImpl>(scene, material, Kind::Material);
 }
 
-LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh) {
-  return attach<MeshImpl>(scene, mesh, Kind::Mesh, &SceneDesc::meshes);
-}
+LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh) { return attach<MeshImpl>(scene, mesh, Kind::Mesh); }
 
-LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light) {
-  return attach<LightImpl>(scene, light, Kind::Light, &SceneDesc::lights);
-}
+LTN_API int ltnSceneAttachLight(LTNScene scene, LTNLight light) { return attach<LightImpl>(scene, light, Kind::Light); }
 
 LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera) {
   return guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
-    auto* c = committed_part<CameraImpl>(camera, Kind::Camera);
-    c->attached = true;
-    s->desc.camera = c->desc;
-    s->desc.has_camera = true;
-    s->committed = false;
+    s->set_camera(committed_part<CameraImpl>(camera, Kind::Camera));
   });
 }
 
-LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera) {
+LTN_API LTNError ltnSceneLoadGLTFTransformed(LTNScene scene, const char* path, const char* camera, const float transform[16]) {
   return guard(scene, [&] {
     auto* s = check<SceneImpl>(scene, Kind::Scene);
     GltfLoadOptions options;
     if (camera) options.camera = camera;
+    if (transform) {
+      for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(transform[i])) throw Error(ErrorCode::InvalidArgument, "the transform has a NaN or infinite element");
+      options.transform = Transform::from_column_major(transform);
+      if (std::abs(options.transform.determinant()) < 1e-12f) throw Error(ErrorCode::InvalidArgument, "the transform is singular");
+    }
     SceneDesc loaded = s->desc;  // all or nothing: a failing file leaves the scene as it was
     load_gltf(str(path, "path"), options, s->device->warnings, loaded);
     s->desc = std::move(loaded);
-    s->committed = false;
+    // A camera the call named replaces the scene's live camera.
+    if (!options.camera.empty() && s->camera.object) {
+      release_object(s->camera.object);
+      s->camera = PartRef{};
+    }
+    s->state.changed("a glTF file was loaded");
   });
+}
+
+LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera) {
+  return ltnSceneLoadGLTFTransformed(scene, path, camera, nullptr);
 }
 
 LTN_API LTNError ltnGetLightInfo(LTNScene scene, uint32_t light_id, LTNLightInfo* info) {

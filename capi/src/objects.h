@@ -64,6 +64,25 @@ struct ParamStore {
   }
 };
 
+// An object's commit state, one rule for every kind (lantern.h, ltnCommit):
+// a change since the last commit makes the object unusable until the next.
+struct CommitState {
+  bool committed = false;
+  uint64_t version = 0;  // commits so far: a scene knows whether a part changed since it read it
+  std::string pending;   // the first change since the last commit, for the message
+  void changed(const std::string& what) {
+    if (committed || pending.empty()) pending = what;
+    committed = false;
+  }
+  void commit() {
+    committed = true;
+    pending.clear();
+    ++version;
+  }
+  // Throws INVALID_OPERATION naming `noun` and what is not committed.
+  void require(const std::string& noun) const;
+};
+
 // The parameter tables of each scene object kind (objects.cpp).
 extern const std::vector<PSpec> kMaterialParams, kMeshParams, kLightParams, kCameraParams, kSceneParams;
 
@@ -72,9 +91,21 @@ struct ConfigurableImpl : LTNObjectImpl {
   ConfigurableImpl(Kind k, DeviceImpl* d, const std::vector<PSpec>* specs) : LTNObjectImpl(k, d), params(specs, kind_name(k)) {}
   virtual void apply() = 0;
   ParamStore params;
-  bool committed = false;
-  bool attached = false;  // copied into a scene at least once
+  CommitState state;
 };
+
+// A material's texture slots: the string parameter naming the image, the
+// int parameter naming its UV set, where the core description keeps it, and
+// whether it is a colour (sRGB-decoded, magenta when missing) or data.
+struct TextureSlot {
+  const char* name;
+  const char* uv_param;
+  TextureRef MaterialDesc::*ref;
+  bool color;
+};
+extern const TextureSlot kTextureSlots[5];
+// What a slot's parameter reads once ltnSetMaterialImage gave it an image.
+constexpr const char* kMemoryImage = "<memory>";
 
 struct MaterialImpl : ConfigurableImpl {
   MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) {
@@ -83,7 +114,8 @@ struct MaterialImpl : ConfigurableImpl {
   }
   void apply() override;
   MaterialDesc desc;
-  std::map<std::string, std::shared_ptr<const TextureDesc>> textures;  // slot name -> image
+  std::map<std::string, std::shared_ptr<const TextureDesc>> textures;  // committed: slot name -> image
+  std::map<std::string, std::shared_ptr<const TextureDesc>> images;    // ltnSetMaterialImage's, read at commit
 };
 
 struct MeshImpl : ConfigurableImpl {
@@ -104,28 +136,43 @@ struct CameraImpl : ConfigurableImpl {
   CameraDesc desc;
 };
 
+// A reference a scene or renderer holds to a live object (lantern.h: objects
+// are live), and the object's commit it last read.
+struct PartRef {
+  ConfigurableImpl* object = nullptr;
+  size_t index = 0;      // in the scene's list of its kind
+  uint64_t version = 0;  // object->state.version when the scene was committed
+};
+
 struct SceneImpl : ConfigurableImpl {
   explicit SceneImpl(DeviceImpl* d) : ConfigurableImpl(Kind::Scene, d, &kSceneParams) {}
+  ~SceneImpl() override;
   void apply() override;
+  // Holds `part` as the next object of its kind; its index.
+  size_t attach(ConfigurableImpl* part);
+  void set_camera(CameraImpl* camera);
+  // Throws when the scene or an object it holds changed since the scene's commit.
+  void require_current() const;
+  // glTF content, in load order, and a placeholder at each attached object's index.
   SceneDesc desc;
+  std::vector<PartRef> parts;  // attached materials, meshes and lights, retained
+  PartRef camera;              // object null: the loaded or default camera
   std::shared_ptr<const Scene> committed_scene;
 };
 
 struct RendererImpl : LTNObjectImpl {
   explicit RendererImpl(DeviceImpl* d) : LTNObjectImpl(Kind::Renderer, d), params(&renderer_param_specs()) {}
-  ~RendererImpl() override {
-    std::shared_ptr<RenderJob> j = job();
-    if (j) j->cancel();
-    std::lock_guard<std::mutex> lock(worker_mutex);
-    if (worker.joinable()) worker.join();
-  }
+  ~RendererImpl() override;
   std::shared_ptr<RenderJob> job() const {
     std::lock_guard<std::mutex> lock(mutex);
     return current;
   }
   ParamSet params;
-  bool committed = false;
+  CommitState state;
   RenderSettings settings;
+  CameraImpl* camera = nullptr;  // ltnRendererSetCamera's, retained; null: the scene's
+  LTNProgressFunction progress_fn = nullptr;
+  void* progress_user = nullptr;
   mutable std::mutex mutex;
   std::shared_ptr<RenderJob> current;
   std::mutex worker_mutex;  // guards worker and async_message: ltnWait may run on another thread
@@ -140,7 +187,7 @@ struct RendererImpl : LTNObjectImpl {
 template <typename T>
 T* committed_part(LTNObject o, Kind k) {
   T* p = check<T>(o, k);
-  if (!p->committed) throw Error(ErrorCode::InvalidOperation, std::string("the ") + kind_name(k) + " was not committed (call ltnCommit first)");
+  p->state.require(kind_name(k));
   return p;
 }
 

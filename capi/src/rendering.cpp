@@ -12,9 +12,21 @@ using namespace lantern::capi;
 
 namespace lantern::capi {
 
+RendererImpl::~RendererImpl() {
+  std::shared_ptr<RenderJob> j = job();
+  if (j) j->cancel();
+  {
+    std::lock_guard<std::mutex> lock(worker_mutex);
+    if (worker.joinable()) worker.join();
+  }
+  if (camera) release_object(camera);
+}
+
 std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
-  if (!r->committed) throw Error(ErrorCode::InvalidOperation, "the renderer was not committed (call ltnCommit first)");
-  if (!s->committed_scene) throw Error(ErrorCode::InvalidOperation, "the scene was not committed (call ltnCommit first)");
+  // One rule (lantern.h, ltnCommit): nothing with changes since its commit renders.
+  r->state.require("renderer");
+  s->require_current();
+  if (r->camera) r->camera->state.require("renderer's camera");
   // One render per renderer: of two threads calling at once, exactly one
   // wins this exchange (a load then a store let both through).
   bool idle = false;
@@ -28,7 +40,9 @@ std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
     // The scene is already allocated; it counts against memory_limit with the render.
     const SceneStats& st = s->committed_scene->stats();
     check_memory_budget(r->settings, double(st.bytes) + 64.0 * double(st.triangles));  // + Embree's BVH
-    auto job = std::make_shared<RenderJob>(s->committed_scene, r->settings, r->device->warnings);
+    RenderSettings settings = r->settings;
+    if (r->camera) settings.camera = static_cast<CameraImpl*>(r->camera)->desc;
+    auto job = std::make_shared<RenderJob>(s->committed_scene, settings, r->device->warnings);
     std::lock_guard<std::mutex> lock(r->mutex);
     r->current = job;
     return job;
@@ -51,7 +65,27 @@ extern "C" {
 LTN_API LTNRenderer ltnNewRenderer(LTNDevice device) {
   LTNObject out = nullptr;
   guard(device, [&] { out = make_object<RendererImpl>(check<DeviceImpl>(device, Kind::Device)); });
-  return out;
+  return static_cast<LTNRenderer>(out);
+}
+
+LTN_API LTNError ltnRendererSetCamera(LTNRenderer renderer, LTNCamera camera) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    CameraImpl* c = camera ? committed_part<CameraImpl>(camera, Kind::Camera) : nullptr;
+    if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is rendering: set its camera between renders");
+    if (c) c->refs.fetch_add(1);
+    if (r->camera) release_object(r->camera);
+    r->camera = c;
+  });
+}
+
+LTN_API LTNError ltnSetRendererProgressFunction(LTNRenderer renderer, LTNProgressFunction fn, void* user) {
+  return guard(renderer, [&] {
+    auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    if (r->busy.load()) throw Error(ErrorCode::InvalidOperation, "the renderer is rendering: set its progress function between renders");
+    r->progress_fn = fn;
+    r->progress_user = user;
+  });
 }
 
 LTN_API int ltnGetParameterInfo(int index, LTNParameterInfo* info) {

@@ -22,6 +22,8 @@ Integrator::Integrator(const RenderSettings& s) : max_depth_(s.max_depth), rr_de
 
 Integrator::~Integrator() = default;
 
+const CameraDesc& render_camera(const Scene& scene, const RenderSettings& s) { return s.camera ? *s.camera : scene.camera_desc(); }
+
 void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, PreprocessContext& ctx) {
   std::unique_ptr<LightIdMap> ids;
   // With one light there is nothing to choose: the photon samplers are power
@@ -31,7 +33,7 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
     ctx.set_phase(Phase::LightIds, uint64_t(s.light.photons));
     // Where the camera looks decides the automatic query radius.
     std::vector<Vec3> probes;
-    Camera camera(scene.camera_desc(), s.width, s.height);
+    Camera camera(render_camera(scene, s), s.width, s.height);
     for (int y = 0; y < 24; ++y)
       for (int x = 0; x < 32; ++x) {
         Ray ray;
@@ -52,7 +54,7 @@ void Integrator::prepare_lights(const Scene& scene, const RenderSettings& s, Pre
 }
 
 void Integrator::prepare_textures(const Scene& scene, const RenderSettings& s) {
-  footprint_camera_ = Camera(scene.camera_desc(), s.width, s.height);
+  footprint_camera_ = Camera(render_camera(scene, s), s.width, s.height);
   footprint_scale_ = s.texture_filter ? std::max(0.125f, s.spp > 0 ? 1 / std::sqrt(float(s.spp)) : 0.0f) : 0.0f;
   if (footprint_scale_ > 0) scene.prepare_texture_filtering();
 }

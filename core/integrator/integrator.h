@@ -52,6 +52,9 @@ struct IntegratorStats {
   float light_query_radius = 0;
 };
 
+// The camera a render looks through: the settings' own, else the scene's.
+const CameraDesc& render_camera(const Scene& scene, const RenderSettings& settings);
+
 class Integrator {
  public:
   explicit Integrator(const RenderSettings& settings);

@@ -56,7 +56,7 @@ void PhotonIntegrator::preprocess(const Scene& scene, const RenderSettings& s, P
     is.max_radius = radius * 4;
     is.seed = s.seed;
     is.glossy_threshold = p.glossy_threshold;
-    Camera camera(scene.camera_desc(), s.width, s.height);
+    Camera camera(render_camera(scene, s), s.width, s.height);
     importance_ = std::make_unique<ImportanceMap>(scene, camera, s.width, s.height, is, ctx.cancel);
     stats_.importons = importance_->size();
     stats_.importon_bytes = importance_->bytes();

@@ -3,10 +3,12 @@
 // integrators read them.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "light/light_params.h"
 #include "photon/photon_params.h"
+#include "scene/scene_desc.h"
 
 namespace lantern {
 
@@ -24,6 +26,7 @@ struct RenderSettings {
   bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)
   PhotonParams photon;
   LightParams light;
+  std::optional<CameraDesc> camera;  // the host's camera for this render (ltnRendererSetCamera); none: the scene's
 };
 
 }  // namespace lantern

@@ -88,7 +88,7 @@ class Loader {
         if (!is_child[i]) roots.push_back(int(i));
     }
     std::vector<bool> visiting(m_.nodes.size(), false);
-    for (int r : roots) visit(r, Transform(), visiting, 0);
+    for (int r : roots) visit(r, options_.transform, visiting, 0);
     if (!options_.camera.empty() && !camera_found_)
       throw Error(ErrorCode::InvalidArgument, "no camera named '" + options_.camera + "' in the file" +
                                                   (camera_names_.empty() ? " (it has none)" : " (it has: " + camera_names_ + ")"));

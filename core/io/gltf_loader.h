@@ -14,6 +14,7 @@ namespace lantern {
 
 struct GltfLoadOptions {
   std::string camera;  // node or camera name; empty: the first camera
+  Transform transform;  // places the whole file: applied after its node transforms
 };
 
 // Appends the file's content to `scene`. Throws Error naming what is wrong.

@@ -51,7 +51,7 @@ void RenderJob::preprocess_and_render() {
   integrator_->prepare_textures(*scene_, settings_);
   integrator_->prepare_lights(*scene_, settings_, *pre_);
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
-  Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
+  Camera camera(render_camera(*scene_, settings_), settings_.width, settings_.height);
   // The pixels where the seen emission varies get camera.edge_paths paths per sample.
   std::vector<uint8_t> edges;
   RayCounter edge_rays;  // counted once rendering ends: the first pass's rays set the refresh interval

@@ -20,7 +20,7 @@ double furnace(float albedo, int max_depth, double& min_px, double& max_px) {
   Device d;
   Scene s(d);
   int m = diffuse(d, s, albedo, 1.0f);
-  s.attach_mesh(mesh(d, box(-1, -1, -1, 1, 1, 1), m));
+  s.attach(mesh(d, box(-1, -1, -1, 1, 1, 1), m));
   const float eye[3] = {0.1f, 0.2f, 0.3f}, at[3] = {0.5f, -0.3f, -1};
   s.set_camera(look_at(d, eye, at, 1.2f));
   s.commit();
@@ -85,10 +85,10 @@ TEST(Analytic, PlaneUnderDiskLight) {
   Device d;
   Scene s(d);
   const float rho = 0.5f, L = 10, R = 0.5f, h = 1;
-  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
-  Object disk = new_light(d, "disk");
+  s.attach(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  Light disk = new_light(d, "disk");
   disk.set("position", 0, h, 0).set("direction", 0, -1, 0).set("size_x", 2 * R).set("size_y", 2 * R).set("strength", L).commit();
-  s.attach_light(disk);
+  s.attach(disk);
   // E = pi L sin^2(theta), sin^2(theta) = R^2 / (R^2 + h^2); L_o = rho / pi * E
   double expected = rho * L * R * R / (R * R + h * h);
   EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
@@ -113,12 +113,12 @@ TEST(Analytic, PlaneUnderEmissiveRectangle) {
   Device d;
   Scene s(d);
   const float rho = 0.7f, L = 5, a = 0.8f, b = 0.4f, h = 0.6f;
-  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  s.attach(mesh(d, floor_plane(), diffuse(d, s, rho)));
   int lamp = diffuse(d, s, 0.0f, L);
   Geometry g;
   const float q[12] = {-a / 2, h, -b / 2, a / 2, h, -b / 2, a / 2, h, b / 2, -a / 2, h, b / 2};
   g.quad(q);
-  s.attach_mesh(mesh(d, g, lamp));
+  s.attach(mesh(d, g, lamp));
   // E = pi L F at the point below the centre.
   double expected = rho / M_PI * (M_PI * L * rectangle_form_factor(-a / 2, a / 2, -b / 2, b / 2, h));
   EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
@@ -145,8 +145,8 @@ TEST(Analytic, CeilingBesideTheBackOfAHangingLamp) {
   const float lamp_quad[12] = {-half, 1 - h, -half, half, 1 - h, -half, half, 1 - h, half, -half, 1 - h, half};
   c.quad(ceiling_quad);
   l.quad(lamp_quad);
-  s.attach_mesh(mesh(d, c, ceiling));
-  s.attach_mesh(mesh(d, l, lamp));
+  s.attach(mesh(d, c, ceiling));
+  s.attach(mesh(d, l, lamp));
   // Straight up from 10 cm below: the image is the ceiling square of half
   // width w = 0.1 tan(fov / 2) around (0.13, 1, 0), the lamp out of view.
   const float cx = 0.13f, fov = 0.3f;
@@ -193,10 +193,10 @@ TEST(Analytic, SunOnAPlane) {
   Device d;
   Scene s(d);
   const float rho = 0.6f, E = 3;
-  s.attach_mesh(mesh(d, floor_plane(), diffuse(d, s, rho)));
-  Object sun = new_light(d, "sun");
+  s.attach(mesh(d, floor_plane(), diffuse(d, s, rho)));
+  Light sun = new_light(d, "sun");
   sun.set("direction", 0, -1, 0).set("strength", E).set("angle", 0.00918f).commit();
-  s.attach_light(sun);
+  s.attach(sun);
   double expected = rho / M_PI * E;  // the cone's cosine falloff is 1 - 5e-6
   EXPECT_NEAR(plane_radiance(d, s), expected, 0.01 * expected);
 }
@@ -208,11 +208,11 @@ TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
   Device d;
   Scene s(d);
   int wall = diffuse(d, s, 0.0f, 1.0f);
-  Object glass = new_material(d, "glass");
+  Material glass = new_material(d, "glass");
   glass.set("base_color", 1.0f, 1.0f, 1.0f).set("ior", 1.5f).commit();
-  int g = s.attach_material(glass);
-  s.attach_mesh(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
-  s.attach_mesh(mesh(d, sphere(0, 0, 0, 0.7f), g));
+  int g = s.attach(glass);
+  s.attach(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
+  s.attach(mesh(d, sphere(0, 0, 0, 0.7f), g));
   const float eye[3] = {0.05f, 0.1f, 1.9f}, at[3] = {0, 0, 0};
   s.set_camera(look_at(d, eye, at, 0.9f));
   s.commit();

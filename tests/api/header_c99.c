@@ -3,7 +3,7 @@
 
 int lantern_header_is_c99(void) {
   LTNProgress p;
-  LTNStatistics s;
+  LTNStatisticInfo s;
   LTNSceneInfo i;
   LTNParameterInfo q;
   (void)p;

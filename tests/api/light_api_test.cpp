@@ -45,12 +45,12 @@ struct TwoRooms {
     wall_x(4, 0, kDoorZ0, 0, 2.5f);     // the dividing wall, left of the door
     wall_x(4, kDoorZ1, 4, 0, 2.5f);     // right of the door
     wall_x(4, kDoorZ0, kDoorZ1, kDoorY, 2.5f);  // above it
-    s.attach_mesh(mesh(d, g, white));
+    s.attach(mesh(d, g, white));
     for (const auto& l : lamps) {
-      Object light = new_light(d, "rect");
+      Light light = new_light(d, "rect");
       light.set("position", l[0], kLampY, l[1]).set("direction", 0, -1, 0).set("up", 0, 0, 1);
       light.set("size_x", 2 * kHalf).set("size_y", 2 * kHalf).set("strength", 20.0f).commit();
-      s.attach_light(light);
+      s.attach(light);
     }
     const float eye[3] = {0.5f, 1.6f, 0.5f}, at[3] = {4, 0.5f, 2};
     s.set_camera(look_at(d, eye, at, 1.2f));
@@ -118,12 +118,11 @@ TEST(LightIds, TwoRoomsQueryFindsTheRoomsLampsAndThoseSeenThroughTheDoor) {
     }
   }
   EXPECT_GE(through_door, 1) << "the scene must test a lamp seen through the door";
-  LTNStatistics st = r.statistics();
-  EXPECT_STREQ(st.light_sampler, "photon");
-  EXPECT_GT(st.light_id_photons, 100000u);
-  EXPECT_GT(st.light_query_radius, 0.0f);
-  EXPECT_GT(st.average_lights_on, 0.5);
-  EXPECT_LE(st.average_lights_on, 5.0);
+  EXPECT_EQ(r.stat_string("light_sampler"), "photon");
+  EXPECT_GT(r.stat_int("light_id_photons"), 100000);
+  EXPECT_GT(r.stat_float("light_query_radius"), 0.0);
+  EXPECT_GT(r.stat_float("average_lights_on"), 0.5);
+  EXPECT_LE(r.stat_float("average_lights_on"), 5.0);
 }
 
 // Light-id sets live at sites, a few per grid cell (LightIdMap). The
@@ -228,13 +227,13 @@ TEST(LightIds, EveryLightTypeRendersTheSameWithPhotonGuidedAsWithPower) {
   const float floor_q[12] = {-4, 0, -4, -4, 0, 4, 4, 0, 4, 4, 0, -4};
   g.quad(floor_q);
   Geometry b = box(-0.5f, 0, -0.5f, 0.5f, 1, 0.5f);
-  s.attach_mesh(mesh(d, g, grey));
-  s.attach_mesh(mesh(d, b, grey));
+  s.attach(mesh(d, g, grey));
+  s.attach(mesh(d, b, grey));
   auto add = [&](const char* kind, auto&& configure) {
-    Object l = new_light(d, kind);
+    Light l = new_light(d, kind);
     configure(l);
     l.commit();
-    s.attach_light(l);
+    s.attach(l);
   };
   add("point", [](Object& l) { l.set("position", -2, 2, 1).set("strength", 3.0f); });
   add("spot", [](Object& l) {
@@ -257,7 +256,7 @@ TEST(LightIds, EveryLightTypeRendersTheSameWithPhotonGuidedAsWithPower) {
     ImageStats st = stats(r.framebuffer());
     for (int c = 0; c < 3; ++c) mean[k][c] = st.mean[c];
     if (k == 1) {
-      EXPECT_GT(r.statistics().average_lights_on, 1.0) << "the photons found the lamps";
+      EXPECT_GT(r.stat_float("average_lights_on"), 1.0) << "the photons found the lamps";
       // A floor point every lamp reaches: each type's photons carry its id
       // (ids in attach order: point 0, spot 1, rect 2, disk 3, sun 4).
       const float p[3] = {2.0f, 0, 0.6f}, up[3] = {0, 1, 0};

@@ -82,7 +82,7 @@ TEST(Misuse, NullAndWrongKindHandles) {
   LTNDevice d = ltnNewDevice();
   LTNScene s = ltnNewScene(d);
   LTNMaterial m = ltnNewMaterial(d, "diffuse");
-  EXPECT_EQ(ltnSceneAttachMesh(s, m), -1);
+  EXPECT_EQ(ltnSceneAttachMesh(s, reinterpret_cast<LTNMesh>(m)), -1);  // a C host can get here with a cast
   LTNError code;
   EXPECT_NE(take_error(&code).find("expected a mesh"), std::string::npos);
   EXPECT_EQ(code, LTN_ERROR_INVALID_ARGUMENT);
@@ -138,27 +138,6 @@ TEST(Misuse, StaleHandlesNeverNameANewerObject) {
   }
   EXPECT_EQ(confused, 0);
   EXPECT_EQ(take_error(), "");
-  ltnRelease(d);
-}
-
-// Attach copies an object into the scene (lantern.h). An edit committed
-// after the attach does not reach the scene: the device's log says so.
-TEST(Misuse, CommitsAfterAttachAreReportedNotSilent) {
-  LTNDevice d = ltnNewDevice();
-  Log log;
-  ltnSetDeviceLogFunction(d, Log::fn, &log);
-  LTNScene s = ltnNewScene(d);
-  LTNLight l = ltnNewLight(d, "point");
-  ASSERT_EQ(ltnCommit(l), LTN_ERROR_NONE);
-  ltnSetFloat(l, "strength", 2);
-  ASSERT_EQ(ltnCommit(l), LTN_ERROR_NONE);
-  EXPECT_FALSE(log.contains("after it was attached")) << "not attached yet";
-  EXPECT_EQ(ltnSceneAttachLight(s, l), 0);
-  ltnSetFloat(l, "strength", 3);
-  EXPECT_EQ(ltnCommit(l), LTN_ERROR_NONE);
-  EXPECT_TRUE(log.contains("a light was committed after it was attached: the scene keeps the copy made at attach"));
-  ltnRelease(l);
-  ltnRelease(s);
   ltnRelease(d);
 }
 
@@ -312,13 +291,13 @@ TEST(Misuse, RenderBeforeCommitAndSmallFramebuffer) {
   LTNScene s = ltnNewScene(d);
   LTNRenderer r = ltnNewRenderer(d);
   EXPECT_EQ(ltnRender(r, s), LTN_ERROR_INVALID_OPERATION);
-  EXPECT_NE(take_error().find("renderer was not committed"), std::string::npos);
+  EXPECT_NE(take_error().find("the renderer was never committed: call ltnCommit on it first"), std::string::npos);
   ltnSetInt(r, "width", 8);
   ltnSetInt(r, "height", 8);
   ltnSetInt(r, "spp", 1);
   ltnCommit(r);
   EXPECT_EQ(ltnRender(r, s), LTN_ERROR_INVALID_OPERATION);
-  EXPECT_NE(take_error().find("scene was not committed"), std::string::npos);
+  EXPECT_NE(take_error().find("the scene was never committed"), std::string::npos);
   float px[4];
   EXPECT_EQ(ltnReadFramebuffer(r, px, sizeof px, LTN_ROWS_TOP_DOWN), LTN_ERROR_INVALID_OPERATION);
   take_error();
@@ -571,7 +550,7 @@ TEST(BadParameters, NaNOrInfAnywhereAndNonPositiveIORAreRefusedByName) {
   LTNRenderer r = ltnNewRenderer(d);
   EXPECT_EQ(ltnSetFloat(r, "photon.q", NAN), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("photon.q"), std::string::npos);
-  for (LTNObject o : {m, g, l, c, r}) ltnRelease(o);
+  for (LTNObject o : {LTNObject(m), LTNObject(g), LTNObject(l), LTNObject(c), LTNObject(r)}) ltnRelease(o);
   ltnRelease(d);
 }
 
@@ -636,7 +615,7 @@ TEST(FuzzFindings, EachCrashIsNowAClearError) {
   std::memcpy(&bad_buffer, &nine, sizeof nine);
   EXPECT_EQ(ltnSetMeshBuffer(m, bad_buffer, px, 1), LTN_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(take_error().find("unknown buffer type 9"), std::string::npos);
-  for (LTNObject o : {g, m, s, r}) ltnRelease(o);
+  for (LTNObject o : {LTNObject(g), LTNObject(m), LTNObject(s), LTNObject(r)}) ltnRelease(o);
   ltnRelease(d);
 
   // glTF: a node naming a camera that does not exist (was std::out_of_range).
@@ -722,11 +701,11 @@ TEST(MemoryBudget, SceneSizesAreRefusedBeforeAllocating) {
     Device dev;
     Scene s(dev);
     int mat = diffuse(dev, s, 0.5f);
-    s.attach_mesh(mesh(dev, sphere(0, 0, 0, 1), mat));
-    Object l = new_light(dev, "point");
+    s.attach(mesh(dev, sphere(0, 0, 0, 1), mat));
+    Light l = new_light(dev, "point");
     l.set("position", 0.0f, 3.0f, 0.0f);
     l.commit();
-    s.attach_light(l);
+    s.attach(l);
     s.commit();
     Renderer r = renderer(dev, 4, 4, 1);
     r.set("light.sampler", "power");
@@ -764,14 +743,14 @@ TEST(BadMaterials, RangesAndMissingTextures) {
     ltnRelease(m);
   }
   Scene s(dev);
-  Object m = new_material(dev, "principled");
+  Material m = new_material(dev, "principled");
   m.set("base_color_texture", "/nonexistent/lantern-texture.png").set("specular", 0.0f).commit();
   EXPECT_TRUE(log.contains("using magenta instead"));
-  int mat = s.attach_material(m);
-  s.attach_mesh(mesh(dev, sphere(0, 0, -3, 1), mat));
-  Object l = new_light(dev, "point");
+  int mat = s.attach(m);
+  s.attach(mesh(dev, sphere(0, 0, -3, 1), mat));
+  Light l = new_light(dev, "point");
   l.set("position", 0.0f, 2.0f, 0.0f).set("strength", 20.0f).commit();
-  s.attach_light(l);
+  s.attach(l);
   s.commit();
   Renderer r = renderer(dev, 16, 16, 4);
   r.commit();

@@ -46,13 +46,13 @@ TEST(PhotonScene, NoDiffuseSurfaceWarnsAndRenders) {
   Log log;
   ltnSetDeviceLogFunction(d.get(), Log::fn, &log);
   Scene s(d);
-  Object glass = new_material(d, "glass");
+  Material glass = new_material(d, "glass");
   glass.commit();
-  int g = s.attach_material(glass);
-  s.attach_mesh(mesh(d, sphere(0, 0, 0, 0.5f, 8, 16), g));
-  Object light = new_light(d, "point");
+  int g = s.attach(glass);
+  s.attach(mesh(d, sphere(0, 0, 0, 0.5f, 8, 16), g));
+  Light light = new_light(d, "point");
   light.set("position", 0, 2, 0).set("strength", 1.0f).commit();
-  s.attach_light(light);
+  s.attach(light);
   const float eye[3] = {0, 0, 3}, at[3] = {0, 0, 0};
   s.set_camera(look_at(d, eye, at, 0.8f));
   s.commit();
@@ -75,12 +75,12 @@ TEST(PhotonRender, IsTheDefaultIntegrator) {
   Renderer unnamed(d);
   unnamed.set("width", 16).set("height", 12).set("spp", 1).set("photon.count", 5000).commit();
   unnamed.render(s);
-  EXPECT_EQ(unnamed.statistics().photons_traced, 5000u);
-  EXPECT_GT(unnamed.statistics().caustic_photons, 0u);
+  EXPECT_EQ(unnamed.stat_int("photons_traced"), 5000);
+  EXPECT_GT(unnamed.stat_int("caustic_photons"), 0);
   Renderer path(d);
   path.set("integrator", "path").set("width", 16).set("height", 12).set("spp", 1).set("photon.count", 5000).commit();
   path.render(s);
-  EXPECT_EQ(path.statistics().photons_traced, 0u);
+  EXPECT_EQ(path.stat_int("photons_traced"), 0);
 }
 
 TEST(PhotonRender, StatisticsDeterminismAndTopView) {
@@ -96,13 +96,12 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
     r.set("photon.count", 20000).set("photon.gather_rays", 4).set("photon.retrace_spp", 1).commit();
     r.render(s);
     img[i] = r.framebuffer();
-    LTNStatistics st = r.statistics();
-    EXPECT_EQ(st.photons_traced, 2 * 20000u);
-    EXPECT_GT(st.global_photons, 0u);
-    EXPECT_GT(st.caustic_photons, 0u);
-    EXPECT_EQ(st.photon_record_bytes, 24u);
-    EXPECT_GT(st.photon_map_bytes, (st.global_photons + st.caustic_photons) * 24);
-    EXPECT_GT(st.importons, 0u);
+    EXPECT_EQ(r.stat_int("photons_traced"), 2 * 20000);
+    EXPECT_GT(r.stat_int("global_photons"), 0);
+    EXPECT_GT(r.stat_int("caustic_photons"), 0);
+    EXPECT_EQ(r.stat_int("photon_record_bytes"), 24);
+    EXPECT_GT(r.stat_int("photon_map_bytes"), (r.stat_int("global_photons") + r.stat_int("caustic_photons")) * 24);
+    EXPECT_GT(r.stat_int("importons"), 0);
     if (i == 0) {
       std::string path = ::testing::TempDir() + "/topview.png";
       r.write_image(::testing::TempDir() + "/photon.png");
@@ -111,7 +110,7 @@ TEST(PhotonRender, StatisticsDeterminismAndTopView) {
       size_t count = 0;
       std::vector<float> xyz(30);
       ASSERT_EQ(ltnReadPhotons(r.get(), LTN_PHOTON_MAP_CAUSTIC, xyz.data(), 10, &count), LTN_ERROR_NONE);
-      EXPECT_EQ(count, st.caustic_photons);
+      EXPECT_EQ(int64_t(count), r.stat_int("caustic_photons"));
       EXPECT_LT(xyz[1], 2.0f);  // inside the box
     }
   }
@@ -143,7 +142,7 @@ RetraceRender render_retraced(Device& d, Scene& s, int spp, int retrace_spp, con
   r.set("photon.visualize", true).set("photon.importance", false).set("photon.count", count);
   r.set("photon.retrace_spp", retrace_spp).set("photon.retrace_maps", maps).commit();
   r.render(s);
-  return {r.framebuffer(), r.statistics().photons_traced, r.statistics().global_photons};
+  return {r.framebuffer(), uint64_t(r.stat_int("photons_traced")), uint64_t(r.stat_int("global_photons"))};
 }
 // Squared error against `ref`, the lamp left out (its edge's noise is the pixel filter's).
 double squared_error(const std::vector<float>& img, const std::vector<float>& ref) {
@@ -192,7 +191,7 @@ TEST(PhotonRender, AutomaticRetraceIsTheSameAtAnyThreadCount) {
     r.set("photon.count", 20000).commit();
     r.render(s);
     img[i] = r.framebuffer();
-    traced[i] = r.statistics().photons_traced;
+    traced[i] = uint64_t(r.stat_int("photons_traced"));
   }
   EXPECT_GT(traced[0], 20000u) << "no caustic set was retraced";
   EXPECT_EQ(traced[0], traced[1]);

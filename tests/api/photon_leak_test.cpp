@@ -108,7 +108,7 @@ void expect_no_leak(const Device& d, const Scene& s, int path_spp, int photon_sp
                                << (worst >= 0 ? path.mean[size_t(worst)] : 0);
 }
 
-void attach(const Device& d, Scene& s, const Geometry& g, int material) { s.attach_mesh(mesh(d, g, material)); }
+void attach(const Device& d, Scene& s, const Geometry& g, int material) { s.attach(mesh(d, g, material)); }
 
 Geometry quad(float x0, float y0, float z0, float x1, float y1, float z1, float x2, float y2, float z2, float x3, float y3,
               float z3) {
@@ -130,9 +130,9 @@ void room(const Device& d, Scene& s, float sx, float sy, float sz, int material)
 }
 
 void point_lamp(const Device& d, Scene& s, float x, float y, float z, float strength) {
-  Object l = new_light(d, "point");
+  Light l = new_light(d, "point");
   l.set("position", x, y, z).set("strength", strength).commit();
-  s.attach_light(l);
+  s.attach(l);
 }
 
 // What the three scenes share: a closed room of white walls, lamps, and the

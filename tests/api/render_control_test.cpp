@@ -72,12 +72,12 @@ TEST(RenderControl, TimeLimitStopsTheRender) {
   auto t0 = Clock::now();
   r.render(s);
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  LTNStatistics st = r.statistics();
-  double total = st.preprocess_seconds + st.render_seconds;  // the limit covers both
-  std::printf("time limit 0.5 s: rendered %.3f s, %d spp\n", total, st.spp_done);
+  double total = r.stat_float("preprocess_seconds") + r.stat_float("render_seconds");  // the limit covers both
+  const int64_t spp_done = r.stat_int("spp_done");
+  std::printf("time limit 0.5 s: rendered %.3f s, %d spp\n", total, int(spp_done));
   EXPECT_GE(total, 0.5);
   EXPECT_LT(seconds, 2.0);
-  EXPECT_GT(st.spp_done, 0);
+  EXPECT_GT(spp_done, 0);
   EXPECT_EQ(r.progress().phase, LTN_PHASE_DONE);
   EXPECT_EQ(r.progress().fraction, 1.0);
 }
@@ -87,12 +87,11 @@ TEST(RenderControl, StatisticsCountWhatHappened) {
   Scene s = cornell(d);
   Renderer r = renderer(d, 32, 24, 4);
   r.render(s);
-  LTNStatistics st = r.statistics();
-  EXPECT_EQ(st.samples, 32u * 24u * 4u);
-  EXPECT_EQ(st.spp_done, 4);
-  EXPECT_GE(st.rays, st.samples) << "at least one camera ray per sample";
-  EXPECT_GT(st.peak_memory_bytes, 0u);
-  EXPECT_EQ(st.invalid_samples, 0u);
+  EXPECT_EQ(r.stat_int("samples"), 32 * 24 * 4);
+  EXPECT_EQ(r.stat_int("spp_done"), 4);
+  EXPECT_GE(r.stat_int("rays"), r.stat_int("samples")) << "at least one camera ray per sample";
+  EXPECT_GT(r.stat_int("peak_memory_bytes"), 0);
+  EXPECT_EQ(r.stat_int("invalid_samples"), 0);
   LTNSceneInfo info = s.info();
   EXPECT_EQ(info.lights_mesh, 1u);
   EXPECT_GT(info.triangles, 4000u);
@@ -237,7 +236,7 @@ TEST(RenderControl, CancelIsAnOutcomeNotAPendingError) {
     outcome = r.render(s);
     pending = take_error();
     try {
-      r.statistics();  // throws if anything were pending
+      r.stat_int("samples");  // throws if anything were pending
     } catch (const std::exception& e) {
       pending = e.what();
     }

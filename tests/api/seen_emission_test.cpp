@@ -18,11 +18,11 @@ void lamp_scene(Device& d, Scene& s) {
   Geometry floor;
   const float f[12] = {-5, 0, -5, -5, 0, 5, 5, 0, 5, 5, 0, -5};
   floor.quad(f);
-  s.attach_mesh(mesh(d, floor, diffuse(d, s, 0.5f)));
+  s.attach(mesh(d, floor, diffuse(d, s, 0.5f)));
   Geometry lamp;
   const float q[12] = {-0.3f, 1, -0.2f, 0.25f, 1, -0.35f, 0.35f, 1, 0.3f, -0.2f, 1, 0.25f};
   lamp.quad(q);
-  s.attach_mesh(mesh(d, lamp, diffuse(d, s, 0.0f, 10.0f)));
+  s.attach(mesh(d, lamp, diffuse(d, s, 0.0f, 10.0f)));
   const float eye[3] = {0.05f, 2.2f, 1.3f}, at[3] = {0, 1, 0};  // looking down: the lit floor behind the lamp
   s.set_camera(look_at(d, eye, at, 1.0f));
   s.commit();
@@ -35,7 +35,7 @@ std::vector<float> render(Device& d, Scene& s, const char* integrator, int spp, 
   r.set("seed", int64_t(seed)).set("camera.edge_paths", edge_paths).set("photon.count", 20000);
   r.commit();
   r.render(s);
-  EXPECT_EQ(r.statistics().photons_traced > 0, std::string(integrator) == "photon") << integrator;
+  EXPECT_EQ(r.stat_int("photons_traced") > 0, std::string(integrator) == "photon") << integrator;
   return r.framebuffer();
 }
 

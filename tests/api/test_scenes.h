@@ -50,8 +50,8 @@ inline Geometry sphere(float cx, float cy, float cz, float r, int rings = 32, in
   return g;
 }
 
-inline Object mesh(const Device& d, const Geometry& g, int material) {
-  Object m = new_mesh(d);
+inline Mesh mesh(const Device& d, const Geometry& g, int material) {
+  Mesh m = new_mesh(d);
   check(ltnSetMeshBuffer(m.get(), LTN_BUFFER_POSITION, g.positions.data(), g.positions.size() / 3));
   check(ltnSetMeshBuffer(m.get(), LTN_BUFFER_INDEX, g.indices.data(), g.indices.size() / 3));
   m.set("material", material);
@@ -60,13 +60,13 @@ inline Object mesh(const Device& d, const Geometry& g, int material) {
 }
 
 inline int diffuse(const Device& d, Scene& s, float albedo, float emission = 0) {
-  Object m = new_material(d, "diffuse");
+  Material m = new_material(d, "diffuse");
   m.set("base_color", albedo, albedo, albedo).set("emission", emission, emission, emission).commit();
-  return s.attach_material(m);
+  return s.attach(m);
 }
 
 // Camera at `eye` looking at `target` (+Y up unless looking along it).
-inline Object look_at(const Device& d, const float eye[3], const float target[3], float fov, float up_z = 0) {
+inline Camera look_at(const Device& d, const float eye[3], const float target[3], float fov, float up_z = 0) {
   float f[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
   float fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   for (float& v : f) v /= fl;
@@ -76,7 +76,7 @@ inline Object look_at(const Device& d, const float eye[3], const float target[3]
   for (float& v : r) v /= rl;
   float u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
   std::vector<float> m = {r[0], r[1], r[2], 0, u[0], u[1], u[2], 0, -f[0], -f[1], -f[2], 0, eye[0], eye[1], eye[2], 1};
-  Object c = new_camera(d, "perspective");
+  Camera c = new_camera(d, "perspective");
   c.set("transform", m).set("fov", fov).commit();
   return c;
 }

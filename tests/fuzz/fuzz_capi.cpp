@@ -162,9 +162,16 @@ void read_back(LTNRenderer renderer, LTNScene scene, Input& in) {
       break;
     }
     case 1: {
-      LTNStatistics s;
+      LTNStatisticInfo info;
       LTNProgress p;
-      ltnGetStatistics(renderer, &s);
+      int64_t i;
+      double f;
+      const char* text;
+      if (ltnGetStatisticInfo(in.byte() % 32, &info)) {
+        ltnGetStatisticInt(renderer, info.name, &i);
+        ltnGetStatisticFloat(renderer, info.name, &f);
+        ltnGetStatisticString(renderer, info.name, &text);
+      }
       ltnGetProgress(renderer, &p);
       break;
     }

@@ -66,36 +66,36 @@ const char* phase_label(LTNPhase p) {
   }
 }
 
-// The statistics as JSON, every field under its C API name.
-bool write_stats_json(const LTNStatistics& st, bool cancelled, const std::string& path) {
-  nlohmann::json j = {{"cancelled", cancelled},
-                      {"samples", st.samples},
-                      {"rays", st.rays},
-                      {"invalid_samples", st.invalid_samples},
-                      {"preprocess_seconds", st.preprocess_seconds},
-                      {"render_seconds", st.render_seconds},
-                      {"film_bytes", st.film_bytes},
-                      {"scene_bytes", st.scene_bytes},
-                      {"peak_memory_bytes", st.peak_memory_bytes},
-                      {"spp_done", st.spp_done},
-                      {"width", st.width},
-                      {"height", st.height},
-                      {"importons", st.importons},
-                      {"photons_traced", st.photons_traced},
-                      {"global_photons", st.global_photons},
-                      {"caustic_photons", st.caustic_photons},
-                      {"photon_map_bytes", st.photon_map_bytes},
-                      {"importon_map_bytes", st.importon_map_bytes},
-                      {"photon_record_bytes", st.photon_record_bytes},
-                      {"importance_scale", st.importance_scale},
-                      {"photon_trace_seconds", st.photon_trace_seconds},
-                      {"photon_build_seconds", st.photon_build_seconds},
-                      {"light_sampler", st.light_sampler},
-                      {"shading_points", st.shading_points},
-                      {"average_lights_on", st.average_lights_on},
-                      {"light_id_photons", st.light_id_photons},
-                      {"light_id_bytes", st.light_id_bytes},
-                      {"light_query_radius", st.light_query_radius}};
+// A finished render's statistics by name (lantern.h: ltnGetStatisticInfo).
+struct Stats {
+  LTNRenderer r;
+  int64_t i(const char* name) const {
+    int64_t v = 0;
+    ltnGetStatisticInt(r, name, &v);
+    return v;
+  }
+  unsigned long long u(const char* name) const { return (unsigned long long)i(name); }
+  double f(const char* name) const {
+    double v = 0;
+    ltnGetStatisticFloat(r, name, &v);
+    return v;
+  }
+  const char* s(const char* name) const {
+    const char* v = "";
+    ltnGetStatisticString(r, name, &v);
+    return v;
+  }
+};
+
+// Every statistic the library has, as JSON under its C API name.
+bool write_stats_json(const Stats& st, bool cancelled, const std::string& path) {
+  nlohmann::json j = {{"cancelled", cancelled}};
+  LTNStatisticInfo info;
+  for (int k = 0; ltnGetStatisticInfo(k, &info); ++k) {
+    if (info.type == LTN_TYPE_INT) j[info.name] = st.i(info.name);
+    else if (info.type == LTN_TYPE_FLOAT) j[info.name] = st.f(info.name);
+    else j[info.name] = st.s(info.name);
+  }
   std::ofstream f(path);
   f << j.dump(2) << "\n";
   return bool(f);
@@ -282,31 +282,31 @@ int run_render(const RenderOptions& o) {
   if (result != LTN_ERROR_NONE && result != LTN_ERROR_CANCELLED) return report("rendering failed");
   ltnGetError(nullptr);  // a cancel is not a failure: the partial image is written
   if (ltnWriteImage(r, o.output.c_str()) != LTN_ERROR_NONE) return report("could not save the render");
-  LTNStatistics st;
-  ltnGetStatistics(r, &st);
-  double mrays = st.render_seconds > 0 ? double(st.rays) / st.render_seconds * 1e-6 : 0;
+  const Stats st{r};
+  const double render_seconds = st.f("render_seconds"), preprocess_seconds = st.f("preprocess_seconds");
+  double mrays = render_seconds > 0 ? double(st.i("rays")) / render_seconds * 1e-6 : 0;
   // "render" is everything after the scene was loaded: preprocess (photons) + pixels.
   std::fprintf(stderr, "lantern: %s%d x %d, %d spp, render %.2f s, %.1f Mrays/s, peak memory %s -> %s\n",
-               result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", st.width, st.height, st.spp_done,
-               st.preprocess_seconds + st.render_seconds, mrays, human_bytes(double(st.peak_memory_bytes)).c_str(), o.output.c_str());
-  if (st.photons_traced)
-    std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%u B each, maps %s), %llu importons, "
+               result == LTN_ERROR_CANCELLED ? "CANCELLED (partial image): " : "", int(st.i("width")), int(st.i("height")),
+               int(st.i("spp_done")), preprocess_seconds + render_seconds, mrays, human_bytes(st.f("peak_memory_bytes")).c_str(),
+               o.output.c_str());
+  if (st.i("photons_traced"))
+    std::fprintf(stderr, "lantern: photons: %llu traced, %llu global + %llu caustic stored (%llu B each, maps %s), %llu importons, "
                  "preprocess %.2f s (tracing %.2f s, kd-trees %.2f s)\n",
-                 (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons,
-                 (unsigned long long)st.caustic_photons, st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(),
-                 (unsigned long long)st.importons, st.preprocess_seconds, st.photon_trace_seconds, st.photon_build_seconds);
-  if (st.light_id_photons)
+                 st.u("photons_traced"), st.u("global_photons"), st.u("caustic_photons"), st.u("photon_record_bytes"),
+                 human_bytes(st.f("photon_map_bytes")).c_str(), st.u("importons"), preprocess_seconds, st.f("photon_trace_seconds"),
+                 st.f("photon_build_seconds"));
+  if (st.i("light_id_photons"))
     std::fprintf(stderr, "lantern: direct light: light.sampler %s, %.2f lights in L_on per shading point on average, "
                  "%llu light-id photons (%s), query radius %.3g\n",
-                 st.light_sampler, st.average_lights_on, (unsigned long long)st.light_id_photons,
-                 human_bytes(double(st.light_id_bytes)).c_str(), st.light_query_radius);
+                 st.s("light_sampler"), st.f("average_lights_on"), st.u("light_id_photons"), human_bytes(st.f("light_id_bytes")).c_str(),
+                 st.f("light_query_radius"));
   else
-    std::fprintf(stderr, "lantern: direct light: light.sampler %s\n", st.light_sampler);
+    std::fprintf(stderr, "lantern: direct light: light.sampler %s\n", st.s("light_sampler"));
   if (!o.stats_json.empty() && !write_stats_json(st, result == LTN_ERROR_CANCELLED, o.stats_json))
     return report(("could not save the statistics to " + o.stats_json).c_str());
-  if (st.invalid_samples)
-    std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n",
-                 (unsigned long long)st.invalid_samples);
+  if (st.i("invalid_samples"))
+    std::fprintf(stderr, "lantern: warning: %llu samples were NaN/Inf/negative and were discarded\n", st.u("invalid_samples"));
   ltnRelease(r);
   ltnRelease(scene);
   ltnRelease(device);
@@ -330,11 +330,10 @@ int run_photons(const std::string& path, const std::string& out, int width, cons
   if (ltnCommit(r) != LTN_ERROR_NONE) return report("invalid settings");
   if (ltnRender(r, scene) != LTN_ERROR_NONE) return report("photon tracing failed");
   if (ltnWritePhotonTopView(r, out.c_str(), width) != LTN_ERROR_NONE) return report("could not save the top view");
-  LTNStatistics st;
-  ltnGetStatistics(r, &st);
-  std::fprintf(stderr, "lantern: %llu trajectories, %llu global + %llu caustic photons stored (%u B each, maps %s), %llu importons -> %s\n",
-               (unsigned long long)st.photons_traced, (unsigned long long)st.global_photons, (unsigned long long)st.caustic_photons,
-               st.photon_record_bytes, human_bytes(double(st.photon_map_bytes)).c_str(), (unsigned long long)st.importons, out.c_str());
+  const Stats st{r};
+  std::fprintf(stderr, "lantern: %llu trajectories, %llu global + %llu caustic photons stored (%llu B each, maps %s), %llu importons -> %s\n",
+               st.u("photons_traced"), st.u("global_photons"), st.u("caustic_photons"), st.u("photon_record_bytes"),
+               human_bytes(st.f("photon_map_bytes")).c_str(), st.u("importons"), out.c_str());
   ltnRelease(r);
   ltnRelease(scene);
   ltnRelease(device);

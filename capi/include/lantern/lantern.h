@@ -56,19 +56,24 @@ typedef enum LTNError {
   LTN_ERROR_UNKNOWN_PARAMETER = 9
 } LTNError;
 
-/* Every handle is an LTNObject; the typedefs document which kind a call wants.
- * A call given the wrong kind fails with LTN_ERROR_INVALID_ARGUMENT. A handle
- * is a name, not an address (never dereference it): a released handle stays
- * invalid for good, and a call given one fails with
- * LTN_ERROR_INVALID_OPERATION, whatever objects were made since. */
-typedef struct LTNObjectImpl* LTNObject;
-typedef LTNObject LTNDevice;
-typedef LTNObject LTNScene;
-typedef LTNObject LTNMesh;
-typedef LTNObject LTNMaterial;
-typedef LTNObject LTNLight;
-typedef LTNObject LTNCamera;
-typedef LTNObject LTNRenderer;
+/* Handles. Each kind of object has a C type of its own, so a compiler
+ * refuses a light where a scene is wanted (C++: an error; C: the
+ * incompatible-pointer-types diagnostic, an error from GCC 14). LTNObject is
+ * any handle, for the calls every kind shares (retain, release, set, get,
+ * commit); given the wrong kind at run time a call fails with
+ * LTN_ERROR_INVALID_ARGUMENT. A handle is a name, not an address (never
+ * dereference it). It names its object while any reference lives, the
+ * host's or a scene's (a scene holds what is attached to it); once the last
+ * is released the handle is invalid for good, and a call given it fails
+ * with LTN_ERROR_INVALID_OPERATION, whatever objects were made since. */
+typedef struct LTNDeviceTy* LTNDevice;
+typedef struct LTNSceneTy* LTNScene;
+typedef struct LTNMeshTy* LTNMesh;
+typedef struct LTNMaterialTy* LTNMaterial;
+typedef struct LTNLightTy* LTNLight;
+typedef struct LTNCameraTy* LTNCamera;
+typedef struct LTNRendererTy* LTNRenderer;
+typedef void* LTNObject;
 
 /* ---- version and errors ------------------------------------------------ */
 
@@ -108,7 +113,25 @@ LTN_API LTNError ltnSetFloat3(LTNObject object, const char* name, float x, float
 LTN_API LTNError ltnSetFloatArray(LTNObject object, const char* name, const float* values, size_t count);
 LTN_API LTNError ltnSetString(LTNObject object, const char* name, const char* value);
 LTN_API LTNError ltnSetBool(LTNObject object, const char* name, int value);
-/* Validates the parameters set so far and makes them take effect. */
+
+/* Reads back a parameter's value: what was last set, else the default
+ * (renderers and every scene-object kind; meshes' buffers are not
+ * parameters). Unknown names fail with LTN_ERROR_UNKNOWN_PARAMETER, a getter
+ * of another type with LTN_ERROR_INVALID_ARGUMENT (ltnGetFloat also reads an
+ * INT, ltnGetInt a BOOL). ltnGetFloatArray copies up to `capacity` floats
+ * (1, 3 or 16 of them) and sets *count to how many the value has.
+ * ltnGetString's text stays valid until the object's next set or release. */
+LTN_API LTNError ltnGetInt(LTNObject object, const char* name, int64_t* value);
+LTN_API LTNError ltnGetFloat(LTNObject object, const char* name, double* value);
+LTN_API LTNError ltnGetBool(LTNObject object, const char* name, int* value);
+LTN_API LTNError ltnGetFloatArray(LTNObject object, const char* name, float* values, size_t capacity, size_t* count);
+LTN_API LTNError ltnGetString(LTNObject object, const char* name, const char** value);
+
+/* Validates the parameters set so far and makes them take effect. One rule
+ * for every kind: an object with changes since its last ltnCommit (a set, a
+ * buffer, a loaded file, an attach) is refused wherever it is used (attach,
+ * a scene's commit, ltnRender) with LTN_ERROR_INVALID_OPERATION naming the
+ * change, so an edit never silently goes missing; commit it first. */
 LTN_API LTNError ltnCommit(LTNObject object);
 
 /* ---- device ---------------------------------------------------------------- */
@@ -133,22 +156,46 @@ LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* 
  *   +Y up, read as data), normal_strength (float, 1: scales the map's X and Y),
  *   alpha (float in [0, 1], 1), alpha_mode ("opaque", "mask": covered where
  *   alpha >= alpha_cutoff (0.5), "blend": a ray passes with probability
- *   1 - alpha). Textures read the mesh's UV buffer; a missing image warns
- *   (colour: magenta; normal map: none). */
+ *   1 - alpha), metallic_roughness_texture (string: image path, read as data,
+ *   as glTF packs it: G multiplies roughness, B metallic),
+ *   transmission_texture (string: image path, data: R multiplies
+ *   transmission). Each texture slot has its UV set (int 0: the mesh's UV
+ *   buffer, the default, 1: UV1): base_color_texture_uv, emission_texture_uv,
+ *   normal_texture_uv, metallic_roughness_texture_uv,
+ *   transmission_texture_uv. Images are read from files at commit (.png, .jpg, .exr,
+ *   .hdr, .tif, .tga, .bmp: what OpenImageIO reads), or given in memory by
+ *   ltnSetMaterialImage. A missing or unreadable file warns and renders
+ *   (colour slots: magenta; data slots: as if no texture). */
 LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind);
+
+typedef enum LTNColorSpace {
+  LTN_COLORSPACE_SRGB = 0,  /* Blender's "sRGB": decoded to linear after filtering, as Cycles does */
+  LTN_COLORSPACE_LINEAR = 1 /* Blender's "Linear Rec.709" / "Non-Color": used as given */
+} LTNColorSpace;
+/* Gives a texture slot (a "..._texture" parameter's name) an image from
+ * memory instead of a file: width x height pixels of `channels` floats each
+ * (1 grey, 2 grey and alpha, 3 RGB, 4 RGBA), rows in `order` (Blender's
+ * Image.pixels is LTN_ROWS_BOTTOM_UP). The pixels are copied at once; the
+ * slot's string parameter then reads "<memory>". Setting the slot's path
+ * again replaces the image. Takes effect at the material's commit. */
+typedef enum LTNRowOrder { LTN_ROWS_TOP_DOWN = 0, LTN_ROWS_BOTTOM_UP = 1 } LTNRowOrder;
+LTN_API LTNError ltnSetMaterialImage(LTNMaterial material, const char* slot, const float* pixels, int width, int height,
+                                     int channels, LTNRowOrder order, LTNColorSpace space);
 
 typedef enum LTNBufferType {
   LTN_BUFFER_POSITION = 0, /* float x3 per vertex */
   LTN_BUFFER_NORMAL = 1,   /* float x3 per vertex (optional) */
   LTN_BUFFER_UV = 2,       /* float x2 per vertex (optional); as glTF: u = 0 the image's left column, v = 0 its top row */
   LTN_BUFFER_INDEX = 3,    /* uint32 x3 per triangle */
-  LTN_BUFFER_MATERIAL = 4  /* uint32 per triangle: index into the scene's materials (optional) */
+  LTN_BUFFER_MATERIAL = 4, /* uint32 per triangle: index into the scene's materials (optional) */
+  LTN_BUFFER_UV1 = 5       /* float x2 per vertex (optional): the second UV set, read by textures whose X_uv is 1 */
 } LTNBufferType;
 
 /* Meshes: parameters transform (float[16], column-major object-to-world),
  * material (int: scene material index for all triangles without a MATERIAL buffer). */
 LTN_API LTNMesh ltnNewMesh(LTNDevice device);
-/* Copies `count` elements of the buffer's fixed format. */
+/* Copies `count` elements of the buffer's fixed format (the mesh then has
+ * changes to commit). */
 LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* data, size_t count);
 
 /* Lights: kind "point", "spot", "rect", "disk" or "sun". Parameters:
@@ -165,13 +212,19 @@ LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind);
  *   camera was made for, 0: unknown; `lantern` sizes images by it). */
 LTN_API LTNCamera ltnNewCamera(LTNDevice device, const char* kind);
 
-/* Scenes. Parameters: world_color (float3). Attach* copies a committed
- * object's state into the scene (an uncommitted or changed-since-commit
- * object is refused) and returns its index among the scene's objects of
- * that kind (materials: the index meshes refer to), or -1 on error. Edits
- * committed to the object afterwards do not reach the scene (the device's
- * log says so); attaching it again adds a second object. Light indices are
- * not light ids (ltnGetLightInfo): ids count emissive mesh primitives first. */
+/* Scenes. Parameters: world_color (float3). Objects are live: Attach*
+ * makes the scene hold a reference to a committed object (an uncommitted
+ * or changed-since-commit one is refused) and returns its index among the
+ * scene's objects of that kind (materials: the index meshes refer to), or
+ * -1 on error. The scene's ltnCommit reads each attached object's committed
+ * state, so an edit shows once the object and then the scene are committed;
+ * ltnRender refuses a scene one of whose objects has changed since the
+ * scene's commit. An object is attached to a scene at most once (again:
+ * LTN_ERROR_INVALID_OPERATION); releasing the host's handle leaves it in the
+ * scene. Light indices are not light ids (ltnGetLightInfo): ids count
+ * emissive mesh primitives first. The camera is live too (ltnSceneSetCamera
+ * replaces it). Not thread-safe against itself: commit a scene and its
+ * objects from one thread at a time. */
 LTN_API LTNScene ltnNewScene(LTNDevice device);
 LTN_API int ltnSceneAttachMaterial(LTNScene scene, LTNMaterial material);
 LTN_API int ltnSceneAttachMesh(LTNScene scene, LTNMesh mesh);
@@ -181,8 +234,13 @@ LTN_API LTNError ltnSceneSetCamera(LTNScene scene, LTNCamera camera);
  * node or camera name, replacing the scene's. With NULL or "" the file's first
  * camera is taken only if the scene has none yet (ltnSceneSetCamera or an
  * earlier load gave it one); a scene that then still has none gets a default
- * camera that frames it. ltnSceneSetCamera always replaces the camera. */
+ * camera that frames it. ltnSceneSetCamera always replaces the camera. The
+ * file's content is copied into the scene (it is not live). */
 LTN_API LTNError ltnSceneLoadGLTF(LTNScene scene, const char* path, const char* camera);
+/* The same with the whole file placed by `transform` (float[16],
+ * column-major, applied after the file's own node transforms: its meshes,
+ * lights and camera move with it). NULL is the identity. */
+LTN_API LTNError ltnSceneLoadGLTFTransformed(LTNScene scene, const char* path, const char* camera, const float transform[16]);
 
 typedef enum LTNLightKind {
   LTN_LIGHT_MESH = 0, LTN_LIGHT_POINT = 1, LTN_LIGHT_SPOT = 2, LTN_LIGHT_RECT = 3, LTN_LIGHT_DISK = 4, LTN_LIGHT_SUN = 5
@@ -222,6 +280,10 @@ LTN_API int ltnGetSceneExtension(LTNScene scene, int index, LTNExtensionInfo* in
 /* Renderers. Parameters (see ltnGetParameterInfo): integrator, width, height,
  * spp, time_limit, seed, threads, path.*, photon.* */
 LTN_API LTNRenderer ltnNewRenderer(LTNDevice device);
+/* Renders through `camera` (committed, live: its state at each ltnRender)
+ * instead of the scene's, so one scene serves several cameras; NULL goes back
+ * to the scene's camera. The renderer holds a reference to it. */
+LTN_API LTNError ltnRendererSetCamera(LTNRenderer renderer, LTNCamera camera);
 
 typedef enum LTNParameterType {
   LTN_TYPE_INT = 0, LTN_TYPE_FLOAT = 1, LTN_TYPE_STRING = 2, LTN_TYPE_BOOL = 3,
@@ -280,8 +342,15 @@ typedef struct LTNProgress {
   uint64_t samples;  /* pixel samples so far */
 } LTNProgress;
 LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress);
+/* Called on the rendering thread (ltnRender's caller, or ltnRenderAsync's
+ * background thread; never two calls at once) when the phase changes and
+ * after each pass over the image, with the progress then; return 0 to cancel
+ * the render (as ltnCancel), non-zero to go on. NULL removes it. It must not
+ * call Lantern on this renderer, except ltnGetProgress and
+ * ltnReadFramebuffer. Set between renders. */
+typedef int (*LTNProgressFunction)(void* user, const LTNProgress* progress);
+LTN_API LTNError ltnSetRendererProgressFunction(LTNRenderer renderer, LTNProgressFunction fn, void* user);
 
-typedef enum LTNRowOrder { LTN_ROWS_TOP_DOWN = 0, LTN_ROWS_BOTTOM_UP = 1 } LTNRowOrder;
 /* Copies the current image as RGBA float32 (linear); `size` must be at least
  * width * height * 4 * sizeof(float). Safe to call while rendering. */
 LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order);
@@ -298,30 +367,24 @@ LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path);
  * host's to check. Needs no device; the error is this thread's. */
 LTN_API LTNError ltnCheckImagePath(const char* path);
 
-typedef struct LTNStatistics {
-  uint64_t samples;          /* pixel samples */
-  uint64_t rays;             /* camera, bounce and shadow rays */
-  uint64_t invalid_samples;  /* NaN/Inf/negative samples discarded */
-  double preprocess_seconds, render_seconds;
-  uint64_t film_bytes, scene_bytes;
-  uint64_t peak_memory_bytes; /* the whole process's peak resident memory so far (getrusage), the host's included */
-  int spp_done;              /* complete passes over every pixel */
-  int width, height;
-  /* photon integrator (0 otherwise) */
-  uint64_t importons, photons_traced, global_photons, caustic_photons;
-  uint64_t photon_map_bytes;   /* both maps, kd-tree included */
-  uint64_t importon_map_bytes;
-  uint32_t photon_record_bytes; /* bytes per stored photon */
-  float importance_scale;      /* f of Keller-Wald 2.2 */
-  double photon_trace_seconds, photon_build_seconds; /* tracing photons; building their kd-trees */
-  /* direct light (every integrator) */
-  const char* light_sampler;   /* the light.sampler used (static string) */
-  uint64_t shading_points;     /* points where direct light was estimated */
-  double average_lights_on;    /* mean |L_on| per such point (photon samplers; 0 otherwise) */
-  uint64_t light_id_photons, light_id_bytes; /* the light-id photon map */
-  float light_query_radius;    /* its query radius (automatic or light.query_radius) */
-} LTNStatistics;
-LTN_API LTNError ltnGetStatistics(LTNRenderer renderer, LTNStatistics* stats);
+/* Statistics of the last (or running) render, by name, so new ones never
+ * change the ABI: ltnGetStatisticInfo enumerates them (index from 0; returns 0
+ * past the end, and 0 with LTN_ERROR_INVALID_ARGUMENT recorded when `info` is
+ * NULL); each has a type (LTN_TYPE_INT, LTN_TYPE_FLOAT or LTN_TYPE_STRING), a
+ * unit ("", "s", "bytes", "m") and a description. ltnGetStatisticFloat also
+ * reads INT statistics; a string stays valid while the library is loaded.
+ * Statistics of another integrator read 0. Before any render:
+ * LTN_ERROR_INVALID_OPERATION. */
+typedef struct LTNStatisticInfo {
+  const char* name;
+  LTNParameterType type;
+  const char* unit;
+  const char* description;
+} LTNStatisticInfo;
+LTN_API int ltnGetStatisticInfo(int index, LTNStatisticInfo* info);
+LTN_API LTNError ltnGetStatisticInt(LTNRenderer renderer, const char* name, int64_t* value);
+LTN_API LTNError ltnGetStatisticFloat(LTNRenderer renderer, const char* name, double* value);
+LTN_API LTNError ltnGetStatisticString(LTNRenderer renderer, const char* name, const char** value);
 
 /* ---- photon maps (integrator "photon") ------------------------------------ */
 

@@ -1,9 +1,13 @@
-// Header-only C++ wrapper over lantern.h: RAII handles and exceptions on the
-// host's side of the boundary (the library itself never throws across it).
+// Header-only C++ wrapper over lantern.h: RAII handles of one class per kind
+// (a light is not accepted where a scene is wanted), exceptions on the
+// host's side of the boundary (the library itself never throws across it),
+// and a wrapper for every C call (tests/api/wrapper_coverage_test.py checks).
 #pragma once
 #include <lantern/lantern.h>
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -29,24 +33,51 @@ inline void check(LTNError e = LTN_ERROR_NONE) {
   if (e != LTN_ERROR_NONE) throw Error(e, std::string("Lantern call failed: ") + ltnGetErrorName(e));
 }
 
+inline int version() { return ltnGetVersion(); }
+inline const char* error_name(LTNError code) { return ltnGetErrorName(code); }
+// Whether ltnWriteImage has a format for `path`; throws naming the extension if not.
+inline void check_image_path(const std::string& path) { check(ltnCheckImagePath(path.c_str())); }
+
+// Tables of parameters and statistics: every entry, in order.
+inline std::vector<LTNParameterInfo> parameter_info(const char* kind = "renderer") {
+  std::vector<LTNParameterInfo> out;
+  LTNParameterInfo p;
+  for (int i = 0; ltnGetObjectParameterInfo(kind, i, &p); ++i) out.push_back(p);
+  check();
+  return out;
+}
+inline std::vector<LTNParameterInfo> renderer_parameter_info() {
+  std::vector<LTNParameterInfo> out;
+  LTNParameterInfo p;
+  for (int i = 0; ltnGetParameterInfo(i, &p); ++i) out.push_back(p);
+  check();
+  return out;
+}
+inline std::vector<LTNStatisticInfo> statistic_info() {
+  std::vector<LTNStatisticInfo> out;
+  LTNStatisticInfo s;
+  for (int i = 0; ltnGetStatisticInfo(i, &s); ++i) out.push_back(s);
+  check();
+  return out;
+}
+
+// Any handle: a reference (retained on copy, released on destruction), its
+// named parameters and its commit.
 class Object {
  public:
   Object() = default;
   explicit Object(LTNObject h) : h_(h) {
     if (!h_) check();
   }
-  Object(const Object& o) : h_(o.h_) {
-    if (h_) ltnRetain(h_);
-  }
+  Object(const Object& o) : h_(o.h_) { ltnRetain(h_); }
   Object(Object&& o) noexcept : h_(std::exchange(o.h_, nullptr)) {}
   Object& operator=(Object o) {
     std::swap(h_, o.h_);
     return *this;
   }
-  ~Object() {
-    if (h_) ltnRelease(h_);
-  }
-  LTNObject get() const { return h_; }
+  ~Object() { ltnRelease(h_); }
+  LTNObject handle() const { return h_; }
+  explicit operator bool() const { return h_ != nullptr; }
 
   // Every integer type (int, unsigned, size_t, long long, ...): one overload,
   // so none is ambiguous; bool is a boolean, not an integer.
@@ -65,6 +96,35 @@ class Object {
   Object& set(const char* name, const std::vector<float>& v) { return call(ltnSetFloatArray(h_, name, v.data(), v.size())); }
   Object& commit() { return call(ltnCommit(h_)); }
 
+  // Read-back: what was set, else the default.
+  int64_t get_int(const char* name) const {
+    int64_t v = 0;
+    check(ltnGetInt(h_, name, &v));
+    return v;
+  }
+  double get_float(const char* name) const {
+    double v = 0;
+    check(ltnGetFloat(h_, name, &v));
+    return v;
+  }
+  bool get_bool(const char* name) const {
+    int v = 0;
+    check(ltnGetBool(h_, name, &v));
+    return v != 0;
+  }
+  std::vector<float> get_floats(const char* name) const {
+    std::vector<float> v(16);
+    size_t n = 0;
+    check(ltnGetFloatArray(h_, name, v.data(), v.size(), &n));
+    v.resize(n);
+    return v;
+  }
+  std::string get_string(const char* name) const {
+    const char* v = nullptr;
+    check(ltnGetString(h_, name, &v));
+    return v;
+  }
+
  protected:
   Object& call(LTNError e) {
     check(e);
@@ -73,32 +133,107 @@ class Object {
   LTNObject h_ = nullptr;
 };
 
-class Device : public Object {
+// A handle of one kind: get() gives the C type the kind's calls take, and
+// set() and commit() return the kind, so calls chain (m.set(...).set_image(...)).
+template <class H, class Self>
+class Typed : public Object {
  public:
-  Device() : Object(ltnNewDevice()) {}
+  Typed() = default;
+  explicit Typed(H h) : Object(h) {}
+  H get() const { return static_cast<H>(h_); }
+  template <class... A>
+  Self& set(A&&... a) {
+    Object::set(std::forward<A>(a)...);
+    return static_cast<Self&>(*this);
+  }
+  Self& commit() {
+    Object::commit();
+    return static_cast<Self&>(*this);
+  }
 };
 
-class Scene : public Object {
+class Device : public Typed<LTNDevice, Device> {
  public:
-  explicit Scene(const Device& d) : Object(ltnNewScene(d.get())) {}
-  Scene& load_gltf(const std::string& path, const std::string& camera = "") {
-    call(ltnSceneLoadGLTF(h_, path.c_str(), camera.c_str()));
+  Device() : Typed(ltnNewDevice()) {}
+  // Plain C callbacks: `user` must outlive the device.
+  void set_error_function(LTNErrorFunction fn, void* user) {
+    ltnSetDeviceErrorFunction(get(), fn, user);
+    check();
+  }
+  void set_log_function(LTNLogFunction fn, void* user) {
+    ltnSetDeviceLogFunction(get(), fn, user);
+    check();
+  }
+};
+
+class Material : public Typed<LTNMaterial, Material> {
+ public:
+  Material(const Device& d, const char* kind) : Typed(ltnNewMaterial(d.get(), kind)) {}
+  // An image from memory for a texture slot ("base_color_texture", ...).
+  Material& set_image(const char* slot, const float* pixels, int width, int height, int channels,
+                      LTNColorSpace space = LTN_COLORSPACE_SRGB, LTNRowOrder order = LTN_ROWS_TOP_DOWN) {
+    check(ltnSetMaterialImage(get(), slot, pixels, width, height, channels, order, space));
     return *this;
   }
-  int attach_material(const Object& m) { return attached(ltnSceneAttachMaterial(h_, m.get())); }
-  int attach_mesh(const Object& m) { return attached(ltnSceneAttachMesh(h_, m.get())); }
-  int attach_light(const Object& l) { return attached(ltnSceneAttachLight(h_, l.get())); }
-  void set_camera(const Object& c) { call(ltnSceneSetCamera(h_, c.get())); }
+};
+
+class Mesh : public Typed<LTNMesh, Mesh> {
+ public:
+  explicit Mesh(const Device& d) : Typed(ltnNewMesh(d.get())) {}
+  // `count` elements of the buffer's format (lantern.h: LTNBufferType).
+  Mesh& set_buffer(LTNBufferType type, const void* data, size_t count) {
+    check(ltnSetMeshBuffer(get(), type, data, count));
+    return *this;
+  }
+  Mesh& positions(const std::vector<float>& xyz) { return set_buffer(LTN_BUFFER_POSITION, xyz.data(), xyz.size() / 3); }
+  Mesh& normals(const std::vector<float>& xyz) { return set_buffer(LTN_BUFFER_NORMAL, xyz.data(), xyz.size() / 3); }
+  Mesh& uvs(const std::vector<float>& uv, int set = 0) { return set_buffer(set ? LTN_BUFFER_UV1 : LTN_BUFFER_UV, uv.data(), uv.size() / 2); }
+  Mesh& indices(const std::vector<uint32_t>& tri) { return set_buffer(LTN_BUFFER_INDEX, tri.data(), tri.size() / 3); }
+  Mesh& materials(const std::vector<uint32_t>& per_triangle) {
+    return set_buffer(LTN_BUFFER_MATERIAL, per_triangle.data(), per_triangle.size());
+  }
+};
+
+class Light : public Typed<LTNLight, Light> {
+ public:
+  Light(const Device& d, const char* kind) : Typed(ltnNewLight(d.get(), kind)) {}
+};
+
+class Camera : public Typed<LTNCamera, Camera> {
+ public:
+  Camera(const Device& d, const char* kind) : Typed(ltnNewCamera(d.get(), kind)) {}
+};
+
+class Scene : public Typed<LTNScene, Scene> {
+ public:
+  explicit Scene(const Device& d) : Typed(ltnNewScene(d.get())) {}
+  Scene& load_gltf(const std::string& path, const std::string& camera = "") {
+    call(ltnSceneLoadGLTF(get(), path.c_str(), camera.c_str()));
+    return *this;
+  }
+  Scene& load_gltf(const std::string& path, const std::string& camera, const float transform[16]) {
+    call(ltnSceneLoadGLTFTransformed(get(), path.c_str(), camera.c_str(), transform));
+    return *this;
+  }
+  int attach(const Material& m) { return attached(ltnSceneAttachMaterial(get(), m.get())); }
+  int attach(const Mesh& m) { return attached(ltnSceneAttachMesh(get(), m.get())); }
+  int attach(const Light& l) { return attached(ltnSceneAttachLight(get(), l.get())); }
+  void set_camera(const Camera& c) { call(ltnSceneSetCamera(get(), c.get())); }
   LTNSceneInfo info() const {
     LTNSceneInfo i;
-    check(ltnGetSceneInfo(h_, &i));
+    check(ltnGetSceneInfo(get(), &i));
+    return i;
+  }
+  LTNLightInfo light_info(uint32_t light_id) const {
+    LTNLightInfo i;
+    check(ltnGetLightInfo(get(), light_id, &i));
     return i;
   }
   // The glTF extensions the loaded files use, with whether Lantern honours each.
   std::vector<LTNExtensionInfo> extensions() const {
     std::vector<LTNExtensionInfo> out;
     LTNExtensionInfo e;
-    for (int k = 0; ltnGetSceneExtension(h_, k, &e); ++k) out.push_back(e);
+    for (int k = 0; ltnGetSceneExtension(get(), k, &e); ++k) out.push_back(e);
     check();
     return out;
   }
@@ -110,43 +245,87 @@ class Scene : public Object {
   }
 };
 
-class Renderer : public Object {
+class Renderer : public Typed<LTNRenderer, Renderer> {
  public:
-  explicit Renderer(const Device& d) : Object(ltnNewRenderer(d.get())) {}
+  explicit Renderer(const Device& d) : Typed(ltnNewRenderer(d.get())) {}
   // LTN_ERROR_NONE, or LTN_ERROR_CANCELLED when ltnCancel stopped it (an
   // outcome the host asked for, not thrown); any other error throws.
-  LTNError render(const Scene& s) { return outcome(ltnRender(h_, s.get())); }
-  void render_async(const Scene& s) { call(ltnRenderAsync(h_, s.get())); }
-  void cancel() { call(ltnCancel(h_)); }
-  LTNError wait() { return outcome(ltnWait(h_)); }
+  LTNError render(const Scene& s) { return outcome(ltnRender(get(), s.get())); }
+  void render_async(const Scene& s) { call(ltnRenderAsync(get(), s.get())); }
+  void cancel() { call(ltnCancel(get())); }
+  LTNError wait() { return outcome(ltnWait(get())); }
+  // A camera of its own instead of the scene's; none: back to the scene's.
+  void set_camera(const Camera& c) { call(ltnRendererSetCamera(get(), c.get())); }
+  void use_scene_camera() { call(ltnRendererSetCamera(get(), nullptr)); }
+  // Called on the rendering thread at each phase and pass; return false to
+  // cancel. The function lives as long as this wrapper (or a copy) does.
+  void on_progress(std::function<bool(const LTNProgress&)> fn) {
+    progress_ = fn ? std::make_shared<std::function<bool(const LTNProgress&)>>(std::move(fn)) : nullptr;
+    call(ltnSetRendererProgressFunction(get(), progress_ ? &Renderer::trampoline : nullptr, progress_.get()));
+  }
   LTNProgress progress() const {
     LTNProgress p;
-    check(ltnGetProgress(h_, &p));
+    check(ltnGetProgress(get(), &p));
     return p;
   }
-  LTNStatistics statistics() const {
-    LTNStatistics s;
-    check(ltnGetStatistics(h_, &s));
-    return s;
+  int64_t stat_int(const char* name) const {
+    int64_t v = 0;
+    check(ltnGetStatisticInt(get(), name, &v));
+    return v;
+  }
+  double stat_float(const char* name) const {
+    double v = 0;
+    check(ltnGetStatisticFloat(get(), name, &v));
+    return v;
+  }
+  std::string stat_string(const char* name) const {
+    const char* v = nullptr;
+    check(ltnGetStatisticString(get(), name, &v));
+    return v;
   }
   std::vector<float> framebuffer(LTNRowOrder order = LTN_ROWS_TOP_DOWN) const {
-    LTNStatistics s = statistics();
-    std::vector<float> px(size_t(s.width) * s.height * 4);
-    check(ltnReadFramebuffer(h_, px.data(), px.size() * sizeof(float), order));
+    std::vector<float> px(size_t(stat_int("width")) * size_t(stat_int("height")) * 4);
+    check(ltnReadFramebuffer(get(), px.data(), px.size() * sizeof(float), order));
     return px;
   }
-  void write_image(const std::string& path) { call(ltnWriteImage(h_, path.c_str())); }
+  void write_image(const std::string& path) { call(ltnWriteImage(get(), path.c_str())); }
+  // Stored photon positions (x, y, z each) of the last photon render.
+  std::vector<float> photons(LTNPhotonMap map) const {
+    size_t n = 0;
+    check(ltnReadPhotons(get(), map, nullptr, 0, &n));
+    std::vector<float> xyz(3 * n);
+    check(ltnReadPhotons(get(), map, xyz.data(), n, &n));
+    return xyz;
+  }
+  void write_photon_top_view(const std::string& path, int width) { call(ltnWritePhotonTopView(get(), path.c_str(), width)); }
+  // The light ids the light-id photons found around p on a surface facing n.
+  std::vector<uint32_t> query_lights(const float p[3], const float n[3]) const {
+    std::vector<uint32_t> ids(64);
+    size_t count = 0;
+    check(ltnQueryLights(get(), p, n, ids.data(), ids.size(), &count));
+    ids.resize(count);
+    return ids;
+  }
 
  private:
+  static int trampoline(void* user, const LTNProgress* p) {
+    try {
+      return (*static_cast<std::function<bool(const LTNProgress&)>*>(user))(*p) ? 1 : 0;
+    } catch (...) {
+      return 0;  // nothing may cross into the library: an exception cancels
+    }
+  }
   LTNError outcome(LTNError e) {
     if (e != LTN_ERROR_CANCELLED) check(e);
     return e;
   }
+  std::shared_ptr<std::function<bool(const LTNProgress&)>> progress_;
 };
 
-inline Object new_material(const Device& d, const char* kind) { return Object(ltnNewMaterial(d.get(), kind)); }
-inline Object new_light(const Device& d, const char* kind) { return Object(ltnNewLight(d.get(), kind)); }
-inline Object new_camera(const Device& d, const char* kind) { return Object(ltnNewCamera(d.get(), kind)); }
-inline Object new_mesh(const Device& d) { return Object(ltnNewMesh(d.get())); }
+// The old free-function spellings, kept for hosts written against 0.1.
+inline Material new_material(const Device& d, const char* kind) { return Material(d, kind); }
+inline Light new_light(const Device& d, const char* kind) { return Light(d, kind); }
+inline Camera new_camera(const Device& d, const char* kind) { return Camera(d, kind); }
+inline Mesh new_mesh(const Device& d) { return Mesh(d); }
 
 }  // namespace lantern_api
