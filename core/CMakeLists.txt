@@ -5,6 +5,7 @@ add_library(lantern_core STATIC
   util/memory.cpp
   util/number_text.cpp
   sample/distribution.cpp
+  sample/pixel_filter.cpp
   scene/camera.cpp
   scene/light.cpp
   scene/material_check.cpp

@@ -7,6 +7,7 @@
 
 #include "light/light_params.h"
 #include "photon/photon_params.h"
+#include "sample/pixel_filter.h"
 
 namespace lantern {
 
@@ -22,6 +23,10 @@ struct RenderSettings {
   int max_depth = 32;
   int rr_depth = 3;
   bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)
+  // A box of 1 pixel, not Blender's Blackman-Harris of 1.5: what Lantern has
+  // always rendered, and what the comparisons with Cycles set Cycles to.
+  PixelFilterType filter_type = PixelFilterType::Box;
+  float filter_width = 1.0f;  // pixels
   PhotonParams photon;
   LightParams light;
 };

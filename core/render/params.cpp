@@ -42,6 +42,13 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"texture.filter", ParamType::Bool, flag(d.texture_filter), 0, 1, "",
        "filter textures over a pixel's footprint from their MIP pyramids (max(1/8, 1/sqrt(spp)) pixels wide, as pbrt-v4); "
        "off: read full resolution bilinearly, as Cycles"},
+      {"filter_type", ParamType::String, pixel_filter_name(d.filter_type), 0, 0, pixel_filter_choices(),
+       "pixel filter, importance sampled as Cycles does (each sample's offset from the pixel centre is drawn from "
+       "the filter; every sample weighs 1): box, gaussian or blackman_harris, Blender's pixel_filter_type BOX, "
+       "GAUSSIAN, BLACKMAN_HARRIS in lower case (Blender's default is blackman_harris)"},
+      {"filter_width", ParamType::Float, num(d.filter_width), 0.01, 10, "",
+       "pixel filter width in pixels, as Cycles' filter_width: a box covers this width, a gaussian has sigma = "
+       "width / 4 and reaches 1.5 widths either side, blackman_harris reaches one width either side (Blender's default 1.5)"},
       {"camera.edge_paths", ParamType::Int, num(d.edge_paths), 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
        "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "

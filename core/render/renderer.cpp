@@ -52,6 +52,7 @@ void RenderJob::preprocess_and_render() {
   integrator_->prepare_lights(*scene_, settings_, *pre_);
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
   Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
+  const PixelFilter filter(settings_.filter_type, settings_.filter_width);  // its table, once per render
   // The pixels where the seen emission varies get camera.edge_paths paths per sample.
   std::vector<uint8_t> edges;
   RayCounter edge_rays;  // counted once rendering ends: the first pass's rays set the refresh interval
@@ -103,9 +104,9 @@ void RenderJob::preprocess_and_render() {
               for (int j = 0; j < sub; ++j) {
                 Sampler sampler(settings_.seed, uint32_t(x), uint32_t(y), uint32_t(s) * uint32_t(sub) + uint32_t(j),
                                 &seeds);
-                Vec2 jitter = sampler.next_2d();  // box filter, 1 pixel
+                const Vec2 offset = filter.offset(sampler.next_2d());  // from the pixel centre
                 Ray ray;
-                camera.generate(x + jitter.x, y + jitter.y, ray.o, ray.d);
+                camera.generate(x + 0.5f + offset.x, y + 0.5f + offset.y, ray.o, ray.d);
                 Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
                 if (!is_finite(L) || min_component(L) < 0) {
                   ++invalid;  // counted and reported; never allowed to poison a pixel

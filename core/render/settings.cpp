@@ -21,6 +21,8 @@ RenderSettings render_settings(const ParamSet& p) {
   s.max_depth = int(p.number("path.max_depth"));
   s.rr_depth = int(p.number("path.rr_depth"));
   s.texture_filter = p.number("texture.filter") != 0;
+  pixel_filter_from_name(p.text("filter_type"), s.filter_type);  // the table allows only names that exist
+  s.filter_width = float(p.number("filter_width"));
   PhotonParams& ph = s.photon;
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));
