@@ -27,6 +27,7 @@ add_library(lantern_core STATIC
   integrator/integrator.cpp
   integrator/path.cpp
   integrator/photon.cpp
+  render/border.cpp
   render/film.cpp
   render/memory_budget.cpp
   render/params.cpp

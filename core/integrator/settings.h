@@ -27,6 +27,11 @@ struct RenderSettings {
   // always rendered, and what the comparisons with Cycles set Cycles to.
   PixelFilterType filter_type = PixelFilterType::Box;
   float filter_width = 1.0f;  // pixels
+  // Blender's render border: fractions of the frame, y from its bottom
+  // (render/border.h turns them into pixels). Without crop the image keeps the
+  // frame's size and only the border is rendered.
+  bool use_border = false, use_crop_to_border = false;
+  float border_min_x = 0, border_max_x = 1, border_min_y = 0, border_max_y = 1;
   PhotonParams photon;
   LightParams light;
 };

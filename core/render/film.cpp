@@ -3,11 +3,17 @@
 namespace lantern {
 
 void Film::read_rgba(float* out, bool bottom_up) const {
+  const size_t stride = size_t(rendered_.width());
   for (int y = 0; y < height_; ++y) {
     int row = bottom_up ? height_ - 1 - y : y;
     for (int x = 0; x < width_; ++x) {
-      size_t i = size_t(y) * width_ + x;
       float* o = out + (size_t(row) * width_ + x) * 4;
+      const int fx = x + origin_x_, fy = y + origin_y_;  // in the frame
+      if (!rendered_.contains(fx, fy)) {
+        o[0] = o[1] = o[2] = o[3] = 0.0f;
+        continue;
+      }
+      size_t i = size_t(fy - rendered_.y0) * stride + size_t(fx - rendered_.x0);
       uint32_t n = count_[i];
       double inv = n ? 1.0 / n : 0.0;
       o[0] = float(sum_[3 * i] * inv);

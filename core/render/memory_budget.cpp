@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "render/border.h"
 #include "render/film.h"
 #include "integrator/settings.h"
 #include "util/error.h"
@@ -12,9 +13,12 @@ namespace lantern {
 std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
   const double pixels = double(s.width) * double(s.height);
   std::vector<MemoryItem> items;
-  // the film's sums and counts, and one RGBA float copy for a host's readback
+  // the film's sums and counts (the render border's pixels alone), and one
+  // RGBA float copy of the image a host reads back
+  const PixelRect border = border_pixels(s);
+  const double delivered = s.use_crop_to_border ? border.area() : pixels;
   items.push_back({"image of " + std::to_string(s.width) + " x " + std::to_string(s.height), "width and height",
-                   double(Film::bytes_for(1, 1)) * pixels + 16 * pixels});
+                   double(Film::bytes_for(1, 1)) * border.area() + 16 * delivered});
   if (s.integrator == "photon") {
     const PhotonParams& p = s.photon;
     // Planning figures, measured on the benchmark scenes and rounded up:

@@ -49,6 +49,17 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"filter_width", ParamType::Float, num(d.filter_width), 0.01, 10, "",
        "pixel filter width in pixels, as Cycles' filter_width: a box covers this width, a gaussian has sigma = "
        "width / 4 and reaches 1.5 widths either side, blackman_harris reaches one width either side (Blender's default 1.5)"},
+      {"use_border", ParamType::Bool, flag(d.use_border), 0, 1, "",
+       "render only the region border_min_x..border_max_x by border_min_y..border_max_y, as Blender's render "
+       "border (render.use_border); the pixels outside are 0, alpha 0"},
+      {"use_crop_to_border", ParamType::Bool, flag(d.use_crop_to_border), 0, 1, "",
+       "with use_border: the image is the border's size (Blender's render.use_crop_to_border); off: the frame's size"},
+      {"border_min_x", ParamType::Float, num(d.border_min_x), 0, 1, "", "render border's left edge, a fraction of the width"},
+      {"border_max_x", ParamType::Float, num(d.border_max_x), 0, 1, "", "render border's right edge, a fraction of the width"},
+      {"border_min_y", ParamType::Float, num(d.border_min_y), 0, 1, "",
+       "render border's lower edge, a fraction of the height measured from the image's bottom, as Blender"},
+      {"border_max_y", ParamType::Float, num(d.border_max_y), 0, 1, "",
+       "render border's upper edge, a fraction of the height measured from the image's bottom, as Blender"},
       {"camera.edge_paths", ParamType::Int, num(d.edge_paths), 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
        "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "

@@ -20,7 +20,9 @@ size_t peak_rss_bytes() {
 
 RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings)
     : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
-      film_(settings.width, settings.height) {  // render_settings checked that it fits the memory budget
+      area_(border_pixels(settings)),
+      film_(settings.width, settings.height, area_, settings.use_border && settings.use_crop_to_border) {
+  // render_settings checked the border and that the film fits the memory budget
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
   pre_->warn_user = &warnings_;
@@ -53,7 +55,10 @@ void RenderJob::preprocess_and_render() {
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
   Camera camera(scene_->camera_desc(), settings_.width, settings_.height);
   const PixelFilter filter(settings_.filter_type, settings_.filter_width);  // its table, once per render
-  // The pixels where the seen emission varies get camera.edge_paths paths per sample.
+  // The pixels where the seen emission varies get camera.edge_paths paths per
+  // sample. Found over the whole frame even with a render border: how many
+  // paths each gets depends on how many there are in the frame, and a
+  // border's pixels must be the full render's.
   std::vector<uint8_t> edges;
   RayCounter edge_rays;  // counted once rendering ends: the first pass's rays set the refresh interval
   int edge_paths = 1;
@@ -64,8 +69,11 @@ void RenderJob::preprocess_and_render() {
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
+  // Only the render border is traced (the whole frame without one). Pixels
+  // keep the frame's coordinates, and the sampler is keyed by them, so a
+  // border's pixels are those of the full render with the same seed.
   const int tile = 16;
-  const int tiles_x = (settings_.width + tile - 1) / tile, tiles_y = (settings_.height + tile - 1) / tile;
+  const int tiles_x = (area_.width() + tile - 1) / tile, tiles_y = (area_.height() + tile - 1) / tile;
   int done = 0;
   // Progressive passes: 1, 1, 2, 4, ... up to 16 samples per pixel each, so a
   // host sees the whole image early and a time limit stops close to on time.
@@ -75,6 +83,9 @@ void RenderJob::preprocess_and_render() {
   // photon maps), so which samples see which set depends on spp alone.
   int every = 0;  // refresh interval in samples per pixel, known after the first pass
   for (int pass = 0; !cancelled() && (pass == 0 || !out_of_time()) && (settings_.spp == 0 || done < settings_.spp); ++pass) {
+    // (With a render border the first pass traced only the border's rays, so
+    // an automatic interval follows the border's cost: its photon maps are
+    // then those of the full render only when photon.retrace_spp is set.)
     if (pass == 1) every = integrator_->refresh_interval(double(rays_.load()));
     if (every > 0 && done > 0 && done % every == 0) {
       refresh(uint32_t(done / every));
@@ -87,8 +98,8 @@ void RenderJob::preprocess_and_render() {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& r) {
       for (int t = r.begin(); t != r.end(); ++t) {
         if (cancelled() || (pass > 0 && out_of_time())) return;
-        int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-        int x1 = std::min(x0 + tile, settings_.width), y1 = std::min(y0 + tile, settings_.height);
+        int x0 = area_.x0 + (t % tiles_x) * tile, y0 = area_.y0 + (t / tiles_x) * tile;
+        int x1 = std::min(x0 + tile, area_.x1), y1 = std::min(y0 + tile, area_.y1);
         RayCounter counter;
         SeedCache seeds;  // per task: a pixel's samples share their dimensions' seeds
         uint64_t invalid = 0, samples = 0;
@@ -154,7 +165,7 @@ ProgressInfo RenderJob::progress() const {
   p.samples = samples_done_.load();
   if (p.phase == Phase::Idle) return p;
   p.elapsed = seconds_since(start_);
-  double pixels = double(settings_.width) * settings_.height;
+  double pixels = area_.area();
   double f_spp = settings_.spp > 0 ? p.samples / (pixels * settings_.spp) : 0;
   if (p.phase == Phase::Importons || p.phase == Phase::Photons || p.phase == Phase::Build || p.phase == Phase::LightIds) {
     uint64_t total = pre_->total.load();
@@ -181,7 +192,7 @@ RenderStats RenderJob::stats() const {
   s.invalid_samples = invalid_.load();
   s.preprocess_seconds = preprocess_seconds_.load();
   s.render_seconds = Phase(phase_.load()) == Phase::Render ? seconds_since(render_start_) : render_seconds_.load();
-  s.film_bytes = Film::bytes_for(settings_.width, settings_.height);
+  s.film_bytes = film_.bytes();
   s.scene_bytes = scene_->stats().bytes;
   s.peak_rss_bytes = peak_rss_bytes();
   s.spp_done = spp_done_.load();

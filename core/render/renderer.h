@@ -8,6 +8,7 @@
 #include <string>
 
 #include "integrator/integrator.h"
+#include "render/border.h"
 #include "render/film.h"
 #include "render/memory_budget.h"
 #include "render/settings.h"
@@ -60,6 +61,7 @@ class RenderJob {
   std::unique_ptr<Integrator> integrator_;
   Warnings warnings_;
   std::unique_ptr<PreprocessContext> pre_;
+  PixelRect area_;  // the pixels traced: the render border, or the whole frame
   Film film_;
   std::atomic<bool> cancel_{false};
   std::atomic<int> phase_{int(Phase::Idle)};

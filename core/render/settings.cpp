@@ -1,5 +1,6 @@
 #include "render/settings.h"
 
+#include "render/border.h"
 #include "render/memory_budget.h"
 
 #include <cmath>
@@ -23,6 +24,12 @@ RenderSettings render_settings(const ParamSet& p) {
   s.texture_filter = p.number("texture.filter") != 0;
   pixel_filter_from_name(p.text("filter_type"), s.filter_type);  // the table allows only names that exist
   s.filter_width = float(p.number("filter_width"));
+  s.use_border = p.number("use_border") != 0;
+  s.use_crop_to_border = p.number("use_crop_to_border") != 0;
+  s.border_min_x = float(p.number("border_min_x"));
+  s.border_max_x = float(p.number("border_max_x"));
+  s.border_min_y = float(p.number("border_min_y"));
+  s.border_max_y = float(p.number("border_max_y"));
   PhotonParams& ph = s.photon;
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));
@@ -61,6 +68,7 @@ RenderSettings render_settings(const ParamSet& p) {
     throw Error(ErrorCode::InvalidArgument, "photon.count = 0: the photon integrator needs photons (or use integrator path)");
   if (s.spp == 0 && s.time_limit <= 0)
     throw Error(ErrorCode::InvalidArgument, "spp = 0 means 'until the time limit', but time_limit is 0");
+  border_pixels(s);  // throws naming the border parameters that do not go together
   check_memory_budget(s);  // refused here, before anything is allocated
   return s;
 }
