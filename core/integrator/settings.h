@@ -32,6 +32,7 @@ struct RenderSettings {
   // frame's size and only the border is rendered.
   bool use_border = false, use_crop_to_border = false;
   float border_min_x = 0, border_max_x = 1, border_min_y = 0, border_max_y = 1;
+  float film_exposure = 1.0f;  // Cycles' film_exposure: a linear scale of the image (render/film.h)
   PhotonParams photon;
   LightParams light;
 };

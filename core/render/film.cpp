@@ -15,7 +15,7 @@ void Film::read_rgba(float* out, bool bottom_up) const {
       }
       size_t i = size_t(fy - rendered_.y0) * stride + size_t(fx - rendered_.x0);
       uint32_t n = count_[i];
-      double inv = n ? 1.0 / n : 0.0;
+      double inv = n ? exposure_ / n : 0.0;
       o[0] = float(sum_[3 * i] * inv);
       o[1] = float(sum_[3 * i + 1] * inv);
       o[2] = float(sum_[3 * i + 2] * inv);

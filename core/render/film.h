@@ -13,11 +13,13 @@ namespace lantern {
 
 class Film {
  public:
-  Film(int width, int height) : Film(width, height, PixelRect{0, 0, width, height}, false) {}
+  Film(int width, int height) : Film(width, height, PixelRect{0, 0, width, height}, false, 1.0f) {}
   // A frame_width x frame_height frame of which `rendered` is traced; with
   // `crop` the image is `rendered` alone, else the frame with zeros around it.
-  Film(int frame_width, int frame_height, PixelRect rendered, bool crop)
+  // `exposure` (Cycles' film_exposure) scales the colour the host reads.
+  Film(int frame_width, int frame_height, PixelRect rendered, bool crop, float exposure)
       : rendered_(rendered),
+        exposure_(exposure),
         origin_x_(crop ? rendered.x0 : 0),
         origin_y_(crop ? rendered.y0 : 0),
         width_(crop ? rendered.width() : frame_width),
@@ -37,15 +39,17 @@ class Film {
     sum_[3 * i + 2] += v.z;
     count_[i] += samples;
   }
-  // RGBA float32, width() x height(). Rendered pixels have alpha 1 (black
-  // while they have no sample); those outside the border are 0, alpha 0, as
-  // Blender leaves them.
+  // RGBA float32, width() x height(): the mean of each pixel's samples times
+  // the exposure (alpha is not scaled, as in Cycles). Rendered pixels have
+  // alpha 1 (black while they have no sample); those outside the border are
+  // 0, alpha 0, as Blender leaves them.
   void read_rgba(float* out, bool bottom_up) const;
   size_t bytes() const { return sum_.size() * sizeof(double) + count_.size() * sizeof(uint32_t); }
   static size_t bytes_for(int width, int height) { return size_t(width) * height * (3 * sizeof(double) + sizeof(uint32_t)); }
 
  private:
   PixelRect rendered_;
+  double exposure_;  // applied when read, so the sums stay the samples' own
   int origin_x_, origin_y_;  // the image's top-left pixel in the frame
   int width_, height_;
   std::vector<double> sum_;

@@ -60,6 +60,9 @@ const std::vector<ParamSpec>& renderer_param_specs() {
        "render border's lower edge, a fraction of the height measured from the image's bottom, as Blender"},
       {"border_max_y", ParamType::Float, num(d.border_max_y), 0, 1, "",
        "render border's upper edge, a fraction of the height measured from the image's bottom, as Blender"},
+      {"film_exposure", ParamType::Float, num(d.film_exposure), 0, 10, "",
+       "image brightness scale, as Cycles' film_exposure: the framebuffer's and written images' colours are "
+       "multiplied by it (alpha is not)"},
       {"camera.edge_paths", ParamType::Int, num(d.edge_paths), 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
        "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "

@@ -21,7 +21,8 @@ size_t peak_rss_bytes() {
 RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& settings, const Warnings& warnings)
     : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
       area_(border_pixels(settings)),
-      film_(settings.width, settings.height, area_, settings.use_border && settings.use_crop_to_border) {
+      film_(settings.width, settings.height, area_, settings.use_border && settings.use_crop_to_border,
+            settings.film_exposure) {
   // render_settings checked the border and that the film fits the memory budget
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };

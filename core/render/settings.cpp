@@ -30,6 +30,7 @@ RenderSettings render_settings(const ParamSet& p) {
   s.border_max_x = float(p.number("border_max_x"));
   s.border_min_y = float(p.number("border_min_y"));
   s.border_max_y = float(p.number("border_max_y"));
+  s.film_exposure = float(p.number("film_exposure"));
   PhotonParams& ph = s.photon;
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));
