@@ -30,10 +30,15 @@ struct PreprocessContext {
   std::atomic<uint64_t> done{0}, total{0};
   void (*warn_fn)(void*, const std::string&) = nullptr;
   void* warn_user = nullptr;
+  // Told of each phase change (the renderer's progress callback); called on
+  // the thread that calls set_phase.
+  void (*phase_fn)(void*) = nullptr;
+  void* phase_user = nullptr;
   void set_phase(Phase p, uint64_t work) {
     done = 0;
     total = work;
     phase = int(p);
+    if (phase_fn) phase_fn(phase_user);
   }
   void warn(const std::string& m) const {
     if (warn_fn) warn_fn(warn_user, m);

@@ -27,6 +27,16 @@ RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& s
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
   pre_->warn_user = &warnings_;
+  pre_->phase_fn = [](void* job) { static_cast<RenderJob*>(job)->report_progress(); };
+  pre_->phase_user = this;
+}
+
+// On run()'s thread only: a phase set elsewhere (none is today) is not
+// reported rather than reported from a worker, concurrently with itself.
+// The last call (done or cancelled) cannot stop anything: its answer is
+// ignored, so a finished render never reads as cancelled.
+void RenderJob::report_progress(bool last) {
+  if (progress_fn_ && std::this_thread::get_id() == run_thread_ && !progress_fn_(progress()) && !last) cancel();
 }
 
 double RenderJob::seconds_since(std::chrono::steady_clock::time_point t) const {
@@ -44,13 +54,15 @@ bool RenderJob::out_of_time() const {
 // asked for one thread gets one thread in every phase.
 void RenderJob::run() {
   int threads = settings_.threads > 0 ? settings_.threads : tbb::task_arena::automatic;
-  tbb::task_arena arena(threads);
+  tbb::task_arena arena(threads);  // one slot kept for this thread: execute() runs here
+  run_thread_ = std::this_thread::get_id();
   arena.execute([&] { preprocess_and_render(); });
 }
 
 void RenderJob::preprocess_and_render() {
   start_ = render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Preprocess);
+  report_progress();
   integrator_->prepare_textures(*scene_, settings_);
   integrator_->prepare_lights(*scene_, settings_, *pre_);
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
@@ -70,6 +82,7 @@ void RenderJob::preprocess_and_render() {
   preprocess_seconds_ = seconds_since(start_);
   render_start_ = std::chrono::steady_clock::now();
   phase_ = int(Phase::Render);
+  report_progress();
   // Only the render border is traced (the whole frame without one). Pixels
   // keep the frame's coordinates, and the sampler is keyed by them, so a
   // border's pixels are those of the full render with the same seed.
@@ -141,6 +154,7 @@ void RenderJob::preprocess_and_render() {
     if (!cancelled() && (pass == 0 || !out_of_time())) {
       done += n;
       spp_done_ = done;
+      report_progress();  // a pass is complete: the host may look, or stop here
     } else if (!cancelled() && settings_.time_limit > 0) {
       break;
     }
@@ -148,6 +162,7 @@ void RenderJob::preprocess_and_render() {
   rays_.fetch_add(edge_rays.rays, std::memory_order_relaxed);
   render_seconds_ = seconds_since(render_start_);
   phase_ = int(cancelled() ? Phase::Cancelled : Phase::Done);
+  report_progress(true);
 }
 
 // Between passes: the host keeps seeing the render phase (its progress is

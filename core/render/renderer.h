@@ -3,9 +3,11 @@
 #pragma once
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "integrator/integrator.h"
 #include "render/border.h"
@@ -42,6 +44,17 @@ class RenderJob {
   // Blocks until done, cancelled or the limits are reached. Throws Error.
   void run();
   void cancel() { cancel_.store(true, std::memory_order_relaxed); }
+  // A host's progress hook, set before run(). `fn` is called with progress()
+  // on the thread that calls run() (never on a TBB worker, never twice at
+  // once): at each phase change (preprocess, each step the integrator
+  // reports: light ids, importons, photons, build; render; done or
+  // cancelled) and after each completed pass over the image, so during the
+  // render phase `samples` only grows, and spp passes' worth of samples give
+  // at least one call each. Returning false cancels the render as cancel()
+  // does: the passes completed stay a valid image (the answer to the last
+  // call, done or cancelled, is ignored). It runs between passes,
+  // so a slow hook delays the render; an exception it throws leaves run().
+  void set_progress_callback(std::function<bool(const ProgressInfo&)> fn) { progress_fn_ = std::move(fn); }
   bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
   ProgressInfo progress() const;
   RenderStats stats() const;
@@ -54,6 +67,7 @@ class RenderJob {
   bool out_of_time() const;
   double seconds_since(std::chrono::steady_clock::time_point t) const;
   void refresh(uint32_t set);
+  void report_progress(bool last = false);
   void preprocess_and_render();
 
   std::shared_ptr<const Scene> scene_;
@@ -69,6 +83,8 @@ class RenderJob {
   std::atomic<int> spp_done_{0};
   std::chrono::steady_clock::time_point start_, render_start_;
   std::atomic<double> preprocess_seconds_{0}, render_seconds_{0};
+  std::function<bool(const ProgressInfo&)> progress_fn_;
+  std::thread::id run_thread_;  // the only thread progress_fn_ is called on
 };
 
 size_t peak_rss_bytes();
