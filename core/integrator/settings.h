@@ -8,6 +8,7 @@
 
 #include "light/light_params.h"
 #include "photon/photon_params.h"
+#include "sample/pixel_filter.h"
 #include "scene/scene_desc.h"
 
 namespace lantern {
@@ -24,6 +25,16 @@ struct RenderSettings {
   int max_depth = 32;
   int rr_depth = 3;
   bool texture_filter = true;  // texture footprints (Integrator::set_texture_footprint)
+  // A box of 1 pixel, not Blender's Blackman-Harris of 1.5: what Lantern has
+  // always rendered, and what the comparisons with Cycles set Cycles to.
+  PixelFilterType filter_type = PixelFilterType::Box;
+  float filter_width = 1.0f;  // pixels
+  // Blender's render border: fractions of the frame, y from its bottom
+  // (render/border.h turns them into pixels). Without crop the image keeps the
+  // frame's size and only the border is rendered.
+  bool use_border = false, use_crop_to_border = false;
+  float border_min_x = 0, border_max_x = 1, border_min_y = 0, border_max_y = 1;
+  float film_exposure = 1.0f;  // Cycles' film_exposure: a linear scale of the image (render/film.h)
   PhotonParams photon;
   LightParams light;
   std::optional<CameraDesc> camera;  // the host's camera for this render (ltnRendererSetCamera); none: the scene's
