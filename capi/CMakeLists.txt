@@ -21,3 +21,6 @@ endif()
 add_executable(cornell_c examples/cornell.c)
 set_target_properties(cornell_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
 target_link_libraries(cornell_c PRIVATE lantern)
+
+# install(): liblantern.so, its headers, the CMake package and lantern.pc.
+include(${PROJECT_SOURCE_DIR}/cmake/LanternPackage.cmake)

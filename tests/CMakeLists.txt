@@ -73,3 +73,11 @@ add_test(NAME blender_addon
                  ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)
 add_subdirectory(fuzz)
+
+# The installed package, as hosts use it: find_package(Lantern) builds
+# capi/examples, pkg-config builds a C file (tests/package/).
+add_test(NAME package_consumers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_consumers.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/package_consumers ${CMAKE_INSTALL_LIBDIR} ${PROJECT_VERSION}
+                 ${CMAKE_C_COMPILER} "${CMAKE_C_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
+set_tests_properties(package_consumers PROPERTIES TIMEOUT 300)
