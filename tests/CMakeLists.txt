@@ -81,3 +81,8 @@ add_test(NAME package_consumers
                  ${CMAKE_BINARY_DIR}/package_consumers ${CMAKE_INSTALL_LIBDIR} ${PROJECT_VERSION}
                  ${CMAKE_C_COMPILER} "${CMAKE_C_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(package_consumers PROPERTIES TIMEOUT 300)
+
+# The C ABI checker (tools/check_abi.py), on deliberately edited copies of lantern.h.
+add_test(NAME abi_check_selftest
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/check_abi_selftest.py
+                 ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h ${CMAKE_BINARY_DIR}/abi_check_selftest ${CMAKE_C_COMPILER})
