@@ -86,3 +86,9 @@ set_tests_properties(package_consumers PROPERTIES TIMEOUT 300)
 add_test(NAME abi_check_selftest
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/check_abi_selftest.py
                  ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h ${CMAKE_BINARY_DIR}/abi_check_selftest ${CMAKE_C_COMPILER})
+
+# The C ABI against the committed baseline capi/abi/lantern.abi: a change
+# needs the version bump docs/c-api-versioning.md asks for, then --update.
+add_test(NAME abi_baseline
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_abi.py --cc ${CMAKE_C_COMPILER}
+                 $<TARGET_FILE:lantern> ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h)
