@@ -74,3 +74,22 @@ add_test(NAME blender_addon
                  ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)
 add_subdirectory(fuzz)
+
+# The installed package, as hosts use it: find_package(Lantern) builds
+# capi/examples, pkg-config builds a C file (tests/package/).
+add_test(NAME package_consumers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_consumers.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/package_consumers ${CMAKE_INSTALL_LIBDIR} ${PROJECT_VERSION}
+                 ${CMAKE_C_COMPILER} "${CMAKE_C_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
+set_tests_properties(package_consumers PROPERTIES TIMEOUT 300)
+
+# The C ABI checker (tools/check_abi.py), on deliberately edited copies of lantern.h.
+add_test(NAME abi_check_selftest
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/check_abi_selftest.py
+                 ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h ${CMAKE_BINARY_DIR}/abi_check_selftest ${CMAKE_C_COMPILER})
+
+# The C ABI against the committed baseline capi/abi/lantern.abi: a change
+# needs the version bump docs/c-api-versioning.md asks for, then --update.
+add_test(NAME abi_baseline
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_abi.py --cc ${CMAKE_C_COMPILER}
+                 $<TARGET_FILE:lantern> ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h)
