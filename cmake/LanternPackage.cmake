@@ -14,13 +14,6 @@ include(CMakePackageConfigHelpers)
 
 set(LANTERN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Lantern)
 
-# The include directory given to `lantern` is the source tree's; the
-# installed target must name the installed one instead (install(EXPORT)
-# refuses a path inside the source tree).
-set_property(TARGET lantern PROPERTY INTERFACE_INCLUDE_DIRECTORIES
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-
 install(TARGETS lantern EXPORT LanternTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -40,6 +40,8 @@ add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME bench_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_bad_input_test.sh $<TARGET_FILE_DIR:ray_throughput>)
 add_test(NAME c_example_cornell COMMAND cornell_c ${CMAKE_BINARY_DIR}/cornell_c.png 4)
+add_test(NAME c_example_host COMMAND host_c ${CMAKE_BINARY_DIR}/host_c 4)
+set_tests_properties(c_example_host PROPERTIES PASS_REGULAR_EXPRESSION "render 2: cancelled after [1-9][0-9]* spp, as asked")
 
 # Lantern `path` against Blender Cycles, an independent renderer.
 add_test(NAME cycles_crosscheck
@@ -93,3 +95,26 @@ add_test(NAME abi_check_selftest
 add_test(NAME abi_baseline
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_abi.py --cc ${CMAKE_C_COMPILER}
                  $<TARGET_FILE:lantern> ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h)
+
+# A C type per handle kind: the right kind compiles (in the default build);
+# a material where a mesh is wanted must not, in C or in C++.
+foreach(lang c cpp)
+  add_library(handle_kinds_${lang} OBJECT api/handle_kinds.${lang})
+  add_library(handle_kinds_wrong_${lang} OBJECT EXCLUDE_FROM_ALL api/handle_kinds.${lang})
+  target_compile_definitions(handle_kinds_wrong_${lang} PRIVATE WRONG_KIND)
+  foreach(t handle_kinds_${lang} handle_kinds_wrong_${lang})
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
+    target_compile_options(${t} PRIVATE $<$<COMPILE_LANGUAGE:C>:-Werror=incompatible-pointer-types>)
+  endforeach()
+  add_test(NAME wrong_handle_kind_does_not_compile_${lang}
+           COMMAND sh -c "! ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target handle_kinds_wrong_${lang} > wrong_kind_${lang}.log 2>&1 && grep -E 'incompatible-pointer-types|cannot convert' wrong_kind_${lang}.log")
+endforeach()
+
+# lantern.hpp wraps every C call.
+add_test(NAME cpp_wrapper_covers_every_call
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/wrapper_coverage_test.py
+                 ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.hpp)
+# ... and so does the add-on's ctypes table (blender_addon/lantern/_lib.py).
+add_test(NAME addon_binds_every_call
+         COMMAND /usr/bin/python3 -c "import re,sys; h=open(sys.argv[1]).read(); l=open(sys.argv[2]).read(); d=re.findall(r'^LTN_API\\s+[^;(]*?\\b(ltn\\w+)\\s*\\(', h, re.M); m=[n for n in d if '\"%s\"' % n not in l]; print(len(d), 'functions,', 'unbound:', m); sys.exit(1 if m or len(d) < 40 else 0)"
+                 ${PROJECT_SOURCE_DIR}/capi/include/lantern/lantern.h ${PROJECT_SOURCE_DIR}/blender_addon/lantern/_lib.py)

@@ -66,7 +66,7 @@ for t in gltf capi; do
   final_stat() { grep -m1 "stat::$1:" "$dir/log.txt" | awk '{print $2}'; }
   crashes=$(find "$dir" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   [[ "$(cat "$dir/exit_code")" == 0 && "$crashes" == 0 ]] || status=1
-  lib=$( [[ $t == capi ]] && md5sum "$dir/liblantern.so.0".*.* | cut -c1-8 || echo "- (static core)")
+  lib=$( [[ $t == capi ]] && md5sum "$dir"/liblantern.so.*.*.* | cut -c1-8 || echo "- (static core)")
   echo "| fuzz_$t | $commit | $(md5sum "$dir/fuzz_$t" | cut -c1-8) | $lib | $(final_stat number_of_executed_units) |" \
        "$(final_stat average_exec_per_sec) | $(final_stat peak_rss_mb) | $(cat "$dir/seconds") | $crashes (exit $(cat "$dir/exit_code")) |"
 done

@@ -49,6 +49,10 @@ class ParameterInfo(ctypes.Structure):
                 ("max", ctypes.c_double), ("choices", c_str), ("description", c_str)]
 
 
+class ExtensionInfo(ctypes.Structure):
+    _fields_ = [("name", c_str), ("honoured", ctypes.c_int)]
+
+
 class StatisticInfo(ctypes.Structure):
     _fields_ = [("name", c_str), ("type", ctypes.c_int), ("unit", c_str), ("description", c_str)]
 
@@ -63,6 +67,7 @@ ProgressFunction = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTE
 _SIGNATURES = {
     "ltnGetVersion": (ctypes.c_int, []),
     "ltnGetError": (c_err, [ctypes.POINTER(c_str)]),
+    "ltnGetErrorName": (c_str, [ctypes.c_int]),
     "ltnRetain": (None, [c_obj]),
     "ltnRelease": (None, [c_obj]),
     "ltnSetInt": (c_err, [c_obj, c_str, ctypes.c_int64]),
@@ -97,10 +102,12 @@ _SIGNATURES = {
     "ltnSceneLoadGLTFTransformed": (c_err, [c_obj, c_str, c_str, ctypes.POINTER(ctypes.c_float)]),
     "ltnGetLightInfo": (c_err, [c_obj, ctypes.c_uint32, ctypes.POINTER(LightInfo)]),
     "ltnGetSceneInfo": (c_err, [c_obj, ctypes.POINTER(SceneInfo)]),
+    "ltnGetSceneExtension": (ctypes.c_int, [c_obj, ctypes.c_int, ctypes.POINTER(ExtensionInfo)]),
     "ltnNewRenderer": (c_obj, [c_obj]),
     "ltnRendererSetCamera": (c_err, [c_obj, c_obj]),
     "ltnSetRendererProgressFunction": (c_err, [c_obj, ProgressFunction, ctypes.c_void_p]),
     "ltnGetParameterInfo": (ctypes.c_int, [ctypes.c_int, ctypes.POINTER(ParameterInfo)]),
+    "ltnGetObjectParameterInfo": (ctypes.c_int, [c_str, ctypes.c_int, ctypes.POINTER(ParameterInfo)]),
     "ltnRender": (c_err, [c_obj, c_obj]),
     "ltnRenderAsync": (c_err, [c_obj, c_obj]),
     "ltnCancel": (c_err, [c_obj]),
@@ -108,6 +115,7 @@ _SIGNATURES = {
     "ltnGetProgress": (c_err, [c_obj, ctypes.POINTER(Progress)]),
     "ltnReadFramebuffer": (c_err, [c_obj, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t, ctypes.c_int]),
     "ltnWriteImage": (c_err, [c_obj, c_str]),
+    "ltnCheckImagePath": (c_err, [c_str]),
     "ltnGetStatisticInfo": (ctypes.c_int, [ctypes.c_int, ctypes.POINTER(StatisticInfo)]),
     "ltnGetStatisticInt": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_int64)]),
     "ltnGetStatisticFloat": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_double)]),
@@ -126,7 +134,7 @@ def candidates():
     here = os.path.dirname(os.path.abspath(__file__))
     env = os.environ.get("LANTERN_LIBRARY")
     paths = [env] if env else []
-    paths += [os.path.join(here, "lib", "liblantern.so.0"), os.path.join(here, "lib", "liblantern.so")]
+    paths += [os.path.join(here, "lib", "liblantern.so.1"), os.path.join(here, "lib", "liblantern.so")]
     found = ctypes.util.find_library("lantern")
     if found:
         paths.append(found)

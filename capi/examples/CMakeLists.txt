@@ -18,11 +18,12 @@ find_package(Lantern ${CMAKE_MATCH_1}.${CMAKE_MATCH_2} REQUIRED)
 # One line per example: its source file; the executable takes the file's name.
 set(examples
   cornell.c
+  host.c
 )
 
 foreach(source IN LISTS examples)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-  target_link_libraries(${name} PRIVATE Lantern::lantern)
+  target_link_libraries(${name} PRIVATE Lantern::lantern m)
 endforeach()

@@ -43,6 +43,13 @@ std::shared_ptr<RenderJob> new_job(RendererImpl* r, SceneImpl* s) {
     RenderSettings settings = r->settings;
     if (r->camera) settings.camera = static_cast<CameraImpl*>(r->camera)->desc;
     auto job = std::make_shared<RenderJob>(s->committed_scene, settings, r->device->warnings);
+    if (LTNProgressFunction fn = r->progress_fn) {
+      void* user = r->progress_user;
+      job->set_progress_callback([fn, user](const ProgressInfo& p) {
+        const LTNProgress lp{LTNPhase(int(p.phase)), p.fraction, p.elapsed, p.remaining, p.samples};
+        return fn(user, &lp) != 0;
+      });
+    }
     std::lock_guard<std::mutex> lock(r->mutex);
     r->current = job;
     return job;

@@ -238,3 +238,32 @@ TEST(LiveObjects, StatisticsAreNamedAndTyped) {
   EXPECT_EQ(ltnGetStatisticInfo(0, nullptr), 0);
   EXPECT_EQ(take_error().find("NULL") != std::string::npos, true);
 }
+// The progress function runs on the rendering thread at each phase and pass,
+// sees the samples grow, and cancels the render when it returns 0.
+TEST(LiveObjects, ProgressFunctionSeesEveryPassAndCanCancel) {
+  LitFloor f;
+  Renderer r = renderer(f.d, 16, 16, 6);
+  std::vector<LTNProgress> seen;
+  r.on_progress([&](const LTNProgress& p) {
+    seen.push_back(p);
+    return true;
+  });
+  EXPECT_EQ(r.render(f.s), LTN_ERROR_NONE);
+  int render_calls = 0;
+  for (size_t k = 0; k < seen.size(); ++k) {
+    if (seen[k].phase == LTN_PHASE_RENDER) ++render_calls;
+    if (k) {
+      EXPECT_GE(seen[k].samples, seen[k - 1].samples);
+    }
+  }
+  EXPECT_GE(render_calls, 1) << "called in the render phase";
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().samples, uint64_t(16 * 16 * 6)) << "the last call sees every sample";
+  // Returning false cancels: the render stops with a valid image.
+  int calls = 0;
+  r.on_progress([&](const LTNProgress& p) { return !(p.phase == LTN_PHASE_RENDER && ++calls >= 1); });
+  r.set("spp", 100000).commit();
+  EXPECT_EQ(r.render(f.s), LTN_ERROR_CANCELLED);
+  EXPECT_LT(r.stat_int("spp_done"), 100000);
+  r.on_progress(nullptr);
+}

@@ -63,6 +63,28 @@ TEST(ParameterTables, EveryKindIsEnumeratedAndNamedInTheHeader) {
   EXPECT_EQ(take_error(), "") << "past the end is not an error";
 }
 
+// The header lists every statistic ltnGetStatisticInfo enumerates, in the
+// comment above ltnGetStatisticInfo.
+TEST(ParameterTables, EveryStatisticIsNamedInTheHeader) {
+  std::ifstream f(LANTERN_HEADER);
+  std::stringstream all;
+  all << f.rdbuf();
+  const std::string header = all.str();
+  const size_t at = header.find("typedef struct LTNStatisticInfo");
+  ASSERT_NE(at, std::string::npos);
+  const std::string doc = header.substr(header.rfind("/*", at), at - header.rfind("/*", at));
+  const std::vector<LTNStatisticInfo> stats = lantern_api::statistic_info();
+  ASSERT_GT(stats.size(), 20u);
+  for (const LTNStatisticInfo& s : stats) {
+    const std::string name = s.name;
+    bool named = false;  // as a whole word: "samples" is not found inside "invalid_samples"
+    for (size_t k = doc.find(name); k != std::string::npos && !named; k = doc.find(name, k + 1))
+      named = (k == 0 || !(std::isalnum(uint8_t(doc[k - 1])) || doc[k - 1] == '_')) &&
+              (k + name.size() >= doc.size() || !(std::isalnum(uint8_t(doc[k + name.size()])) || doc[k + name.size()] == '_'));
+    EXPECT_TRUE(named) << "statistic " << name << " is not named in lantern.h";
+  }
+}
+
 TEST(ParameterTables, DefaultsLieInTheirOwnRanges) {
   for (const char* kind : kKinds)
     for (const LTNParameterInfo& p : table(kind)) {

@@ -206,7 +206,7 @@ def test_install_and_enable():
     bpy.ops.preferences.addon_install(filepath=args.zip, overwrite=True)
     addon_utils.enable("lantern", default_set=True)
     check("lantern" in bpy.context.preferences.addons, "the add-on installs from %s and enables" % os.path.basename(args.zip))
-    check(os.path.isfile(os.path.join(os.environ["BLENDER_USER_SCRIPTS"], "addons", "lantern", "lib", "liblantern.so.0")),
+    check(os.path.isfile(os.path.join(os.environ["BLENDER_USER_SCRIPTS"], "addons", "lantern", "lib", "liblantern.so.1")),
           "the library came with the zip")
     check(hasattr(bpy.types, "LANTERN_PT_render") and "LANTERN" in {e.bl_idname for e in bpy.types.RenderEngine.__subclasses__()},
           "Lantern is in the engine list with its panel")

@@ -68,6 +68,10 @@ cmake --build "$work/examples" >"$work/examples-build.log" 2>&1 ||
 loads_installed "$work/examples/cornell"
 "$work/examples/cornell" "$work/cornell.png" 2 || fail "the cornell example built from the package failed (exit $?)"
 [[ -s "$work/cornell.png" ]] || fail "the cornell example wrote no $work/cornell.png"
+loads_installed "$work/examples/host"
+"$work/examples/host" "$work/host" 2 >"$work/host.log" 2>&1 ||
+  fail "the host example built from the package failed (exit $?):"$'\n'"$(cat "$work/host.log")"
+grep -q "render 2: cancelled after" "$work/host.log" || fail "the host example did not cancel its second render:"$'\n'"$(cat "$work/host.log")"
 
 step "cc \$(pkg-config --cflags lantern) version_check.c \$(pkg-config --libs lantern), PKG_CONFIG_PATH=$prefix/$libdir/pkgconfig"
 export PKG_CONFIG_PATH=$prefix/$libdir/pkgconfig

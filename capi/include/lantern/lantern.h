@@ -22,8 +22,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define LANTERN_VERSION_MAJOR 0
-#define LANTERN_VERSION_MINOR 1
+#define LANTERN_VERSION_MAJOR 1
+#define LANTERN_VERSION_MINOR 0
 #define LANTERN_VERSION_PATCH 0
 #define LANTERN_VERSION (LANTERN_VERSION_MAJOR * 10000 + LANTERN_VERSION_MINOR * 100 + LANTERN_VERSION_PATCH)
 
@@ -374,7 +374,16 @@ LTN_API LTNError ltnCheckImagePath(const char* path);
  * unit ("", "s", "bytes", "m") and a description. ltnGetStatisticFloat also
  * reads INT statistics; a string stays valid while the library is loaded.
  * Statistics of another integrator read 0. Before any render:
- * LTN_ERROR_INVALID_OPERATION. */
+ * LTN_ERROR_INVALID_OPERATION. The statistics (each one's description says
+ * what it measures): samples, rays, invalid_samples, preprocess_seconds,
+ * render_seconds, film_bytes, scene_bytes, peak_memory_bytes (the whole
+ * process's peak resident memory, the host's included), spp_done, width,
+ * height (of the image ltnReadFramebuffer writes: the border's with
+ * use_crop_to_border), importons, photons_traced, global_photons,
+ * caustic_photons, photon_map_bytes, importon_map_bytes,
+ * photon_record_bytes, importance_scale, photon_trace_seconds,
+ * photon_build_seconds, light_sampler, shading_points, average_lights_on,
+ * light_id_photons, light_id_bytes, light_query_radius. */
 typedef struct LTNStatisticInfo {
   const char* name;
   LTNParameterType type;
