@@ -352,7 +352,11 @@ typedef int (*LTNProgressFunction)(void* user, const LTNProgress* progress);
 LTN_API LTNError ltnSetRendererProgressFunction(LTNRenderer renderer, LTNProgressFunction fn, void* user);
 
 /* Copies the current image as RGBA float32 (linear); `size` must be at least
- * width * height * 4 * sizeof(float). Safe to call while rendering. */
+ * width * height * 4 * sizeof(float), with the statistics "width" and
+ * "height" (the render border's size under use_crop_to_border, else the
+ * renderer's width and height). Pixels outside a render border without crop
+ * are 0, alpha included. film_exposure is applied. Safe to call while
+ * rendering. */
 LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order);
 /* Writes the current image, in the format its extension names: .exr (linear
  * float, zip), .hdr, .tif/.tiff (linear float), .png, .jpg, .bmp, .tga (sRGB
