@@ -273,9 +273,9 @@ SceneImpl::~SceneImpl() {
 
 size_t SceneImpl::attach(ConfigurableImpl* part) {
   size_t index = 0;
-  for (const PartRef& p : parts) {
-    if (p.object == part) throw Error(ErrorCode::InvalidOperation, "the " + part_name(p) + " is already attached to this scene (objects are live: make another object for a second one)");
-  }
+  if (auto seen = attached.find(part); seen != attached.end())
+    throw Error(ErrorCode::InvalidOperation, "the " + part_name(parts[seen->second]) +
+                                                 " is already attached to this scene (objects are live: make another object for a second one)");
   switch (part->kind) {
     case Kind::Material: index = desc.materials.size(), desc.materials.emplace_back(); break;
     case Kind::Mesh: index = desc.meshes.size(), desc.meshes.emplace_back(); break;
@@ -283,6 +283,7 @@ size_t SceneImpl::attach(ConfigurableImpl* part) {
     default: throw Error(ErrorCode::InvalidArgument, std::string("a ") + kind_name(part->kind) + " cannot be attached");
   }
   part->refs.fetch_add(1);
+  attached.emplace(part, parts.size());
   parts.push_back(PartRef{part, index, 0});
   state.changed(std::string("a ") + kind_name(part->kind) + " was attached");
   return index;
@@ -384,7 +385,9 @@ const PValue& get_param(LTNObject handle, const char* cname) {
   auto* r = static_cast<RendererImpl*>(o);
   const ParamSpec& spec = r->params.spec(name);
   static constexpr PType kTypes[] = {PType::Int, PType::Float, PType::String, PType::Bool};
-  thread_local PValue out;  // the renderer's table stores numbers and text, not PValues
+  // The renderer's table stores numbers and text, not PValues: a copy, kept
+  // per name so a string read stays valid until the next set (lantern.h).
+  PValue& out = r->read_back[name];
   out = PValue{kTypes[int(spec.type)], {}, {}};
   if (spec.type == ParamType::String) out.s = r->params.text(name);
   else out.v = {r->params.number(name)};

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "capi/src/handles.h"
@@ -156,6 +157,7 @@ struct SceneImpl : ConfigurableImpl {
   // glTF content, in load order, and a placeholder at each attached object's index.
   SceneDesc desc;
   std::vector<PartRef> parts;  // attached materials, meshes and lights, retained
+  std::unordered_map<const ConfigurableImpl*, size_t> attached;  // object -> its place in parts
   PartRef camera;              // object null: the loaded or default camera
   std::shared_ptr<const Scene> committed_scene;
 };
@@ -171,6 +173,7 @@ struct RendererImpl : LTNObjectImpl {
   CommitState state;
   RenderSettings settings;
   CameraImpl* camera = nullptr;  // ltnRendererSetCamera's, retained; null: the scene's
+  std::map<std::string, PValue> read_back;  // ltnGet*'s copies of the ParamSet's values
   LTNProgressFunction progress_fn = nullptr;
   void* progress_user = nullptr;
   mutable std::mutex mutex;

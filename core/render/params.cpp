@@ -173,9 +173,7 @@ double ParamSet::number(const std::string& name) const {
 const std::string& ParamSet::text(const std::string& name) const {
   auto it = values_.find(name);
   if (it != values_.end()) return it->second.text;
-  static thread_local std::string fallback;
-  fallback = spec(name).default_value;
-  return fallback;
+  return spec(name).default_value;  // the table's: lives as long as the program
 }
 
 std::string ParamSet::describe() const {

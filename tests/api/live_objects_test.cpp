@@ -152,6 +152,12 @@ TEST(LiveObjects, ParametersReadBackWhatWasSet) {
   EXPECT_EQ(r.get_int("spp"), 7);
   EXPECT_EQ(r.get_float("spp"), 7.0) << "ltnGetFloat reads an INT";
   EXPECT_FALSE(r.get_bool("photon.importance"));
+  // A string read stays valid until the object's next set, whatever else is read.
+  const char *integrator = nullptr, *sampler = nullptr;
+  ASSERT_EQ(ltnGetString(r.get(), "integrator", &integrator), LTN_ERROR_NONE);
+  const std::string first = integrator;
+  ASSERT_EQ(ltnGetString(r.get(), "light.sampler", &sampler), LTN_ERROR_NONE);
+  EXPECT_EQ(std::string(integrator), first);
   // Wrong getter, unknown name.
   const char* text = nullptr;
   EXPECT_EQ(ltnGetString(m.get(), "roughness", &text), LTN_ERROR_INVALID_ARGUMENT);
