@@ -225,7 +225,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   apply_fast_defaults(renderer);
   std::vector<LTNObject> objects;  // released at the end, or early by op 9
   for (int ops = 0; !in.empty() && ops < 64; ++ops) {
-    switch (in.byte() % 10) {
+    switch (in.byte() % 13) {
       case 0: {
         LTNMaterial m = ltnNewMaterial(device, in.pick(kMaterialKinds));
         set_parameters(m, kMaterialParams, in);
@@ -268,6 +268,37 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         }
         break;
       case 8: read_back(renderer, scene, in); break;
+      case 10:  // live objects: edit an attached object, commit it or not, then the scene
+        if (!objects.empty()) {
+          LTNObject o = objects[in.byte() % objects.size()];
+          ltnSetFloat(o, in.pick(kLightParams), in.real());
+          double v;
+          const char* text;
+          ltnGetFloat(o, in.pick(kMaterialParams), &v);
+          ltnGetString(o, in.pick(kCameraParams), &text);
+          if (in.byte() & 1) ltnCommit(o);
+          ltnCommit(scene);
+        }
+        break;
+      case 11: {  // an image from memory, of any size the bytes say
+        LTNMaterial m = ltnNewMaterial(device, "diffuse");
+        const int w = in.byte() % 5, h = in.byte() % 5, channels = in.byte() % 6;
+        std::vector<float> px(size_t(w) * size_t(h) * 4 + 1);
+        for (float& x : px) x = in.real();
+        ltnSetMaterialImage(m, in.byte() & 1 ? "base_color_texture" : "normal_texture", px.data(), w, h, channels,
+                            LTNRowOrder(in.byte() % 3), LTNColorSpace(in.byte() % 3));
+        ltnCommit(m);
+        ltnSceneAttachMaterial(scene, m);
+        objects.push_back(m);
+        break;
+      }
+      case 12: {  // a camera on the renderer, or back to the scene's
+        LTNCamera c = in.byte() & 1 ? ltnNewCamera(device, "perspective") : nullptr;
+        if (c) ltnCommit(c);
+        ltnRendererSetCamera(renderer, c);
+        if (c) objects.push_back(c);
+        break;
+      }
       default:
         if (!objects.empty()) {  // release early: the scene must keep what it holds alive
           size_t i = in.byte() % objects.size();
