@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cornell_fixture.h"
 #include "io/gltf_loader.h"
 #include "render/params.h"
 #include "render/renderer.h"
@@ -23,18 +24,7 @@ struct Image {
   RenderStats stats;
 };
 
-struct BorderFixture : ::testing::Test {
-  RTCDevice device = rtcNewDevice("verbose=0");
-  std::shared_ptr<const Scene> scene;
-  void SetUp() override {
-    SceneDesc d;
-    load_gltf(std::string(LANTERN_SCENES_DIR) + "/cornell-box.gltf", GltfLoadOptions{}, Warnings{}, d);
-    scene = std::make_shared<Scene>(device, d, Warnings{});
-  }
-  void TearDown() override {
-    scene.reset();
-    rtcReleaseDevice(device);
-  }
+struct BorderFixture : CornellFixture {
   // A 40 x 30 render at 3 spp with the numeric parameters `sets` applied.
   Image render(const std::vector<std::pair<std::string, double>>& sets, const std::string& integrator = "path",
                int threads = 2) {

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "cornell_fixture.h"
 #include "io/gltf_loader.h"
 #include "render/params.h"
 #include "render/renderer.h"
@@ -19,18 +20,7 @@ using namespace lantern;
 
 namespace {
 
-struct ProgressFixture : ::testing::Test {
-  RTCDevice device = rtcNewDevice("verbose=0");
-  std::shared_ptr<const Scene> scene;
-  void SetUp() override {
-    SceneDesc d;
-    load_gltf(std::string(LANTERN_SCENES_DIR) + "/cornell-box.gltf", GltfLoadOptions{}, Warnings{}, d);
-    scene = std::make_shared<Scene>(device, d, Warnings{});
-  }
-  void TearDown() override {
-    scene.reset();
-    rtcReleaseDevice(device);
-  }
+struct ProgressFixture : CornellFixture {
   RenderSettings settings(const std::string& integrator, int spp) {
     ParamSet p(&renderer_param_specs());
     p.set_string("integrator", integrator);

@@ -38,28 +38,21 @@ inline const char* error_name(LTNError code) { return ltnGetErrorName(code); }
 // Whether ltnWriteImage has a format for `path`; throws naming the extension if not.
 inline void check_image_path(const std::string& path) { check(ltnCheckImagePath(path.c_str())); }
 
-// Tables of parameters and statistics: every entry, in order.
+// Every entry of a table the C API enumerates (index from 0 until `get` returns 0).
+template <class Info, class Get>
+std::vector<Info> enumerate(Get get) {
+  std::vector<Info> out;
+  Info info;
+  for (int i = 0; get(i, &info); ++i) out.push_back(info);
+  check();
+  return out;
+}
+// Tables of parameters and statistics.
 inline std::vector<LTNParameterInfo> parameter_info(const char* kind = "renderer") {
-  std::vector<LTNParameterInfo> out;
-  LTNParameterInfo p;
-  for (int i = 0; ltnGetObjectParameterInfo(kind, i, &p); ++i) out.push_back(p);
-  check();
-  return out;
+  return enumerate<LTNParameterInfo>([kind](int i, LTNParameterInfo* p) { return ltnGetObjectParameterInfo(kind, i, p); });
 }
-inline std::vector<LTNParameterInfo> renderer_parameter_info() {
-  std::vector<LTNParameterInfo> out;
-  LTNParameterInfo p;
-  for (int i = 0; ltnGetParameterInfo(i, &p); ++i) out.push_back(p);
-  check();
-  return out;
-}
-inline std::vector<LTNStatisticInfo> statistic_info() {
-  std::vector<LTNStatisticInfo> out;
-  LTNStatisticInfo s;
-  for (int i = 0; ltnGetStatisticInfo(i, &s); ++i) out.push_back(s);
-  check();
-  return out;
-}
+inline std::vector<LTNParameterInfo> renderer_parameter_info() { return enumerate<LTNParameterInfo>(ltnGetParameterInfo); }
+inline std::vector<LTNStatisticInfo> statistic_info() { return enumerate<LTNStatisticInfo>(ltnGetStatisticInfo); }
 
 // Any handle: a reference (retained on copy, released on destruction), its
 // named parameters and its commit.
@@ -231,11 +224,7 @@ class Scene : public Typed<LTNScene, Scene> {
   }
   // The glTF extensions the loaded files use, with whether Lantern honours each.
   std::vector<LTNExtensionInfo> extensions() const {
-    std::vector<LTNExtensionInfo> out;
-    LTNExtensionInfo e;
-    for (int k = 0; ltnGetSceneExtension(get(), k, &e); ++k) out.push_back(e);
-    check();
-    return out;
+    return enumerate<LTNExtensionInfo>([this](int i, LTNExtensionInfo* e) { return ltnGetSceneExtension(get(), i, e); });
   }
 
  private:
