@@ -36,6 +36,7 @@ add_library(lantern_core STATIC
   render/settings.cpp
   # beside the stack: files in and out
   io/gltf_loader.cpp
+  io/gltf_validate.cpp
   io/image_io.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include <set>
 #include <tuple>
 
+#include "io/gltf_validate.h"
 #include "io/image_io.h"
 #include "util/memory.h"
 
@@ -23,9 +24,12 @@ using tinygltf::Accessor;
 using tinygltf::Model;
 
 // Honoured extensions (the rest are named in one warning each).
+// KHR_mesh_quantization widens the component types attributes may use
+// (io/gltf_validate.cpp); read_floats decodes them all.
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_transmission", "KHR_materials_ior",
                                                     "KHR_materials_emissive_strength", "KHR_lights_punctual",
-                                                    "KHR_materials_specular", "KHR_texture_transform"};
+                                                    "KHR_materials_specular", "KHR_texture_transform",
+                                                    "KHR_mesh_quantization"};
 
 // stb_image (which tinygltf decodes with) allocates whatever size an image's
 // header declares, and several of the formats it accepts fill that size from
@@ -63,9 +67,9 @@ class Loader {
       : m_(model), options_(options), warnings_(warnings), scene_(scene) {}
 
   void load() {
-    for (const std::string& e : m_.extensionsRequired)
-      if (!kSupportedExtensions.count(e))
-        throw Error(ErrorCode::UnsupportedFeature, "the file requires extension " + e + ", which Lantern does not support");
+    // The specification's rules first (indices, byte ranges, accessor
+    // types, extensionsRequired), so that what follows may rely on them.
+    validate_gltf(m_, [this](const std::string& w) { warn_once(w); });
     for (const std::string& e : m_.extensionsUsed) {
       if (!kSupportedExtensions.count(e)) warn_once("ignoring extension " + e);
       if (std::find(scene_.gltf_extensions.begin(), scene_.gltf_extensions.end(), e) == scene_.gltf_extensions.end())
@@ -74,10 +78,10 @@ class Loader {
     if (!m_.animations.empty()) warn_once("ignoring animations: rendering the rest pose");
     if (!m_.skins.empty()) warn_once("ignoring skins: meshes are rendered unskinned");
     material_base_ = uint32_t(scene_.materials.size());
-    for (size_t i = 0; i < m_.materials.size(); ++i) scene_.materials.push_back(material(m_.materials[i]));
+    for (size_t i = 0; i < m_.materials.size(); ++i) scene_.materials.push_back(material(m_.materials[i], i));
     std::vector<int> roots;
     if (!m_.scenes.empty()) {
-      int s = m_.defaultScene >= 0 && m_.defaultScene < int(m_.scenes.size()) ? m_.defaultScene : 0;
+      int s = m_.defaultScene >= 0 ? m_.defaultScene : 0;  // validate_gltf refused one past the end
       roots = m_.scenes[s].nodes;
     } else {
       std::vector<bool> is_child(m_.nodes.size(), false);
@@ -128,17 +132,17 @@ class Loader {
 
   void visit(int index, const Transform& parent, std::vector<bool>& visiting, int depth) {
     if (index < 0 || size_t(index) >= m_.nodes.size())
-      throw Error(ErrorCode::InvalidScene, "node index " + std::to_string(index) + " is out of range");
+      throw Error(ErrorCode::InvalidScene, "nodes: node index " + std::to_string(index) + " is out of range");
     if (visiting[index] || depth > 10000)
-      throw Error(ErrorCode::InvalidScene, "node " + std::to_string(index) + " is part of a cycle in the node hierarchy");
+      throw Error(ErrorCode::InvalidScene, "nodes[" + std::to_string(index) + "]: part of a cycle in the node hierarchy (glTF nodes form strict trees)");
     visiting[index] = true;
     const tinygltf::Node& n = m_.nodes[index];
     Transform world = parent * node_transform(n);
     if (n.mesh >= 0) {
       if (size_t(n.mesh) >= m_.meshes.size())
-        throw Error(ErrorCode::InvalidScene, "node " + std::to_string(index) + " names mesh " + std::to_string(n.mesh) + ", which does not exist");
+        throw Error(ErrorCode::InvalidScene, "nodes[" + std::to_string(index) + "].mesh: names mesh " + std::to_string(n.mesh) + ", which does not exist");
       const tinygltf::Mesh& mesh = m_.meshes[n.mesh];
-      for (size_t p = 0; p < mesh.primitives.size(); ++p) primitive(mesh, p, world);
+      for (size_t p = 0; p < mesh.primitives.size(); ++p) primitive(n.mesh, p, world);
     }
     if (n.camera >= 0) camera(n, world);
     auto ext = n.extensions.find("KHR_lights_punctual");
@@ -154,7 +158,7 @@ class Loader {
     const Accessor& a = accessor(index, what);
     int n = tinygltf::GetNumComponentsInType(a.type);
     if (n != comps)
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has " +
+      throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].type: " + what + " accessor has " +
                                                std::to_string(n) + " components, expected " + std::to_string(comps));
     if (a.bufferView < 0)  // no data: zeros (plus sparse values), sized by `count` alone
       check_scene_allocation(double(a.count) * comps * 4, std::string(what) + " accessor " + std::to_string(index) + " of count " +
@@ -184,12 +188,12 @@ class Loader {
             break;
           }
           default:
-            throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has unsupported component type " + std::to_string(ctype));
+            throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].componentType: " + what + " accessor has unsupported component type " + std::to_string(ctype));
         }
       }
     };
     int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    if (csize <= 0) throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " has an invalid component type");
+    if (csize <= 0) throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].componentType: " + what + " accessor has an invalid component type");
     if (a.bufferView >= 0) {
       size_t stride;
       const unsigned char* base = view_data(a.bufferView, a.byteOffset, a.count, size_t(csize) * comps, what, index, stride);
@@ -206,7 +210,14 @@ class Loader {
       stride = size_t(csize) * comps;  // sparse values are tightly packed
       for (size_t i = 0; i < idx.size(); ++i) {
         if (idx[i] >= a.count)
-          throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": sparse index " + std::to_string(idx[i]) + " is out of range");
+          throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].sparse.indices: sparse index " + std::to_string(idx[i]) +
+                                                   " is out of range (count " + std::to_string(a.count) + ")");
+        // "The indices MUST form a strictly increasing sequence" (3.6.2.3):
+        // a repeated index would leave which value wins to the reader.
+        if (i > 0 && idx[i] <= idx[i - 1])
+          throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].sparse.indices: sparse index " +
+                                                   std::to_string(idx[i]) + " follows " + std::to_string(idx[i - 1]) +
+                                                   " (they must be strictly increasing)");
         convert(vals + i * stride, a.componentType, &out[size_t(idx[i]) * comps]);
       }
     }
@@ -215,7 +226,7 @@ class Loader {
 
   std::vector<uint32_t> read_indices(int index) {
     const Accessor& a = accessor(index, "index");
-    if (a.type != TINYGLTF_TYPE_SCALAR) throw Error(ErrorCode::InvalidScene, "index accessor " + std::to_string(index) + " is not SCALAR");
+    if (a.type != TINYGLTF_TYPE_SCALAR) throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].type: index accessor is not SCALAR");
     if (a.sparse.isSparse) {
       std::vector<float> f = read_floats(index, 1, "index");
       return std::vector<uint32_t>(f.begin(), f.end());
@@ -225,14 +236,26 @@ class Loader {
                                                       " without a bufferView", "its count");
       return std::vector<uint32_t>(a.count, 0);
     }
-    return read_uint_view(a.bufferView, a.byteOffset, a.componentType, a.count, "index", index);
+    std::vector<uint32_t> out = read_uint_view(a.bufferView, a.byteOffset, a.componentType, a.count, "index", index);
+    // "indices accessor MUST NOT contain the maximum possible value for the
+    // component type used" (3.7.2.1): graphics APIs read it as a primitive
+    // restart, so whether the author meant a vertex or a cut is unknown.
+    const uint32_t restart = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 0xffu
+                             : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 0xffffu
+                                                                                         : 0xffffffffu;
+    for (size_t i = 0; i < out.size(); ++i)
+      if (out[i] == restart)
+        throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "]: index " + std::to_string(i) + " is " +
+                                                 std::to_string(restart) + ", the largest value of its component type, which "
+                                                 "glTF reserves (primitive restart)");
+    return out;
   }
 
   std::vector<uint32_t> read_uint_view(int view, size_t offset, int ctype, size_t count, const char* what, int index) {
     int csize = tinygltf::GetComponentSizeInBytes(uint32_t(ctype));
     if (ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         ctype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": indices must be unsigned byte, short or int");
+      throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "]: " + what + " indices must be unsigned byte, short or int");
     size_t stride;
     const unsigned char* base = view_data(view, offset, count, size_t(csize), what, index, stride);
     std::vector<uint32_t> out(count);
@@ -250,27 +273,27 @@ class Loader {
 
   const Accessor& accessor(int index, const char* what) {
     if (index < 0 || size_t(index) >= m_.accessors.size())
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " does not exist");
+      throw Error(ErrorCode::InvalidScene, "accessors: " + std::string(what) + " accessor " + std::to_string(index) + " does not exist");
     return m_.accessors[index];
   }
 
   const unsigned char* view_data(int view, size_t offset, size_t count, size_t elem, const char* what, int index, size_t& stride) {
     if (view < 0 || size_t(view) >= m_.bufferViews.size())
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " names bufferView " + std::to_string(view) + ", which does not exist");
+      throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].bufferView: " + what + " accessor names bufferView " + std::to_string(view) + ", which does not exist");
     const tinygltf::BufferView& bv = m_.bufferViews[view];
     if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
-      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " names a buffer that does not exist");
+      throw Error(ErrorCode::InvalidScene, "bufferViews[" + std::to_string(view) + "].buffer: names a buffer that does not exist");
     const unsigned char* bytes = view_bytes(view);
     if (bv.byteStride && bv.byteStride < elem)
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + ": bufferView " + std::to_string(view) +
-                                               " has byteStride " + std::to_string(bv.byteStride) + ", less than one element (" +
-                                               std::to_string(elem) + " bytes)");
+      throw Error(ErrorCode::InvalidScene, "bufferViews[" + std::to_string(view) + "].byteStride: byteStride " + std::to_string(bv.byteStride) +
+                                               ", less than one element (" + std::to_string(elem) + " bytes) of " + what + " accessor " +
+                                               std::to_string(index));
     stride = bv.byteStride ? bv.byteStride : elem;
     // Overflow-safe form of offset + (count - 1) * stride + elem <= byteLength.
     bool fits = count == 0 || (offset <= bv.byteLength && elem <= bv.byteLength - offset &&
                                count - 1 <= (bv.byteLength - offset - elem) / stride);
     if (!fits)
-      throw Error(ErrorCode::InvalidScene, std::string(what) + " accessor " + std::to_string(index) + " reads past the end of bufferView " +
+      throw Error(ErrorCode::InvalidScene, "accessors[" + std::to_string(index) + "].count: " + what + " accessor reads past the end of bufferView " +
                                                std::to_string(view) + " (truncated or short .bin?)");
     return bytes + offset;
   }
@@ -278,28 +301,34 @@ class Loader {
   // A bufferView's bytes, once it is known to lie inside its buffer.
   const unsigned char* view_bytes(int view) {
     if (view < 0 || size_t(view) >= m_.bufferViews.size())
-      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " does not exist");
+      throw Error(ErrorCode::InvalidScene, "bufferViews: bufferView " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = m_.bufferViews[view];
     if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size())
-      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " names a buffer that does not exist");
+      throw Error(ErrorCode::InvalidScene, "bufferViews[" + std::to_string(view) + "].buffer: names a buffer that does not exist");
     const std::vector<unsigned char>& data = m_.buffers[bv.buffer].data;
     if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
-      throw Error(ErrorCode::InvalidScene, "bufferView " + std::to_string(view) + " lies past the end of buffer " +
+      throw Error(ErrorCode::InvalidScene, "bufferViews[" + std::to_string(view) + "].byteLength: the view lies past the end of buffer " +
                                                std::to_string(bv.buffer) + " (truncated or short .bin?)");
     return data.data() + bv.byteOffset;
   }
 
   // --- scene content --------------------------------------------------------
-  void primitive(const tinygltf::Mesh& mesh, size_t p, const Transform& world) {
+  void primitive(int mesh_index, size_t p, const Transform& world) {
+    const tinygltf::Mesh& mesh = m_.meshes[size_t(mesh_index)];
     const tinygltf::Primitive& prim = mesh.primitives[p];
+    const std::string path = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "]";
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       warn_once("skipping points and lines primitives (Lantern renders triangles)");
       return;
     }
     auto pos = prim.attributes.find("POSITION");
-    if (pos == prim.attributes.end())
-      throw Error(ErrorCode::InvalidScene, "mesh '" + mesh.name + "' primitive " + std::to_string(p) + " has no POSITION");
+    // "When positions are not specified, client implementations SHOULD skip
+    // primitive's rendering" (the specification, 3.7.2.1).
+    if (pos == prim.attributes.end()) {
+      warn_once(path + ".attributes: no POSITION: skipping the primitive, as the specification asks");
+      return;
+    }
     MeshDesc d;
     d.name = mesh.name.empty() ? "mesh" : mesh.name;
     d.transform = world;
@@ -347,7 +376,7 @@ class Loader {
     }
     if (prim.material >= 0) {
       if (size_t(prim.material) >= m_.materials.size())
-        throw Error(ErrorCode::InvalidScene, "mesh '" + mesh.name + "' uses material " + std::to_string(prim.material) + ", which does not exist");
+        throw Error(ErrorCode::InvalidScene, path + ".material: names material " + std::to_string(prim.material) + ", which does not exist");
       d.material = material_base_ + uint32_t(prim.material);
     } else {
       d.material = default_material();
@@ -385,10 +414,18 @@ class Loader {
   // F0 / 0.08, so the glTF default F0 = 0.04 is Specular 0.5). Lantern's own
   // scenes name Blender's other BSDFs in extras.lantern_bsdf ("diffuse",
   // "glossy", "glass"), which the Cycles references rebuild the same way.
-  MaterialDesc material(const tinygltf::Material& g) {
+  MaterialDesc material(const tinygltf::Material& g, size_t index) {
     MaterialDesc m;
     m.name = g.name;
     const auto& pbr = g.pbrMetallicRoughness;
+    // The schema bounds these factors to [0, 1]; one outside is clamped
+    // below, which is said, not done silently.
+    const std::string path = "materials[" + std::to_string(index) + "].pbrMetallicRoughness.";
+    auto bounded = [&](const std::string& name, double v) {
+      if (!(v >= 0 && v <= 1)) warn_once(path + name + ": " + std::to_string(v) + " is outside [0, 1]: clamped");
+    };
+    bounded("roughnessFactor", pbr.roughnessFactor);
+    bounded("metallicFactor", pbr.metallicFactor);
     if (pbr.baseColorFactor.size() >= 3) m.base_color = {float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2])};
     auto unit = [](double v) { return float(std::isfinite(v) ? std::min(1.0, std::max(0.0, v)) : 0.0); };
     if (g.alphaMode == "MASK" || g.alphaMode == "BLEND") {
@@ -531,7 +568,7 @@ class Loader {
 
   void camera(const tinygltf::Node& n, const Transform& world) {
     if (size_t(n.camera) >= m_.cameras.size())
-      throw Error(ErrorCode::InvalidScene, "node '" + n.name + "' names camera " + std::to_string(n.camera) + ", which does not exist");
+      throw Error(ErrorCode::InvalidScene, "nodes: node '" + n.name + "' names camera " + std::to_string(n.camera) + ", which does not exist");
     const tinygltf::Camera& c = m_.cameras[size_t(n.camera)];
     std::string names = n.name + (c.name.empty() ? "" : " / " + c.name);
     camera_names_ += (camera_names_.empty() ? "" : ", ") + names;
@@ -552,11 +589,12 @@ class Loader {
       d.near_clip = float(c.perspective.znear);
     }
     // The value is named, so the file can be mended (glTF: yfov in radians, xmag and ymag non-zero).
+    const std::string path = "cameras[" + std::to_string(n.camera) + "]";
     if (!(d.fov > 0 && d.fov < kPi))
-      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has yfov " + std::to_string(c.perspective.yfov) +
+      throw Error(ErrorCode::InvalidScene, path + ".perspective.yfov: camera '" + names + "' has yfov " + std::to_string(c.perspective.yfov) +
                                                ": a perspective camera's field of view must lie in (0, pi) radians");
     if (!(d.ortho_size > 0))
-      throw Error(ErrorCode::InvalidScene, "camera '" + names + "' has ymag " + std::to_string(c.orthographic.ymag) +
+      throw Error(ErrorCode::InvalidScene, path + ".orthographic.ymag: camera '" + names + "' has ymag " + std::to_string(c.orthographic.ymag) +
                                                ": an orthographic camera's half height must be positive");
     scene_.camera = d;
     scene_.has_camera = true;
