@@ -6,7 +6,7 @@ import sys
 
 header, wrapper = (open(p).read() for p in sys.argv[1:3])
 declared = re.findall(r"^LTN_API\s+[^;(]*?\b(ltn\w+)\s*\(", header, re.M)
-missing = [name for name in declared if not re.search(r"\b%s\s*\(" % name, wrapper)]
+missing = [name for name in declared if not re.search(r"\b%s\b" % name, wrapper)]  # called, or passed to enumerate()
 print("%d functions in lantern.h, %d without a wrapper in lantern.hpp" % (len(declared), len(missing)))
 for name in missing:
     print("  no wrapper calls", name)
