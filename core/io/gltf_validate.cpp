@@ -321,6 +321,7 @@ class Validator {
                        std::to_string(count) + " (all attributes of a primitive have one count)");
         }
       }
+      sets_and_bounds(path, prim);
       if (prim.indices != -1) {
         index(path + ".indices", prim.indices, m_.accessors.size(), "accessor");
         indices(path + ".indices", size_t(prim.indices));
@@ -329,6 +330,37 @@ class Validator {
         for (const auto& [name, a] : prim.targets[t])
           index(path + ".targets[" + std::to_string(t) + "]." + name, a, m_.accessors.size(), "accessor", true);
     }
+  }
+
+  // Rules whose breach leaves the picture as meant, so warnings (Lantern
+  // computes its own bounds, reads each TEXCOORD_n by its name, ignores
+  // skins): "POSITION accessor MUST have min and max"; indexed semantics
+  // "MUST start with 0 and be consecutive"; a JOINTS_n for every WEIGHTS_n
+  // (3.7.2.1).
+  void sets_and_bounds(const std::string& path, const tinygltf::Primitive& prim) {
+    auto pos = prim.attributes.find("POSITION");
+    if (pos != prim.attributes.end()) {
+      const Accessor& a = m_.accessors[size_t(pos->second)];
+      if (a.minValues.size() != 3 || a.maxValues.size() != 3)
+        warn("accessors[" + std::to_string(pos->second) + "]", "a POSITION accessor must have min and max of 3 values each (Lantern computes the bounds itself)");
+    }
+    for (const char* set : {"TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"}) {
+      int highest = -1, present = 0;
+      for (const auto& [name, a] : prim.attributes) {
+        const std::string prefix = std::string(set) + "_";
+        if (name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = name.substr(prefix.size());
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        highest = std::max(highest, std::atoi(digits.c_str()));
+        ++present;
+      }
+      if (present != highest + 1)
+        warn(path + ".attributes", std::string(set) + "_n sets must be numbered 0, 1, ... without gaps (found " + std::to_string(present) +
+                                       ", the highest " + set + "_" + std::to_string(highest) + ")");
+    }
+    for (const auto& [name, a] : prim.attributes)
+      if (name.rfind("WEIGHTS_", 0) == 0 && !prim.attributes.count("JOINTS_" + name.substr(8)))
+        warn(path + ".attributes." + name, "has no JOINTS_" + name.substr(8) + " (skins are ignored anyway)");
   }
 
   // An attribute's accessor against the table of its semantic.

@@ -351,3 +351,14 @@ TEST(GltfValidation, TheLoadersOwnChecksFollowThePolicy) {
   // Camera errors start with their path.
   expect_refused(variant(R"("yfov":0.8)", R"("yfov":0)"), "cameras[0].perspective.yfov", "has yfov 0.000000");
 }
+
+// Breaches that leave the picture as meant are warnings with their path:
+// POSITION without min and max; a TEXCOORD_1 without TEXCOORD_0. (The
+// JOINTS_n for every WEIGHTS_n rule is in the same function, untested here:
+// skins are ignored.)
+TEST(GltfValidation, SetNumberingAndPositionBoundsAreWarnedAbout) {
+  expect_warned(variant(R"("type":"VEC3","min":[0,0,0],"max":[1,1,0]})", R"("type":"VEC3"})"), "accessors[0]",
+                "a POSITION accessor must have min and max");
+  expect_warned(variant(R"("TEXCOORD_0":3)", R"("TEXCOORD_1":3)"), "meshes[0].primitives[0].attributes",
+                "TEXCOORD_n sets must be numbered 0, 1, ... without gaps (found 1, the highest TEXCOORD_1)");
+}
