@@ -29,6 +29,7 @@ add_library(lantern_core STATIC
   integrator/photon.cpp
   render/border.cpp
   render/film.cpp
+  render/passes.cpp
   render/memory_budget.cpp
   render/params.cpp
   render/renderer.cpp

@@ -13,7 +13,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(api_tests api/texture_api_test.cpp api/analytic_test.cpp api/misuse_test.cpp api/render_control_test.cpp api/photon_api_test.cpp
                          api/light_api_test.cpp api/seen_emission_test.cpp api/photon_leak_test.cpp api/parameter_tables_test.cpp
-                         api/live_objects_test.cpp)
+                         api/live_objects_test.cpp api/passes_test.cpp)
 target_link_libraries(api_tests PRIVATE lantern GTest::gtest_main)
 # GCC 12 misreads vector::insert of initializer lists in test_scenes.h (a known false positive)
 target_compile_options(api_tests PRIVATE -Wno-stringop-overflow)

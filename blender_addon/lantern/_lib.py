@@ -114,6 +114,7 @@ _SIGNATURES = {
     "ltnWait": (c_err, [c_obj]),
     "ltnGetProgress": (c_err, [c_obj, ctypes.POINTER(Progress)]),
     "ltnReadFramebuffer": (c_err, [c_obj, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t, ctypes.c_int]),
+    "ltnReadPass": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_float), ctypes.c_size_t, ctypes.c_int]),
     "ltnWriteImage": (c_err, [c_obj, c_str]),
     "ltnCheckImagePath": (c_err, [c_str]),
     "ltnGetStatisticInfo": (ctypes.c_int, [ctypes.c_int, ctypes.POINTER(StatisticInfo)]),

@@ -6,7 +6,8 @@
  *    function (called on the rendering thread) and ltnGetProgress, then
  *    renders again from a second camera and cancels that render part way,
  *    which leaves a valid image;
- *  - reads the framebuffer and every statistic, by name, and writes images.
+ *  - reads the framebuffer, the albedo and normal passes a denoiser takes,
+ *    and every statistic, by name, and writes images.
  *   host [OUT_PREFIX] [SPP]     writes OUT_PREFIX.png and OUT_PREFIX-cancelled.png */
 #include <lantern/lantern.h>
 #include <math.h>
@@ -210,6 +211,8 @@ int main(int argc, char** argv) {
   ltnSetInt(renderer, "spp", spp);
   ltnSetString(renderer, "filter_type", "blackman_harris");
   ltnSetFloat(renderer, "filter_width", 1.5);
+  ltnSetBool(renderer, "use_pass_albedo", 1);
+  ltnSetBool(renderer, "use_pass_normal", 1);
   if (ltnCommit(renderer) != LTN_ERROR_NONE) return fail("ltnCommit(renderer)");
   ltnSetRendererProgressFunction(renderer, on_progress, &watch);
 
@@ -224,6 +227,19 @@ int main(int argc, char** argv) {
     return fail("ltnReadFramebuffer");
   printf("  centre pixel %.3f %.3f %.3f\n", rgba[4 * (h / 2 * width + width / 2)], rgba[4 * (h / 2 * width + width / 2) + 1],
          rgba[4 * (h / 2 * width + width / 2) + 2]);
+  /* The passes, 3 floats a pixel: the mean albedo, and the share of pixels
+   * whose normal points up (the floor). */
+  if (ltnReadPass(renderer, "albedo", rgba, (size_t)w * (size_t)h * 3 * sizeof(float), LTN_ROWS_TOP_DOWN) != LTN_ERROR_NONE)
+    return fail("ltnReadPass(albedo)");
+  {
+    double mean = 0;
+    int up = 0;
+    for (i = 0; i < (int)(w * h); ++i) mean += (rgba[3 * i] + rgba[3 * i + 1] + rgba[3 * i + 2]) / (3.0 * (double)(w * h));
+    if (ltnReadPass(renderer, "normal", rgba, (size_t)w * (size_t)h * 3 * sizeof(float), LTN_ROWS_TOP_DOWN) != LTN_ERROR_NONE)
+      return fail("ltnReadPass(normal)");
+    for (i = 0; i < (int)(w * h); ++i) up += rgba[3 * i + 1] > 0.99f;
+    printf("  passes: mean albedo %.3f, %.0f%% of the pixels face up\n", mean, 100.0 * up / (double)(w * h));
+  }
   free(rgba);
   print_statistics(renderer);
   snprintf(path, sizeof path, "%s.png", prefix);

@@ -204,19 +204,34 @@ LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress) {
 }
 
 LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order) {
+  return ltnReadPass(renderer, "combined", rgba, size, order);
+}
+
+LTN_API LTNError ltnReadPass(LTNRenderer renderer, const char* pass, float* data, size_t size, LTNRowOrder order) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
+    const std::string name = str(pass, "pass");
     std::shared_ptr<RenderJob> j = rendered_job(r);
     const Film& f = j->film();
-    size_t need = size_t(f.width()) * f.height() * 4 * sizeof(float);
-    if (!rgba) throw Error(ErrorCode::InvalidArgument, "rgba is NULL");
+    int kind = -1;  // -1: combined
+    if (name != "combined") {
+      for (int k = 0; k < kPassKinds; ++k)
+        if (name == pass_name(PassKind(k))) kind = k;
+      if (kind < 0) throw Error(ErrorCode::InvalidArgument, "unknown pass '" + name + "' (combined, z, normal, albedo)");
+      if (!f.has_pass(PassKind(kind)))
+        throw Error(ErrorCode::InvalidOperation, "the last render kept no " + name + " pass (set use_pass_" + name + " before rendering)");
+    }
+    const int channels = kind < 0 ? 4 : pass_channels(PassKind(kind));
+    const size_t need = size_t(f.width()) * size_t(f.height()) * size_t(channels) * sizeof(float);
+    if (!data) throw Error(ErrorCode::InvalidArgument, (kind < 0 ? "rgba" : "data") + std::string(" is NULL"));
     if (size < need)
-      throw Error(ErrorCode::InvalidArgument, "framebuffer size " + std::to_string(size) + " bytes is too small: " +
-                                                  std::to_string(f.width()) + " x " + std::to_string(f.height()) +
-                                                  " RGBA float needs " + std::to_string(need));
+      throw Error(ErrorCode::InvalidArgument, (kind < 0 ? std::string("framebuffer") : "pass " + name) + " size " + std::to_string(size) + " bytes is too small: " +
+                                                  std::to_string(f.width()) + " x " + std::to_string(f.height()) + " x " +
+                                                  std::to_string(channels) + " floats need " + std::to_string(need));
     int o = enum_value(order);
     if (o != LTN_ROWS_TOP_DOWN && o != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order " + std::to_string(o));
-    f.read_rgba(rgba, o == LTN_ROWS_BOTTOM_UP);
+    if (kind < 0) f.read_rgba(data, o == LTN_ROWS_BOTTOM_UP);
+    else f.read_pass(PassKind(kind), data, o == LTN_ROWS_BOTTOM_UP);
   });
 }
 

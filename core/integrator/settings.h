@@ -34,7 +34,10 @@ struct RenderSettings {
   // frame's size and only the border is rendered.
   bool use_border = false, use_crop_to_border = false;
   float border_min_x = 0, border_max_x = 1, border_min_y = 0, border_max_y = 1;
-  float film_exposure = 1.0f;  // Cycles' film_exposure: a linear scale of the image (render/film.h)
+  float film_exposure = 1.0f;
+  // First-hit passes (render/passes.h): Blender's use_pass_z and
+  // use_pass_normal, and the denoiser's albedo.
+  bool use_pass_z = false, use_pass_normal = false, use_pass_albedo = false;  // Cycles' film_exposure: a linear scale of the image (render/film.h)
   PhotonParams photon;
   LightParams light;
   std::optional<CameraDesc> camera;  // the host's camera for this render (ltnRendererSetCamera); none: the scene's

@@ -24,4 +24,19 @@ void Film::read_rgba(float* out, bool bottom_up) const {
   }
 }
 
+void Film::read_pass(PassKind k, float* out, bool bottom_up) const {
+  const size_t stride = size_t(rendered_.width());
+  const int channels = pass_channels(k), offset = pass_offset(k);
+  for (int y = 0; y < height_; ++y) {
+    int row = bottom_up ? height_ - 1 - y : y;
+    for (int x = 0; x < width_; ++x) {
+      float* o = out + (size_t(row) * width_ + x) * size_t(channels);
+      const int fx = x + origin_x_, fy = y + origin_y_;
+      const size_t i = size_t(fy - rendered_.y0) * stride + size_t(fx - rendered_.x0);
+      const uint32_t n = rendered_.contains(fx, fy) ? count_[i] : 0;
+      for (int c = 0; c < channels; ++c) o[c] = n ? float(pass_sum_[kPassFloats * i + size_t(offset + c)] / n) : 0.0f;
+    }
+  }
+}
+
 }  // namespace lantern

@@ -19,6 +19,8 @@ std::vector<MemoryItem> memory_estimate(const RenderSettings& s) {
   const double delivered = s.use_crop_to_border ? border.area() : pixels;
   items.push_back({"image of " + std::to_string(s.width) + " x " + std::to_string(s.height), "width and height",
                    double(Film::bytes_for(1, 1)) * border.area() + 16 * delivered});
+  if (s.use_pass_z || s.use_pass_normal || s.use_pass_albedo)
+    items.push_back({"first-hit passes", "use_pass_z, use_pass_normal, use_pass_albedo", double(kPassFloats * sizeof(double)) * border.area()});
   if (s.integrator == "photon") {
     const PhotonParams& p = s.photon;
     // Planning figures, measured on the benchmark scenes and rounded up:

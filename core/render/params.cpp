@@ -63,6 +63,14 @@ const std::vector<ParamSpec>& renderer_param_specs() {
       {"film_exposure", ParamType::Float, num(d.film_exposure), 0, 10, "",
        "image brightness scale, as Cycles' film_exposure: the framebuffer's and written images' colours are "
        "multiplied by it (alpha is not)"},
+      {"use_pass_z", ParamType::Bool, flag(d.use_pass_z), 0, 1, "",
+       "keep the z pass: each pixel's depth along the camera's view axis at the first hit (1e10 where nothing is), "
+       "as Blender's use_pass_z; read with ltnReadPass (one more ray per sample for all first-hit passes)"},
+      {"use_pass_normal", ParamType::Bool, flag(d.use_pass_normal), 0, 1, "",
+       "keep the normal pass: the world shading normal at the first hit, facing the camera, as Blender's use_pass_normal"},
+      {"use_pass_albedo", ParamType::Bool, flag(d.use_pass_albedo), 0, 1, "",
+       "keep the albedo pass: the base colour at the first hit, textures included (0 on lamps and the background): "
+       "what Open Image Denoise takes beside the normal"},
       {"camera.edge_paths", ParamType::Int, num(d.edge_paths), 1, 4096, "",
        "paths per sample in the pixels where the emission seen directly varies (a lamp's edge, a roof against the "
        "sky), found by 4 rays per pixel before rendering; fewer (at least 2) where such pixels are so many that "

@@ -22,7 +22,7 @@ RenderJob::RenderJob(std::shared_ptr<const Scene> scene, const RenderSettings& s
     : scene_(std::move(scene)), settings_(settings), integrator_(make_integrator(settings)), warnings_(warnings),
       area_(border_pixels(settings)),
       film_(settings.width, settings.height, area_, settings.use_border && settings.use_crop_to_border,
-            settings.film_exposure) {
+            settings.film_exposure, {settings.use_pass_z, settings.use_pass_normal, settings.use_pass_albedo}) {
   // render_settings checked the border and that the film fits the memory budget
   pre_ = std::make_unique<PreprocessContext>(phase_, cancel_);
   pre_->warn_fn = [](void* user, const std::string& m) { static_cast<Warnings*>(user)->warn(m); };
@@ -68,6 +68,8 @@ void RenderJob::preprocess_and_render() {
   if (!cancelled()) integrator_->preprocess(*scene_, settings_, *pre_);
   Camera camera(render_camera(*scene_, settings_), settings_.width, settings_.height);
   const PixelFilter filter(settings_.filter_type, settings_.filter_width);  // its table, once per render
+  const bool passes = film_.has_passes();
+  const Vec3 forward = normalize(render_camera(*scene_, settings_).to_world.vector(Vec3(0, 0, -1)));  // the z pass's axis
   // The pixels where the seen emission varies get camera.edge_paths paths per
   // sample. Found over the whole frame even with a render border: how many
   // paths each gets depends on how many there are in the frame, and a
@@ -121,6 +123,7 @@ void RenderJob::preprocess_and_render() {
           for (int x = x0; x < x1; ++x) {
             if (cancelled()) break;
             Vec3 sum(0.0f);
+            double pass_sums[kPassFloats] = {};
             // Sample s is the mean of `sub` paths, sample indices s * sub ...:
             // one (0,2)-sequence over the pixel, stratified across samples.
             const int sub = !edges.empty() && edges[size_t(y) * settings_.width + x] ? edge_paths : 1;
@@ -132,6 +135,12 @@ void RenderJob::preprocess_and_render() {
                 const Vec2 offset = filter.offset(sampler.next_2d());  // from the pixel centre
                 Ray ray;
                 camera.generate(x + 0.5f + offset.x, y + 0.5f + offset.y, ray.o, ray.d);
+                if (passes && j == 0) {  // a sample's passes: its first path's ray
+                  float v[kPassFloats];
+                  first_hit_passes(*scene_, ray, forward, v);
+                  ++counter.rays;
+                  for (int c = 0; c < kPassFloats; ++c) pass_sums[c] += v[c];
+                }
                 Vec3 L = integrator_->radiance(*scene_, ray, sampler, counter);
                 if (!is_finite(L) || min_component(L) < 0) {
                   ++invalid;  // counted and reported; never allowed to poison a pixel
@@ -142,6 +151,7 @@ void RenderJob::preprocess_and_render() {
               sum += sample / float(sub);
             }
             film_.add(x, y, sum, uint32_t(n));
+            if (passes) film_.add_passes(x, y, pass_sums);
             samples += n;
           }
         rays_.fetch_add(counter.rays, std::memory_order_relaxed);

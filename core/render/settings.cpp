@@ -31,6 +31,9 @@ RenderSettings render_settings(const ParamSet& p) {
   s.border_min_y = float(p.number("border_min_y"));
   s.border_max_y = float(p.number("border_max_y"));
   s.film_exposure = float(p.number("film_exposure"));
+  s.use_pass_z = p.number("use_pass_z") != 0;
+  s.use_pass_normal = p.number("use_pass_normal") != 0;
+  s.use_pass_albedo = p.number("use_pass_albedo") != 0;
   PhotonParams& ph = s.photon;
   ph.count = int64_t(p.number("photon.count"));
   ph.q = float(p.number("photon.q"));

@@ -159,6 +159,8 @@ void read_back(LTNRenderer renderer, LTNScene scene, Input& in) {
       size_t floats = in.byte() % 4 == 0 ? 8 * 6 * 4 : in.byte();
       std::vector<float> rgba(floats);
       ltnReadFramebuffer(renderer, rgba.data(), floats * sizeof(float), LTNRowOrder(in.byte() % 3));
+      static const char* const kPasses[] = {"combined", "z", "normal", "albedo", "mist"};
+      ltnReadPass(renderer, kPasses[in.byte() % 5], rgba.data(), floats * sizeof(float), LTNRowOrder(in.byte() % 3));
       break;
     }
     case 1: {

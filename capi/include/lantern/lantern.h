@@ -358,6 +358,17 @@ LTN_API LTNError ltnSetRendererProgressFunction(LTNRenderer renderer, LTNProgres
  * are 0, alpha included. film_exposure is applied. Safe to call while
  * rendering. */
 LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order);
+/* Copies a pass of the current image, laid out as ltnReadFramebuffer's:
+ * "combined" (RGBA, 4 floats a pixel: the framebuffer), or a first-hit pass
+ * the renderer was set to keep: "z" (1 float: depth along the camera's view
+ * axis, 1e10 where nothing is hit; use_pass_z), "normal" (3: the world
+ * shading normal facing the camera; use_pass_normal), "albedo" (3: the base
+ * colour, textures included, 0 on lamps and the background;
+ * use_pass_albedo). First-hit passes are the mean over a pixel's samples and
+ * are not scaled by film_exposure. A pass that was not kept fails with
+ * LTN_ERROR_INVALID_OPERATION naming its parameter, an unknown name with
+ * LTN_ERROR_INVALID_ARGUMENT. */
+LTN_API LTNError ltnReadPass(LTNRenderer renderer, const char* pass, float* data, size_t size, LTNRowOrder order);
 /* Writes the current image, in the format its extension names: .exr (linear
  * float, zip), .hdr, .tif/.tiff (linear float), .png, .jpg, .bmp, .tga (sRGB
  * 8-bit), with the render settings in the file's metadata. An extension with

@@ -277,6 +277,13 @@ class Renderer : public Typed<LTNRenderer, Renderer> {
     check(ltnReadFramebuffer(get(), px.data(), px.size() * sizeof(float), order));
     return px;
   }
+  // A pass ("combined", or a kept first-hit pass: "z", "normal", "albedo"),
+  // `channels` floats a pixel (4, 1, 3, 3).
+  std::vector<float> pass(const char* name, int channels, LTNRowOrder order = LTN_ROWS_TOP_DOWN) const {
+    std::vector<float> px(size_t(stat_int("width")) * size_t(stat_int("height")) * size_t(channels));
+    check(ltnReadPass(get(), name, px.data(), px.size() * sizeof(float), order));
+    return px;
+  }
   void write_image(const std::string& path) { call(ltnWriteImage(get(), path.c_str())); }
   // Stored photon positions (x, y, z each) of the last photon render.
   std::vector<float> photons(LTNPhotonMap map) const {
