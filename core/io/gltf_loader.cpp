@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <set>
 #include <tuple>
 
@@ -699,9 +700,15 @@ bool is_binary_gltf(const std::string& path) {
 namespace {
 
 // What both entry points do once tinygltf has parsed (or refused) the file.
+// `bytes`: the file's, read again only when tinygltf refused it, to name the
+// JSON path of the refusals it reports without one.
 void load_parsed(bool ok, const std::string& name, const Model& model, std::string err, const std::string& warn,
-                 const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene) {
+                 const GltfLoadOptions& options, const Warnings& warnings, SceneDesc& scene,
+                 const std::function<std::vector<unsigned char>()>& bytes) {
   if (!ok) {
+    const std::vector<unsigned char> b = bytes();
+    const std::string path = gltf_refusal_path(b.data(), b.size());
+    if (!path.empty()) throw Error(ErrorCode::InvalidScene, path);
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw Error(ErrorCode::InvalidScene, "cannot load glTF '" + name + "': " + (err.empty() ? "unknown error" : err));
   }
@@ -729,7 +736,10 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
   std::string err, warn;
   bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
                                  : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
-  load_parsed(ok, path, model, err, warn, options, warnings, scene);
+  load_parsed(ok, path, model, err, warn, options, warnings, scene, [&] {
+    std::ifstream f(path, std::ios::binary);
+    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  });
 }
 
 void load_gltf_memory(const unsigned char* data, size_t size, const std::string& base_dir, const GltfLoadOptions& options,
@@ -742,7 +752,8 @@ void load_gltf_memory(const unsigned char* data, size_t size, const std::string&
   bool ok = binary ? ctx.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(std::min<size_t>(size, UINT32_MAX)), base_dir)
                    : ctx.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
                                              unsigned(std::min<size_t>(size, UINT32_MAX)), base_dir);
-  load_parsed(ok, "<memory>", model, err, warn, options, warnings, scene);
+  load_parsed(ok, "<memory>", model, err, warn, options, warnings, scene,
+              [&] { return std::vector<unsigned char>(data, data + size); });
 }
 
 bool gltf_extension_supported(const std::string& name) { return kSupportedExtensions.count(name) > 0; }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
 
@@ -507,5 +508,41 @@ class Validator {
 }  // namespace
 
 void validate_gltf(const tinygltf::Model& model, const GltfWarn& warn) { Validator(model, warn).run(); }
+
+std::string gltf_refusal_path(const unsigned char* data, size_t size) {
+  // A .glb's JSON is its first chunk: length at byte 12, type 'JSON' at 16, text from 20.
+  const char* text = reinterpret_cast<const char*>(data);
+  size_t length = size;
+  if (size >= 20 && std::memcmp(data, "glTF", 4) == 0) {
+    uint32_t chunk = 0;
+    std::memcpy(&chunk, data + 12, 4);
+    text += 20;
+    length = std::min<size_t>(chunk, size - 20);
+  }
+  const nlohmann::json doc = nlohmann::json::parse(text, text + length, nullptr, false);
+  if (!doc.is_object()) return "";
+  auto count = [&](const char* array) { return doc.contains(array) && doc[array].is_array() ? doc[array].size() : size_t(0); };
+  auto past_end = [&](const nlohmann::json& v, size_t n) { return v.is_number_integer() && (v.get<int64_t>() < 0 || size_t(v.get<int64_t>()) >= n); };
+  auto why = [&](const std::string& path, const char* kind, const nlohmann::json& v, size_t n) {
+    return path + ": names " + kind + " " + std::to_string(v.get<int64_t>()) + ", which does not exist (the file has " + std::to_string(n) + ")";
+  };
+  if (doc.contains("meshes") && doc["meshes"].is_array())
+    for (size_t m = 0; m < doc["meshes"].size(); ++m) {
+      const nlohmann::json& mesh = doc["meshes"][m];
+      if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+      for (size_t p = 0; p < mesh["primitives"].size(); ++p) {
+        const nlohmann::json& prim = mesh["primitives"][p];
+        if (prim.is_object() && prim.contains("indices") && past_end(prim["indices"], count("accessors")))
+          return why("meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "].indices", "accessor", prim["indices"], count("accessors"));
+      }
+    }
+  if (doc.contains("images") && doc["images"].is_array())
+    for (size_t i = 0; i < doc["images"].size(); ++i) {
+      const nlohmann::json& image = doc["images"][i];
+      if (image.is_object() && image.contains("bufferView") && past_end(image["bufferView"], count("bufferViews")))
+        return why("images[" + std::to_string(i) + "].bufferView", "bufferView", image["bufferView"], count("bufferViews"));
+    }
+  return "";
+}
 
 }  // namespace lantern

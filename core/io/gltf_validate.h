@@ -22,4 +22,11 @@ using GltfWarn = std::function<void(const std::string&)>;
 
 void validate_gltf(const tinygltf::Model& model, const GltfWarn& warn);
 
+// For a file tinygltf refused: the JSON path and reason of the refusals it
+// reports without one (a primitive's `indices` or an image's `bufferView`
+// past the end of its array), read from the raw .gltf or .glb bytes; "" when
+// neither is the cause. Runs only after a refusal, so costs a valid file
+// nothing.
+std::string gltf_refusal_path(const unsigned char* data, size_t size);
+
 }  // namespace lantern

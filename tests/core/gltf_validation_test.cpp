@@ -362,3 +362,12 @@ TEST(GltfValidation, SetNumberingAndPositionBoundsAreWarnedAbout) {
   expect_warned(variant(R"("TEXCOORD_0":3)", R"("TEXCOORD_1":3)"), "meshes[0].primitives[0].attributes",
                 "TEXCOORD_n sets must be numbered 0, 1, ... without gaps (found 1, the highest TEXCOORD_1)");
 }
+
+// Two indices tinygltf refuses itself, before Lantern's checks: the refusal
+// still names the JSON path.
+TEST(GltfValidation, RefusalsByTheParserNameTheirPath) {
+  expect_refused(variant(R"("indices":1)", R"("indices":9)"), "meshes[0].primitives[0].indices",
+                 "names accessor 9, which does not exist (the file has 4)");
+  expect_refused(variant(R"("buffers":[)", R"("images":[{"bufferView":7,"mimeType":"image/png"}],"buffers":[)"),
+                 "images[0].bufferView", "names bufferView 7, which does not exist (the file has 4)");
+}
