@@ -203,11 +203,14 @@ LTN_API LTNError ltnGetProgress(LTNRenderer renderer, LTNProgress* progress) {
   });
 }
 
-LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order) {
-  return ltnReadPass(renderer, "combined", rgba, size, order);
-}
+}  // extern "C"
 
-LTN_API LTNError ltnReadPass(LTNRenderer renderer, const char* pass, float* data, size_t size, LTNRowOrder order) {
+namespace {
+
+// Both readers' body. The row order is the int the host passed: an enum
+// argument out of range must not be passed on as the enum type (undefined
+// behaviour; the C API fuzzer found it).
+LTNError read_pass(LTNRenderer renderer, const char* pass, float* data, size_t size, int o) {
   return guard(renderer, [&] {
     auto* r = check<RendererImpl>(renderer, Kind::Renderer);
     const std::string name = str(pass, "pass");
@@ -228,11 +231,22 @@ LTN_API LTNError ltnReadPass(LTNRenderer renderer, const char* pass, float* data
       throw Error(ErrorCode::InvalidArgument, (kind < 0 ? std::string("framebuffer") : "pass " + name) + " size " + std::to_string(size) + " bytes is too small: " +
                                                   std::to_string(f.width()) + " x " + std::to_string(f.height()) + " x " +
                                                   std::to_string(channels) + " floats need " + std::to_string(need));
-    int o = enum_value(order);
     if (o != LTN_ROWS_TOP_DOWN && o != LTN_ROWS_BOTTOM_UP) throw Error(ErrorCode::InvalidArgument, "unknown row order " + std::to_string(o));
     if (kind < 0) f.read_rgba(data, o == LTN_ROWS_BOTTOM_UP);
     else f.read_pass(PassKind(kind), data, o == LTN_ROWS_BOTTOM_UP);
   });
+}
+
+}  // namespace
+
+extern "C" {
+
+LTN_API LTNError ltnReadFramebuffer(LTNRenderer renderer, float* rgba, size_t size, LTNRowOrder order) {
+  return read_pass(renderer, "combined", rgba, size, enum_value(order));
+}
+
+LTN_API LTNError ltnReadPass(LTNRenderer renderer, const char* pass, float* data, size_t size, LTNRowOrder order) {
+  return read_pass(renderer, pass, data, size, enum_value(order));
 }
 
 LTN_API LTNError ltnWriteImage(LTNRenderer renderer, const char* path) {
