@@ -737,8 +737,11 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
   bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
                                  : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
   load_parsed(ok, path, model, err, warn, options, warnings, scene, [&] {
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    // Through the same reader: a device or FIFO given as the scene (/dev/zero)
+    // is never read, where a plain stream would read it until memory ran out.
+    std::vector<unsigned char> bytes;
+    if (!read_regular_file(&bytes, nullptr, path, nullptr)) bytes.clear();
+    return bytes;
   });
 }
 
