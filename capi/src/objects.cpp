@@ -64,6 +64,7 @@ const std::vector<PSpec> kLightParams = {
     {"size_y", PType::Float, "1", 0, kMax, O, C, "", "rect: edge length; disk: diameter, along up"},
     {"spot_size", PType::Float, "0.785398", 0, kPiF, O, C, "", "spot: full cone angle (radians, Blender's spot_size)"},
     {"spot_blend", PType::Float, "0.15", 0, 1, C, C, "", "spot: Blender's spot_blend"},
+    {"spot_axis_cosine", PType::Bool, "1", 0, 1, C, C, "", "spot: the cone's mask times the cosine to its axis, as Cycles 3.x; off: the mask alone, as Cycles 4.0 and later"},
     {"angle", PType::Float, "0", 0, kPiF, C, O, "", "sun: angular diameter (radians)"}};
 const std::vector<PSpec> kCameraParams = {
     {"transform", PType::Matrix, "identity", -kMax, kMax, C, C, "", "camera to world, float[16] column-major; looks down -Z, +Y up"},
@@ -233,6 +234,7 @@ void LightImpl::apply() {
   l.size_y = params.f("size_y", l.size_y);
   l.spot_size = params.f("spot_size", l.spot_size);
   l.spot_blend = params.f("spot_blend", l.spot_blend);
+  l.spot_axis_cosine = params.b("spot_axis_cosine", l.spot_axis_cosine);
   l.angle = params.f("angle", l.angle);
   // Each value's range was checked when it was set (kLightParams).
   if (l.kind != LightKind::Point && !(length(l.direction) > 0)) throw Error(ErrorCode::InvalidArgument, "light direction must not be zero");

@@ -63,6 +63,10 @@ struct ParamStore {
     const PValue* v = get(name);
     return v ? Vec3(float(v->v[0]), float(v->v[1]), float(v->v[2])) : fallback;
   }
+  bool b(const char* name, bool fallback) const {
+    const PValue* v = get(name);
+    return v ? v->v[0] != 0 : fallback;
+  }
 };
 
 // An object's commit state, one rule for every kind (lantern.h, ltnCommit):

@@ -13,11 +13,11 @@ float smoothstep01(float t) {
 }  // namespace
 
 float spot_attenuation(const Light& l, Vec3 dir_from_light) {
-  float c = dot(dir_from_light, l.normal);
+  const float c = dot(dir_from_light, l.normal);
   if (c <= l.cos_spot) return 0;
-  float t = c - l.cos_spot;
-  if (l.spot_smooth > 0 && t < l.spot_smooth) c *= smoothstep01(t / l.spot_smooth);
-  return c;
+  const float t = c - l.cos_spot;
+  const float blend = l.spot_smooth > 0 && t < l.spot_smooth ? smoothstep01(t / l.spot_smooth) : 1.0f;
+  return l.spot_axis_cosine ? c * blend : blend;
 }
 
 namespace {

@@ -35,8 +35,9 @@ Vec3 surface_light_radiance(const Scene& scene, const Light& l, const SurfaceHit
 // Sun radiance arriving along escaped direction d, with its solid-angle pdf.
 Vec3 sun_radiance(const Light& l, Vec3 d, float& pdf);
 
-// Cycles 3.4's spot cone mask: smoothstep over the blend region, times the
-// cosine to the axis (that is what Cycles' spot_attenuation returns).
+// Cycles' spot cone mask: smoothstep over the blend region (the same in 3.x
+// and 4.x), times the cosine to the axis where Light::spot_axis_cosine says
+// so (what Cycles 3.x's spot_attenuation returns; 4.0 dropped the cosine).
 float spot_attenuation(const Light& l, Vec3 dir_from_light);
 
 // A photon leaving a light: where, which way, and the power it carries

@@ -22,6 +22,7 @@ Light make_light(const LightDesc& d, float scene_radius) {
       if (d.kind == LightKind::Spot) {
         l.cos_spot = std::cos(0.5f * d.spot_size);
         l.spot_smooth = (1 - l.cos_spot) * d.spot_blend;
+        l.spot_axis_cosine = d.spot_axis_cosine;
       }
       l.power = 4 * kPi * luminance(c);  // a spot masks, it does not concentrate (as Cycles)
       break;

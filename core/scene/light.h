@@ -24,6 +24,7 @@ struct alignas(64) Light {
   Vec3 axis_x, axis_y;    // rect: half edges; disk: radii (ellipse axes)
   float radius = 0;       // point/spot sphere radius
   float cos_spot = -1, spot_smooth = 0;  // spot cone (Cycles' spot_attenuation)
+  bool spot_axis_cosine = true;           // spot: the mask times the cosine to the axis (Cycles 3.x)
   float cos_sun = 1;      // cos of the sun's angular radius (1: a delta direction)
   Vec3 sun_irradiance;
   // Where and which way it emits, for the light BVH (not set for suns):

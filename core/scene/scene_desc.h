@@ -120,6 +120,7 @@ struct LightDesc {
   float size_x = 1, size_y = 1;  // rect: edge lengths; disk/ellipse: diameters
   float spot_size = 0.785398f;   // full cone angle (Blender's spot_size)
   float spot_blend = 0.15f;      // Blender's spot_blend
+  bool spot_axis_cosine = true;  // the cone mask times the cosine to the axis: Cycles 3.x; 4.0+ leaves it out
   float angle = 0.0f;            // sun: angular diameter (radians)
 };
 

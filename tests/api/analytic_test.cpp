@@ -189,6 +189,27 @@ TEST(Analytic, CeilingBesideTheBackOfAHangingLamp) {
   EXPECT_LT(photon_noise, path_noise);
 }
 
+// A spot lamp h above the plane, its axis tilted 30 degrees from the point
+// straight below, well inside its 90-degree cone (no blend there): that point
+// receives I cos(30) / h^2 with Cycles 3.x's mask (times the cosine to the
+// axis, spot_axis_cosine on, the default) and I / h^2 with Cycles 4.x's.
+TEST(Analytic, SpotMaskWithAndWithoutTheCosineToItsAxis) {
+  const float rho = 0.5f, I = 4, h = 1.5f;
+  const double tilt = M_PI / 6;
+  for (bool axis_cosine : {true, false}) {
+    Device d;
+    Scene s(d);
+    s.attach(mesh(d, floor_plane(), diffuse(d, s, rho)));
+    Light spot = new_light(d, "spot");
+    spot.set("position", 0, h, 0).set("direction", float(std::sin(tilt)), float(-std::cos(tilt)), 0);
+    spot.set("spot_size", float(M_PI / 2)).set("spot_blend", 0.1f).set("strength", I);
+    spot.set("spot_axis_cosine", axis_cosine).commit();
+    s.attach(spot);
+    const double expected = rho / M_PI * I / (h * h) * (axis_cosine ? std::cos(tilt) : 1.0);
+    EXPECT_NEAR(plane_radiance(d, s), expected, 0.005 * expected) << "spot_axis_cosine " << axis_cosine;
+  }
+}
+
 TEST(Analytic, SunOnAPlane) {
   Device d;
   Scene s(d);

@@ -202,7 +202,9 @@ LTN_API LTNError ltnSetMeshBuffer(LTNMesh mesh, LTNBufferType type, const void* 
  *   color (float3, 1), strength (float, 1: W/sr point/spot, W/m^2/sr rect/disk, W/m^2 sun),
  *   position (float3), direction (float3: spot axis, area normal, sun travel direction),
  *   up (float3: rect/disk orientation), radius (point/spot), size_x, size_y (rect/disk),
- *   spot_size, spot_blend (Blender's), angle (sun angular diameter, radians). */
+ *   spot_size, spot_blend (Blender's), spot_axis_cosine (bool, 1: the cone's mask times the
+ *   cosine to its axis, as Cycles 3.x; 0: the mask alone, as Cycles 4.0 and later),
+ *   angle (sun angular diameter, radians). */
 LTN_API LTNLight ltnNewLight(LTNDevice device, const char* kind);
 
 /* Cameras: kind "perspective" or "orthographic". Parameters:
