@@ -201,6 +201,31 @@ TEST(MaterialTextures, AnImageFromMemoryEqualsTheSameImageFromAFile) {
   EXPECT_NEAR(from_memory, 2 * 0.25, 1e-4);
 }
 
+// Every format the header says images are read from: an image of constant
+// 0.3 written by ltnWriteImage in each (float formats linear, 8-bit ones
+// sRGB-encoded) and read back as an emission texture gives 2 x 0.3, within
+// an 8-bit sRGB step (0.3 is encoded as 149/255: +-0.4% in linear).
+TEST(MaterialTextures, EveryDocumentedImageFormatIsRead) {
+  for (const char* ext : {".png", ".jpg", ".exr", ".hdr", ".tif", ".tga", ".bmp"}) {
+    const std::string path = std::string(::testing::TempDir()) + "/constant" + ext;
+    {
+      Device d;
+      Scene s(d);
+      Material m = new_material(d, "diffuse");
+      m.set("base_color", 0.0f, 0.0f, 0.0f).set("emission", 0.3f, 0.3f, 0.3f).commit();
+      s.attach(textured_quad(d, 0, 2, s.attach(m)));
+      const float eye[3] = {0, 0, 3}, at[3] = {0, 0, 0};
+      s.set_camera(look_at(d, eye, at, 0.3f, 0));
+      s.commit();
+      Renderer r = renderer(d, 8, 8, 1);
+      r.render(s);
+      r.write_image(path);
+    }
+    const double mean = emission_mean([&](Material& m) { m.set("emission_texture", path.c_str()); });
+    EXPECT_NEAR(mean, 0.6, 0.6 * 0.006) << ext;
+  }
+}
+
 // sRGB texels are decoded (0.5 -> 0.2140), linear ones are not; grey images
 // fill all three channels.
 TEST(MaterialTextures, MemoryImagesHonourTheirColourSpace) {
