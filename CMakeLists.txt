@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(Lantern VERSION 1.0.0 LANGUAGES C CXX)
+project(Lantern VERSION 1.1.0 LANGUAGES C CXX)
 
 # Lantern: a physically based renderer (Keller & Wald 2000 photon maps) behind a
 # stable C API. core/ is the renderer, capi/ the only door into it, tools/ the

@@ -85,6 +85,7 @@ _SIGNATURES = {
     "ltnCommit": (c_err, [c_obj]),
     "ltnNewDevice": (c_obj, []),
     "ltnSetDeviceErrorFunction": (None, [c_obj, ErrorFunction, ctypes.c_void_p]),
+    "ltnSetErrorFunction": (None, [ErrorFunction, ctypes.c_void_p]),
     "ltnSetDeviceLogFunction": (None, [c_obj, LogFunction, ctypes.c_void_p]),
     "ltnNewMaterial": (c_obj, [c_obj, c_str]),
     "ltnSetMaterialImage": (c_err, [c_obj, c_str, ctypes.POINTER(ctypes.c_float), ctypes.c_int, ctypes.c_int,

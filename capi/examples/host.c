@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
   LTNError outcome;
 
   printf("Lantern %d (header %d)\n", ltnGetVersion(), LANTERN_VERSION);
+  ltnSetErrorFunction(on_error, NULL); /* errors that name no device */
   device = ltnNewDevice();
   if (!device) return fail("ltnNewDevice");
   ltnSetDeviceErrorFunction(device, on_error, NULL);

@@ -124,6 +124,17 @@ void release_object(LTNObjectImpl* o) {
   if (d) release_object(d);
 }
 
+// The process's callback, for errors that name no device (ltnSetErrorFunction).
+struct ProcessErrorFunction {
+  std::mutex mutex;
+  LTNErrorFunction fn = nullptr;
+  void* user = nullptr;
+};
+ProcessErrorFunction& process_error_function() {
+  static ProcessErrorFunction* p = new ProcessErrorFunction();  // never destroyed: errors may come at exit
+  return *p;
+}
+
 LTNError record(DeviceImpl* device, LTNError code, const std::string& message) {
   if (t_error.code == LTN_ERROR_NONE) {
     t_error.code = code;
@@ -132,6 +143,10 @@ LTNError record(DeviceImpl* device, LTNError code, const std::string& message) {
   if (device) {
     std::lock_guard<std::mutex> lock(device->callback_mutex);
     if (device->error_fn) device->error_fn(device->error_user, code, message.c_str());
+  } else {
+    ProcessErrorFunction& p = process_error_function();
+    std::lock_guard<std::mutex> lock(p.mutex);
+    if (p.fn) p.fn(p.user, code, message.c_str());
   }
   return code;
 }
@@ -225,6 +240,13 @@ LTN_API LTNDevice ltnNewDevice(void) {
 
 LTN_API void ltnSetDeviceErrorFunction(LTNDevice device, LTNErrorFunction fn, void* user) {
   set_callback(device, &DeviceImpl::error_fn, &DeviceImpl::error_user, fn, user);
+}
+
+LTN_API void ltnSetErrorFunction(LTNErrorFunction fn, void* user) {
+  ProcessErrorFunction& p = process_error_function();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  p.fn = fn;
+  p.user = user;
 }
 
 LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* user) {

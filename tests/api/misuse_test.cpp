@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "test_scenes.h"
 
@@ -236,6 +238,38 @@ TEST(Misuse, FirstErrorPerThreadIsKeptAndCallbackSeesAll) {
   EXPECT_EQ(ltnGetError(nullptr), LTN_ERROR_NONE) << "reading clears it";
   EXPECT_EQ(seen.count, 2);
   ltnRelease(r);
+  ltnRelease(d);
+}
+
+// Errors of calls that name no live device reach the process's callback
+// (and only those: a device's errors go to the device's).
+TEST(Misuse, ErrorsThatNameNoDeviceReachTheProcessCallback) {
+  struct Seen {
+    std::vector<std::pair<LTNError, std::string>> errors;
+    static void fn(void* u, LTNError code, const char* m) { static_cast<Seen*>(u)->errors.emplace_back(code, m); }
+  } process, device_seen;
+  ltnSetErrorFunction(Seen::fn, &process);
+  LTNDevice d = ltnNewDevice();
+  ltnSetDeviceErrorFunction(d, Seen::fn, &device_seen);
+  LTNMaterial m = ltnNewMaterial(d, "diffuse");
+  ltnRelease(m);
+  ltnCommit(m);                          // a released handle
+  ltnCommit(nullptr);                    // NULL
+  ltnCheckImagePath("frame.xyz");        // needs no device
+  ltnGetParameterInfo(0, nullptr);
+  ltnSetFloat(ltnNewRenderer(nullptr), "spp", 1);  // no device to make it on
+  LTNMaterial live_m = ltnNewMaterial(d, "diffuse");
+  ltnSetInt(live_m, "no_such_parameter", 1);  // names the device's object: not the process's
+  ltnSetErrorFunction(nullptr, nullptr);
+  ltnCommit(nullptr);                    // after the callback is removed: not seen
+  take_error();
+  ASSERT_EQ(process.errors.size(), 6u);
+  EXPECT_NE(process.errors[0].second.find("released"), std::string::npos) << process.errors[0].second;
+  EXPECT_NE(process.errors[2].second.find("xyz"), std::string::npos) << process.errors[2].second;
+  for (const auto& e : process.errors) EXPECT_NE(e.first, LTN_ERROR_NONE);
+  ASSERT_EQ(device_seen.errors.size(), 1u);
+  EXPECT_NE(device_seen.errors[0].second.find("no_such_parameter"), std::string::npos);
+  ltnRelease(live_m);
   ltnRelease(d);
 }
 

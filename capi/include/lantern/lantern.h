@@ -5,11 +5,12 @@
  *  - objects are configured by named parameters (ltnSetInt, ltnSetFloat, ...)
  *    and take effect at ltnCommit, so new parameters never change the ABI;
  *  - every call returns or records an error; the first error of each thread
- *    is kept until ltnGetError reads it, and the device's error callback sees
- *    every error of a call that names a live object of that device. Errors
- *    that name no device (a NULL or released handle, ltnNewDevice,
- *    ltnCheckImagePath, ltnGetParameterInfo) are this thread's only, as in
- *    Embree and Open Image Denoise; no C++ exception ever crosses this
+ *    is kept until ltnGetError reads it, and every error also reaches one
+ *    callback: the device's (ltnSetDeviceErrorFunction) for a call that
+ *    names a live object of that device, the process's (ltnSetErrorFunction)
+ *    for one that names none (a NULL or released handle, ltnNewDevice,
+ *    ltnCheckImagePath, ltnGetParameterInfo: there is no device to ask, as
+ *    in Embree and Open Image Denoise); no C++ exception ever crosses this
  *    boundary;
  *  - enum values are explicit and never reused.
  *
@@ -23,7 +24,7 @@
 #include <stdint.h>
 
 #define LANTERN_VERSION_MAJOR 1
-#define LANTERN_VERSION_MINOR 0
+#define LANTERN_VERSION_MINOR 1
 #define LANTERN_VERSION_PATCH 0
 #define LANTERN_VERSION (LANTERN_VERSION_MAJOR * 10000 + LANTERN_VERSION_MINOR * 100 + LANTERN_VERSION_PATCH)
 
@@ -90,6 +91,10 @@ LTN_API const char* ltnGetErrorName(LTNError code);
 
 typedef void (*LTNErrorFunction)(void* user, LTNError code, const char* message);
 typedef void (*LTNLogFunction)(void* user, const char* message);
+/* The callback for errors of calls that name no live device (see the
+ * conventions above); NULL: none, the default. Called on the erring thread,
+ * one call at a time; it may not call Lantern. Since 1.1. */
+LTN_API void ltnSetErrorFunction(LTNErrorFunction fn, void* user);
 
 /* ---- objects ------------------------------------------------------------- */
 

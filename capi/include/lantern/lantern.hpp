@@ -145,6 +145,9 @@ class Typed : public Object {
   }
 };
 
+// The process's callback for errors that name no device (ltnSetErrorFunction).
+inline void set_error_function(LTNErrorFunction fn, void* user) { ltnSetErrorFunction(fn, user); }
+
 class Device : public Typed<LTNDevice, Device> {
  public:
   Device() : Typed(ltnNewDevice()) {}
