@@ -18,7 +18,10 @@ if [[ "${1:-}" == "--sanitize" ]]; then
     ctest --output-on-failure -j 2 --timeout 900 -E "cycles_crosscheck|blender_addon"
   exit 0
 fi
+# Today's Blender from PyPI (bpy: 4.2 LTS and the newest for python3), for the
+# add-on suite; before the build, whose configure registers a test per environment.
+"$root/tools/python_envs.sh" bpy-4.2 bpy-5.0
 "$root/tools/build.sh"
 cd "$root/build"
-ctest --output-on-failure -j 2 --timeout 900
+ctest --output-on-failure -j 2 --timeout 1200
 "$root/tools/fuzz.sh" 60

@@ -2,6 +2,7 @@
 
   blender -b --factory-startup --python bench/blender_addon.py -- \
       --zip build/lantern-blender-addon.zip --lantern build/bin/lantern
+  .venv/bpy-5.0/bin/python bench/blender_addon.py -- --zip ... --lantern ...   (PyPI's bpy)
 
 1. exporting a 1M-triangle scene (depsgraph -> C API; Lantern's BVH build apart): a flat grid, the
    same with auto smooth, then also image-textured (UVs), and a curved auto-smooth sphere;
@@ -12,7 +13,8 @@
    materials are all Principled, which Blender's importer brings in as they
    are; cornell-glass's Lambert walls would come back as Principled, a
    different and costlier render than the CLI's.)
-Writes bench/results/blender_addon.md.
+Writes bench/results/blender_addon.md (Blender 3.4) or blender_addon_X.Y.md
+(any other version, X.Y its major and minor).
 """
 import argparse
 import os
@@ -20,8 +22,8 @@ import subprocess
 import sys
 import time
 
-import addon_utils
 import bpy
+import addon_utils  # after bpy: PyPI's bpy puts Blender's own modules on the path
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -52,10 +54,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--zip", required=True)
     ap.add_argument("--lantern", required=True)
+    ap.add_argument("--export-only", action="store_true", help="measure 1 and 2 only (the export targets)")
     args = ap.parse_args(argv)
     bpy.ops.preferences.addon_install(filepath=args.zip, overwrite=True)
     addon_utils.enable("lantern", default_set=True)
-    from lantern import engine
+    from lantern import compat, engine
     rows = []
 
     # 1 + 2: a 1M-triangle grid under a sun, 640x480, 1 spp.
@@ -71,9 +74,7 @@ def main():
     rows.append(("F12 to first pixels, 1M triangles, 640x480", "%.3f s" % best["first_pixels_seconds"], ""))
     # The same grid with auto smooth: split normals, every triangle its own vertices.
     grid = bpy.context.active_object
-    grid.data.use_auto_smooth = True
-    for p in grid.data.polygons:
-        p.use_smooth = True
+    compat.set_auto_smooth(grid)
     best = best_render(engine)
     rows.append(("export of the same with auto smooth (split normals)", "%.3f s" % best["convert_seconds"],
                  "target < 1 s"))
@@ -83,7 +84,8 @@ def main():
     img.file_format = "PNG"
     img.save()
     mat = bpy.data.materials.new("bench_textured")
-    mat.use_nodes = True
+    if bpy.app.version < (5, 0, 0):  # 5.0: always, and the property is deprecated
+        mat.use_nodes = True
     tex = mat.node_tree.nodes.new("ShaderNodeTexImage")
     tex.image = img
     mat.node_tree.links.new(tex.outputs["Color"], mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
@@ -95,13 +97,14 @@ def main():
     bpy.data.objects.remove(grid)
     bpy.ops.mesh.primitive_uv_sphere_add(segments=1002, ring_count=500, radius=2, location=(0, 0, 0))
     sphere = bpy.context.active_object
-    bpy.ops.object.shade_smooth()
-    sphere.data.use_auto_smooth = True
+    compat.set_auto_smooth(sphere)
     best = best_render(engine)
     rows.append(("export of a %d-triangle UV sphere with auto smooth (curved)" % best["triangles"],
                  "%.3f s" % best["convert_seconds"], "target < 1 s"))
 
     # 3: the same glTF through Blender and through the CLI.
+    if args.export_only:
+        finish(rows)
     scene = os.path.join(ROOT, "scenes", "glossy-interior.gltf")
     import numpy
     if not hasattr(numpy, "bool"):
@@ -127,12 +130,19 @@ def main():
     rows.append(("glossy-interior 640x480 64 spp in Blender (F12 to done)", "%.2f s" % b, ""))
     rows.append(("the same with the CLI (process start to image written)", "%.2f s" % c, ""))
     rows.append(("Blender-side overhead", "%+.1f%%" % (100 * (b - c) / c), "target <= 10%"))
+    finish(rows)
 
+
+def finish(rows):
+    """Writes the table (this version's file) and ends Blender."""
+    where = "Blender %s%s" % (bpy.app.version_string, " (PyPI's bpy)" if not bpy.app.binary_path else "")
     lines = ["# The Blender add-on's costs", "",
-             "Measured inside headless Blender 3.4.1 on this 2-core machine by bench/blender_addon.py; best of 3 (renders interleaved with the CLI's).", "",
+             "Measured inside headless %s on this 2-core machine by bench/blender_addon.py; best of 3 (renders interleaved with the CLI's)." % where, "",
              "| what | measured | note |", "|---|---|---|"] + ["| %s | %s | %s |" % r for r in rows]
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(ROOT, "bench", "results", "blender_addon.md"), "w") as f:
+    v = bpy.app.version
+    name = "blender_addon.md" if v[:2] == (3, 4) else "blender_addon_%d.%d.md" % v[:2]
+    with open(os.path.join(ROOT, "bench", "results", name), "w") as f:
         f.write(text)
     print(text, flush=True)
     os._exit(0)

@@ -15,3 +15,20 @@ add_custom_command(
   DEPENDS lantern ${ADDON_SOURCES}
   COMMENT "Packaging the Blender add-on")
 add_custom_target(blender_addon ALL DEPENDS ${ADDON_ZIP})
+
+# build/lantern-blender-extension.zip: the same files as a Blender 4.2+
+# extension, blender_manifest.toml at the package's root.
+set(EXTENSION_STAGE ${CMAKE_BINARY_DIR}/extension_stage)
+set(EXTENSION_ZIP ${CMAKE_BINARY_DIR}/lantern-blender-extension.zip)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml.in ${CMAKE_CURRENT_BINARY_DIR}/blender_manifest.toml @ONLY)
+add_custom_command(
+  OUTPUT ${EXTENSION_ZIP}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${EXTENSION_STAGE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EXTENSION_STAGE}/lib
+  COMMAND ${CMAKE_COMMAND} -E copy ${ADDON_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/blender_manifest.toml ${EXTENSION_STAGE}/
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:lantern> ${EXTENSION_STAGE}/lib/liblantern.so.1
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${EXTENSION_ZIP}
+  COMMAND ${CMAKE_COMMAND} -E chdir ${EXTENSION_STAGE} ${CMAKE_COMMAND} -E tar cf ${EXTENSION_ZIP} --format=zip .
+  DEPENDS lantern ${ADDON_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/blender_manifest.toml
+  COMMENT "Packaging the Blender extension")
+add_custom_target(blender_extension ALL DEPENDS ${EXTENSION_ZIP})

@@ -70,12 +70,23 @@ set_tests_properties(gltf_corpus_cycles PROPERTIES TIMEOUT 900)
 
 # The Blender add-on, installed from the built zip into a fresh user scripts
 # folder, in headless Blender: against Cycles, cancel, warnings, bad setups.
+# In Debian's Blender 3.4 and in each PyPI bpy that tools/python_envs.sh made
+# (.venv/bpy-*: 4.2 LTS and the newest), each against its own Cycles.
+set(ADDON_TEST_ARGS ${CMAKE_CURRENT_SOURCE_DIR}/blender/addon_test.py ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip
+    ${PROJECT_SOURCE_DIR}/blender_addon/lantern ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_BINARY_DIR}/lantern-blender-extension.zip)
+set(ADDON_TEST_TAIL "-- --zip \"$3\" --source \"$4\" --scenes \"$5\" --extension \"$6\" --work \"$1\"")
 add_test(NAME blender_addon
-         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" blender -b --factory-startup --python \"$2\" -- --zip \"$3\" --source \"$4\" --scenes \"$5\" --work \"$1\""
-                 sh ${CMAKE_BINARY_DIR}/blender_addon_test ${CMAKE_CURRENT_SOURCE_DIR}/blender/addon_test.py
-                 ${CMAKE_BINARY_DIR}/lantern-blender-addon.zip ${PROJECT_SOURCE_DIR}/blender_addon/lantern
-                 ${PROJECT_SOURCE_DIR}/scenes)
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" blender -b --factory-startup --python \"$2\" ${ADDON_TEST_TAIL}"
+                 sh ${CMAKE_BINARY_DIR}/blender_addon_test ${ADDON_TEST_ARGS})
 set_tests_properties(blender_addon PROPERTIES TIMEOUT 900)
+file(GLOB BPY_VENVS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/.venv/bpy-*)
+foreach(venv ${BPY_VENVS})
+  get_filename_component(name ${venv} NAME)
+  add_test(NAME blender_addon_${name}
+           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1/scripts\" \"$1/config\" && BLENDER_USER_SCRIPTS=\"$1/scripts\" BLENDER_USER_CONFIG=\"$1/config\" \"$7\" \"$2\" ${ADDON_TEST_TAIL}"
+                   sh ${CMAKE_BINARY_DIR}/blender_addon_test_${name} ${ADDON_TEST_ARGS} ${venv}/bin/python)
+  set_tests_properties(blender_addon_${name} PROPERTIES TIMEOUT 1200)
+endforeach()
 add_subdirectory(fuzz)
 
 # The installed package, as hosts use it: find_package(Lantern) builds

@@ -1,12 +1,14 @@
 """Lantern for Blender: a render engine built on importance-driven photon maps.
 
-Install lantern-blender-addon.zip through Edit > Preferences > Add-ons >
-Install, enable "Render: Lantern", pick Lantern as the Render Engine.
+Blender 3.4 to 4.1: install lantern-blender-addon.zip through Edit >
+Preferences > Add-ons > Install, enable "Render: Lantern". 4.2 and later:
+install lantern-blender-extension.zip (Get Extensions > Install from Disk).
+Then pick Lantern as the Render Engine.
 """
 bl_info = {
     "name": "Lantern",
     "author": "Lantern developers",
-    "version": (0, 1, 0),
+    "version": (1, 1, 0),
     "blender": (3, 4, 0),
     "location": "Render Properties > Render Engine > Lantern",
     "description": "Physically based rendering with importance-driven photon maps (Keller & Wald 2000)",

@@ -12,7 +12,7 @@ import time
 import bpy
 import numpy as np
 
-from . import _lib
+from . import _lib, compat
 from .export import Exporter
 
 POLL_SECONDS = 0.02      # how often Esc and progress are checked
@@ -173,7 +173,7 @@ class LanternRenderEngine(bpy.types.RenderEngine):
         x0, y0, bw, bh = border
         if (bw, bh) != (width, height):
             buf = np.ascontiguousarray(buf.reshape(height, width, 4)[y0:y0 + bh, x0:x0 + bw]).reshape(-1)
-        result.layers[0].passes["Combined"].rect.foreach_set(buf.reshape(-1, 4))
+        compat.set_pass_pixels(result.layers[0].passes["Combined"], buf)
 
 
 def register():

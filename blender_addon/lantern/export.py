@@ -1,10 +1,11 @@
 """Blender depsgraph -> Lantern scene, through the C API only.
 
-What Cycles 3.4 would render is what Lantern gets: every visible object
+What Cycles would render is what Lantern gets: every visible object
 instance (collection instances, particles, geometry-node instances) with its
 evaluated mesh (modifiers applied), per-triangle materials and split
 normals; lights, world and camera converted with Cycles' conventions
-(BLENDER.md in the project's docs). Meshes are read with foreach_get into
+(BLENDER.md in the project's docs). Blender 3.4 to 5.x: what differs
+between versions is asked of compat.py. Meshes are read with foreach_get into
 numpy and handed to the library without Python loops, so a 1M-triangle
 scene exports in well under a second.
 """
@@ -13,7 +14,7 @@ import math
 
 import numpy as np
 
-from . import _lib
+from . import _lib, compat
 
 
 def _bytes(s):
@@ -165,7 +166,7 @@ class Exporter:
                 params["normal_strength"] = float(nm.inputs["Strength"].default_value)
             else:
                 self.warn("material '%s': its Normal input is not a tangent-space Normal Map of an image; ignored" % mat.name)
-        img = self._image_into(node, "Emission", "Color")
+        img = self._image_into(node, compat.principled_input("emission"), "Color")
         if img is not None:
             path = self._texture_path(img.image, mat)
             strength = self._input(node, "Emission Strength", mat)
@@ -188,6 +189,59 @@ class Exporter:
             params["alpha_mode"] = "blend"
         return handled
 
+    def _principled(self, node, mat):
+        """Lantern's "principled" (Blender 3.4's Principled v1) from the running
+        Blender's Principled BSDF, v1 (3.x) or v2 (4.0+). v2's dielectric
+        reflection is driven by IOR x Specular IOR Level (Cycles: F0 =
+        ((ior - 1) / (ior + 1))^2 x 2 x level), v1's by Specular alone
+        (F0 = 0.08 x specular): the same F0 is handed over. What v1 lacks
+        (v2's coat, sheen, tinted specular, subsurface) warns and is left out."""
+        params = {}
+        params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
+
+        def unit(name):
+            return min(1.0, max(0.0, float(self._input(node, name, mat))))
+
+        params["metallic"] = unit("Metallic")
+        params["roughness"] = unit("Roughness")
+        params["transmission"] = unit(compat.principled_input("transmission"))
+        ior = float(self._input(node, "IOR", mat))
+        params["ior"] = ior
+        if compat.principled_v2():
+            level = max(0.0, float(self._input(node, "Specular IOR Level", mat)))
+            f0 = ((ior - 1) / (ior + 1)) ** 2 * 2 * level
+            if f0 > 0.08:
+                self.warn("material '%s': a dielectric reflectance above 8%% (IOR %.3g, Specular IOR Level %.3g) "
+                          "is rendered as 8%%" % (mat.name, ior, level))
+            params["specular"] = min(1.0, f0 / 0.08)
+            params["transmission_roughness"] = params["roughness"]  # v2 has one roughness for both
+        else:
+            params["specular"] = unit("Specular")
+            params["transmission_roughness"] = unit("Transmission Roughness")
+        handled = self._principled_maps(node, params, mat)
+        if "Emission" not in handled:
+            emission = self._input(node, compat.principled_input("emission"), mat)
+            strength = self._input(node, "Emission Strength", mat)
+            if max(emission) > 0 and strength > 0:
+                params["emission"] = emission
+                params["emission_strength"] = strength
+        ignored = [compat.principled_input(m) for m in ("subsurface", "coat", "sheen")]
+        ignored = [name for name in ignored + ["Anisotropic", "Diffuse Roughness", "Thin Film Thickness"]
+                   if name in node.inputs and self._input(node, name, mat) > 0]
+        if not compat.principled_v2() and self._input(node, "Specular Tint", mat) > 0:
+            ignored.append("Specular Tint")
+        if compat.principled_v2() and min(self._input(node, "Specular Tint", mat)) < 1:
+            ignored.append("Specular Tint")
+        if ignored:
+            self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
+        rough_lobe = params["roughness"] > 0.3 and (params["metallic"] > 0 or params["transmission"] > 0)
+        if node.distribution == "MULTI_GGX" and rough_lobe:
+            self.warn("material '%s': Principled Multiscatter GGX rendered as GGX (single scattering): "
+                      "rough metal and glass come out somewhat darker than in Cycles" % mat.name)
+        elif node.distribution not in ("GGX", "MULTI_GGX"):
+            self.warn("material '%s': Principled %s rendered as GGX" % (mat.name, node.distribution))
+        return params
+
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
         Glossy and Glass (with their roughness; GGX) and Emission; anything
@@ -195,7 +249,7 @@ class Exporter:
         if mat is None:
             return "diffuse", {"base_color": (0.8, 0.8, 0.8)}
         fallback = ("diffuse", {"base_color": tuple(mat.diffuse_color)[:3]})
-        if not mat.use_nodes or mat.node_tree is None:
+        if not compat.uses_nodes(mat):
             return fallback
         out = mat.node_tree.get_output_node("CYCLES")
         if out is None or not out.inputs["Surface"].is_linked:
@@ -205,25 +259,7 @@ class Exporter:
         params = {}
         t = node.type
         if t == "BSDF_PRINCIPLED":
-            params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
-            for name, key in (("Metallic", "metallic"), ("Specular", "specular"), ("Roughness", "roughness"),
-                              ("Transmission", "transmission"), ("Transmission Roughness", "transmission_roughness")):
-                params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
-            params["ior"] = self._input(node, "IOR", mat)
-            handled = self._principled_maps(node, params, mat)
-            if "Emission" not in handled:
-                emission = self._input(node, "Emission", mat)
-                strength = self._input(node, "Emission Strength", mat)
-                if max(emission) > 0 and strength > 0:
-                    params["emission"] = emission
-                    params["emission_strength"] = strength
-            ignored = [name for name in ("Subsurface", "Specular Tint", "Anisotropic", "Sheen", "Clearcoat")
-                       if self._input(node, name, mat) > 0]
-            if ignored:
-                self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
-            if node.distribution != "GGX":
-                self.warn("material '%s': Principled %s rendered as GGX" % (mat.name, node.distribution))
-            return "principled", params
+            return "principled", self._principled(node, mat)
         if t == "BSDF_DIFFUSE":
             params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
             if self._input(node, "Roughness", mat) > 0:
@@ -279,10 +315,7 @@ class Exporter:
             smooth = np.empty(len(me.polygons), bool)
             me.polygons.foreach_get("use_smooth", smooth)
             needs_uv = me.uv_layers.active is not None and any(self.uses_texture(m) for m in slots)
-            if me.has_custom_normals or (me.use_auto_smooth and smooth.any()) or (smooth.any() and not smooth.all()):
-                normals = "split"
-            else:
-                normals = "smooth" if smooth.all() else "flat"
+            normals = compat.normals_kind(me, smooth)
             arrays = _corner_arrays(me, co.reshape(-1, 3), n, normals, needs_uv)
             arrays.update(material_index=mat, slots=slots, count=n)
         finally:
@@ -324,14 +357,24 @@ class Exporter:
         rot3 = rot.to_matrix()
         down = rot3 @ _vec(0, 0, -1)
         up = rot3 @ _vec(0, 1, 0)
-        color = tuple(data.color)
+        # Colour, exposure and normalization as Cycles reads them (compat.py).
+        color, power = compat.light_color_and_scale(data)
+        energy = data.energy * power
+        normalized = compat.light_normalized(data)
         kind, params = None, {}
         if data.type in ("POINT", "SPOT"):
             kind = data.type.lower()
-            params = {"position": tuple(loc), "strength": data.energy / (4 * math.pi),
-                      "radius": float(data.shadow_soft_size)}
+            radius = float(data.shadow_soft_size)
+            # Cycles spreads a normalized lamp's power over its sphere's area
+            # (4 for a radius of 0); un-normalized, that area multiplies it.
+            spread_over = 1.0 if normalized else (4 * math.pi * radius ** 2 if radius > 0 else 4.0)
+            params = {"position": tuple(loc), "strength": energy / (4 * math.pi) * spread_over, "radius": radius}
             if data.type == "SPOT":
-                params.update(direction=tuple(down), spot_size=float(data.spot_size), spot_blend=float(data.spot_blend))
+                params.update(direction=tuple(down), spot_size=float(data.spot_size), spot_blend=float(data.spot_blend),
+                              spot_axis_cosine=compat.spot_axis_cosine())
+            if radius > 0 and not compat.soft_falloff(data):
+                self.warn("light '%s': Soft Falloff off (a sphere lamp) is rendered with it on (a disk facing the "
+                          "shaded point); the two differ only within a few radii of the lamp" % obj.name)
         elif data.type == "AREA":
             sx = data.size * scale.x
             sy = (data.size if data.shape in ("SQUARE", "DISK") else data.size_y) * scale.y
@@ -342,10 +385,15 @@ class Exporter:
                 return
             kind = "disk" if disk else "rect"
             params = {"position": tuple(loc), "direction": tuple(down), "up": tuple(up), "size_x": sx, "size_y": sy,
-                      "strength": data.energy / (4 * area)}
+                      "strength": energy * compat.area_radiance_per_watt(area) * (1.0 if normalized else area)}
+            if getattr(data, "spread", math.pi) < math.pi - 1e-4:
+                self.warn("light '%s': Spread %.0f degrees is not supported: it emits into the whole hemisphere"
+                          % (obj.name, math.degrees(data.spread)))
         elif data.type == "SUN":
             kind = "sun"
-            params = {"direction": tuple(down), "strength": float(data.energy), "angle": float(data.angle)}
+            angle = float(data.angle)
+            disk = math.pi * math.sin(angle / 2) ** 2 if angle > 0 else 1.0  # Cycles' sun disk "area"
+            params = {"direction": tuple(down), "strength": energy * (1.0 if normalized else disk), "angle": angle}
         else:
             self.warn("light '%s' of type %s is not supported" % (obj.name, data.type))
             return
@@ -361,7 +409,7 @@ class Exporter:
     def world_color(self, world):
         if world is None:
             return (0.0, 0.0, 0.0)
-        if not world.use_nodes or world.node_tree is None:
+        if not compat.uses_nodes(world):
             return tuple(world.color)
         out = world.node_tree.get_output_node("CYCLES")
         if out is None or not out.inputs["Surface"].is_linked:
@@ -460,7 +508,7 @@ def _corner_arrays(me, positions, n, normals, uv):
         per_vertex["normals"] = np.empty((vertices, 3), np.float32)
         me.vertices.foreach_get("normal", per_vertex["normals"].ravel())
     elif normals == "split":
-        me.calc_normals_split()
+        compat.prepare_split_normals(me)
         per_corner["normals"] = np.empty((n * 3, 3), np.float32)
         me.loop_triangles.foreach_get("split_normals", per_corner["normals"].ravel())
     if uv:

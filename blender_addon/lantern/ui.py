@@ -31,19 +31,33 @@ class LANTERN_PT_render(bpy.types.Panel):
         col.prop(s, "time_limit")
         col.prop(s, "edge_paths")
         if s.integrator == "photon":
-            col = layout.column(align=True, heading="Photons")
-            col.prop(s, "photon_count")
-            col.prop(s, "photon_q")
-            col.prop(s, "importance")
-        col = layout.column(align=True, heading="Direct Light")
-        col.prop(s, "light_sampler")
-        col.prop(s, "shadow_rays")
-        sub = col.row()
-        sub.active = s.light_sampler.startswith("photon")
-        sub.prop(s, "biased")
-        col = layout.column(align=True)
-        col.prop(s, "seed")
-        col.prop(s, "threads")
+            col = _section(layout, "lantern_photons", "Photons")
+            if col:
+                col.prop(s, "photon_count")
+                col.prop(s, "photon_q")
+                col.prop(s, "importance")
+        col = _section(layout, "lantern_direct_light", "Direct Light")
+        if col:
+            col.prop(s, "light_sampler")
+            col.prop(s, "shadow_rays")
+            sub = col.row()
+            sub.active = s.light_sampler.startswith("photon")
+            sub.prop(s, "biased")
+        col = _section(layout, "lantern_performance", "Performance")
+        if col:
+            col.prop(s, "seed")
+            col.prop(s, "threads")
+
+
+def _section(layout, idname, label):
+    """A part of the panel under its own title: a collapsible sub-panel where
+    Blender has them (4.1+, layout.panel, as Cycles' own panels look there;
+    None while collapsed), a column with a heading before."""
+    if hasattr(layout, "panel"):
+        header, body = layout.panel(idname, default_closed=False)
+        header.label(text=label)
+        return body.column(align=True) if body else None
+    return layout.column(align=True, heading=label)
 
 
 def _panels():

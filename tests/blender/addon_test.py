@@ -1,18 +1,23 @@
-"""The Blender add-on, tested inside headless Blender 3.4 (run by ctest):
+"""The Blender add-on, tested inside headless Blender (run by ctest), in
+Debian's Blender 3.4 and in PyPI's bpy (Blender as a Python module: 4.2 LTS
+and the newest), each against its own Cycles:
 
   BLENDER_USER_SCRIPTS=DIR blender -b --factory-startup --python addon_test.py -- \
       --zip build/lantern-blender-addon.zip --source blender_addon/lantern --scenes scenes --work DIR
+  BLENDER_USER_SCRIPTS=DIR .venv/bpy-5.0/bin/python addon_test.py -- --zip ... (the same arguments)
 
 - installs the add-on from the built zip into a fresh user scripts folder and enables it;
 - for scenes built here through bpy (each light type, each material kind,
   instancing, sensor fits and shift), Lantern and Cycles agree: mean within
-  3% per channel, and the per-pixel RMSE between the two renderers' two-seed
+  3% per channel in 3.4, 2% in 4.x and later, and the per-pixel RMSE between the two renderers' two-seed
   means within 1.3x the noise both predict (the test of tests/cycles/crosscheck.py);
 - resolution percentage and render border; a cancelled render (the engine's
   test_break polled) returns within 0.5 s with a valid image;
 - an unsupported node warns, a scene without lights renders black with a
   warning, and a missing library gives a readable error when enabling;
-- scenes/interior.blend renders from the command line with -E LANTERN -f N and -a.
+- scenes/interior.blend renders from the command line with -E LANTERN -f N and -a
+  (in bpy, which has no command line, through the same render operator);
+- 4.2+: the extension package installs and renders in a fresh Blender.
 Prints PASS/FAIL lines and exits non-zero on any failure.
 """
 import argparse
@@ -23,12 +28,18 @@ import subprocess
 import sys
 import time
 
-import addon_utils
 import bpy
+import addon_utils  # after bpy: PyPI's bpy puts Blender's own modules on the path
 import numpy as np
 
 args = None
 passed = failed = 0
+VERSION = bpy.app.version
+V2 = VERSION >= (4, 0, 0)              # Principled BSDF v2
+AS_MODULE = not bpy.app.binary_path    # PyPI's bpy: no blender executable, no command line
+# Principled inputs the cases set, by their 3.x names, as the running version names them.
+PRINCIPLED_NAMES = {"Specular": "Specular IOR Level", "Transmission": "Transmission Weight",
+                    "Emission": "Emission Color"} if V2 else {}
 
 
 def check(ok, text):
@@ -48,16 +59,23 @@ def clear_scene():
         for item in list(coll):
             coll.remove(item)
     sc = bpy.context.scene
-    world = bpy.data.worlds.new("black")
-    world.use_nodes = False
-    world.color = (0, 0, 0)
+    world = bpy.data.worlds.new("black")  # a black Background node (5.0 has no node-less worlds)
+    use_nodes(world)
+    world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
     sc.world = world
     return sc
 
 
+def use_nodes(id_data):
+    """Materials and worlds render through their node trees: 5.0 has no other way
+    (and deprecates use_nodes), earlier versions need it switched on."""
+    if VERSION < (5, 0, 0):
+        id_data.use_nodes = True
+
+
 def material(name, kind="diffuse", color=(0.8, 0.8, 0.8), **inputs):
     m = bpy.data.materials.new(name)
-    m.use_nodes = True
+    use_nodes(m)
     nt = m.node_tree
     nt.nodes.clear()
     out = nt.nodes.new("ShaderNodeOutputMaterial")
@@ -66,13 +84,16 @@ def material(name, kind="diffuse", color=(0.8, 0.8, 0.8), **inputs):
                          "emission": "ShaderNodeEmission", "toon": "ShaderNodeBsdfToon"}[kind])
     color_input = "Base Color" if kind == "principled" else "Color"
     node.inputs[color_input].default_value = tuple(color) + (1.0,)
-    if kind in ("glossy", "glass"):
-        node.distribution = "SHARP"
+    if kind in ("glossy", "glass"):  # a perfect mirror: 4.0 dropped SHARP for GGX at roughness 0
+        node.distribution = "SHARP" if VERSION < (4, 0, 0) else "GGX"
+        node.inputs["Roughness"].default_value = 0.0
     if kind == "principled":
-        node.inputs["Specular"].default_value = 0.0  # Lantern's Principled has no specular layer yet
+        # Lantern's v1 Principled has no specular layer over the diffuse yet
+        # (v2's IOR Level 0 has none either)
+        inputs = dict({"Specular": 0.0}, **inputs)
         node.inputs["Roughness"].default_value = 0.0
     for k, v in inputs.items():
-        node.inputs[k].default_value = v
+        node.inputs[PRINCIPLED_NAMES.get(k, k) if kind == "principled" else k].default_value = v
     nt.links.new(node.outputs[0], out.inputs["Surface"])
     return m
 
@@ -178,7 +199,7 @@ def render(engine, path, seed, width=64, height=48, samples=256, percentage=100)
     return px
 
 
-def compare(name, samples=256, tolerance=0.03):
+def compare(name, samples=256, tolerance=0.03 if VERSION < (4, 0, 0) else 0.02):
     d = args.work
     lantern = [render("LANTERN", os.path.join(d, "%s_lantern_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
     cycles = [render("CYCLES", os.path.join(d, "%s_cycles_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
@@ -208,7 +229,7 @@ def test_install_and_enable():
     check("lantern" in bpy.context.preferences.addons, "the add-on installs from %s and enables" % os.path.basename(args.zip))
     check(os.path.isfile(os.path.join(os.environ["BLENDER_USER_SCRIPTS"], "addons", "lantern", "lib", "liblantern.so.1")),
           "the library came with the zip")
-    check(hasattr(bpy.types, "LANTERN_PT_render") and "LANTERN" in {e.bl_idname for e in bpy.types.RenderEngine.__subclasses__()},
+    check(hasattr(bpy.types, "LANTERN_PT_render") and "LANTERN" in {getattr(e, "bl_idname", None) for e in bpy.types.RenderEngine.__subclasses__()},
           "Lantern is in the engine list with its panel")
 
 
@@ -263,7 +284,7 @@ def test_light_types():
     # The world: a Background node's colour x strength lights the same open scene.
     bpy.data.objects.remove(bpy.data.objects["sun"])
     world = bpy.data.worlds.new("sky")
-    world.use_nodes = True
+    use_nodes(world)
     bg = world.node_tree.nodes["Background"]
     bg.inputs["Color"].default_value = (0.4, 0.6, 1.0, 1.0)
     bg.inputs["Strength"].default_value = 1.5
@@ -330,7 +351,7 @@ def test_material_kinds():
         nt.links.new(base.outputs["Color"], bsdf.inputs["Base Color"])
         nt.links.new(base.outputs["Alpha"], bsdf.inputs["Alpha"])
         glow = image_node(m, tex_path)
-        nt.links.new(glow.outputs["Color"], bsdf.inputs["Emission"])
+        nt.links.new(glow.outputs["Color"], bsdf.inputs[PRINCIPLED_NAMES.get("Emission", "Emission")])
         bsdf.inputs["Emission Strength"].default_value = 0.5
         nmap = nt.nodes.new("ShaderNodeNormalMap")
         nt.links.new(image_node(m, normal_path, data=True).outputs["Color"], nmap.inputs["Color"])
@@ -344,7 +365,8 @@ def test_material_kinds():
         "principled_texture": textured,
         "principled_maps": mapped,
         "principled_metallic": lambda: material("m", "principled", (0.9, 0.9, 0.9), Metallic=1.0),
-        "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45),
+        "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45,
+                                                     Specular=0.5),  # v2: IOR Level 0 would make it refract nothing
         "diffuse": lambda: material("d", "diffuse", (0.7, 0.3, 0.2)),
         "glossy_sharp": lambda: material("gl", "glossy", (0.9, 0.9, 0.9)),
         "glass": lambda: material("gs", "glass", (1, 1, 1), IOR=1.5),
@@ -394,6 +416,7 @@ def test_split_normals():
     position, split normal and UV: auto smooth (a cylinder's sharp rims),
     mixed flat and smooth faces, custom normals, and textured meshes with UV
     seams, smooth and flat."""
+    compat = lantern_module("compat")
     clear_scene()
     white = material("white", "diffuse")
     img = bpy.data.images.new("uv_probe", 4, 4)
@@ -407,15 +430,15 @@ def test_split_normals():
     bpy.ops.mesh.primitive_cylinder_add(vertices=24, location=(0, 0, 0))
     rims = bpy.context.active_object
     bpy.ops.object.shade_smooth()
-    rims.data.use_auto_smooth = True  # 30 degrees: the rims are sharp, the side is smooth
+    compat.set_auto_smooth(rims)  # 30 degrees: the rims are sharp, the side is smooth
     half = add_sphere("half smooth", (3, 0, 0), 1.0, white)
     for p in half.data.polygons:
         p.use_smooth = p.center.x > 0  # local coordinates
     custom = add_box("custom", (-4, -1, -1), (-2, 1, 1), white)
-    custom.data.use_auto_smooth = True
+    compat.allow_custom_normals(custom.data)
     custom.data.normals_split_custom_set([(0.0, 0.6, 0.8)] * len(custom.data.loops))
     seams = add_sphere("uv sphere", (6, 0, 0), 1.0, textured)
-    seams.data.use_auto_smooth = True
+    compat.set_auto_smooth(seams)
     bpy.ops.mesh.primitive_cube_add(location=(9, 0, 0))
     flat_uv = bpy.context.active_object
     flat_uv.name = "flat uv cube"
@@ -431,7 +454,7 @@ def test_split_normals():
             a = exporter.mesh_arrays(ev)
             me = ev.data
             me.calc_loop_triangles()
-            me.calc_normals_split()
+            compat.prepare_split_normals(me)
             n = len(me.loop_triangles)
             loops = np.empty(n * 3, np.int32)
             me.loop_triangles.foreach_get("loops", loops)
@@ -502,7 +525,7 @@ def test_resolution_and_border():
         r.use_border = False
     # Blender's pixels go bottom-up: border_min_y 0.5 is rows 24-47, the image's top half.
     expect = full[24:48, 16:48]
-    check(part.shape == expect.shape and np.allclose(part, expect, atol=1e-6),
+    check(part.shape == expect.shape and full.max() > 0 and np.allclose(part, expect, atol=1e-6),
           "render border delivers exactly the border's pixels (%s)" % (part.shape[:2],))
 
 
@@ -560,10 +583,8 @@ def test_missing_library():
     shutil.copytree(args.source, os.path.join(scripts, "addons", "lantern"), ignore=shutil.ignore_patterns("lib", "__pycache__"))
     env = dict(os.environ, BLENDER_USER_SCRIPTS=scripts)
     env.pop("LANTERN_LIBRARY", None)
-    p = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "--python-expr",
-                        "import addon_utils, bpy; addon_utils.enable('lantern', default_set=True); "
-                        "print('ENABLED', 'lantern' in bpy.context.preferences.addons)"],
-                       env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    p = fresh_blender("import addon_utils, bpy; addon_utils.enable('lantern', default_set=True); "
+                      "print('ENABLED', 'lantern' in bpy.context.preferences.addons)", env)
     out = p.stdout
     check(p.returncode == 0 and "ENABLED False" in out and "cannot load its render library" in out and "LANTERN_LIBRARY" in out,
           "a missing library gives a readable error when enabling (exit %d): %s" % (
@@ -571,7 +592,9 @@ def test_missing_library():
 
 
 def test_command_line():
-    """blender -b FILE.blend -E LANTERN -f N and -a, as a render farm runs it."""
+    """blender -b FILE.blend -E LANTERN -f N and -a, as a render farm runs it.
+    PyPI's bpy has no command line: there the same file renders frame 2 and
+    then the whole animation through the render operator in a fresh process."""
     blend = os.path.join(args.scenes, "interior.blend")
     setup = ("import addon_utils, bpy; addon_utils.enable('lantern', default_set=True); s = bpy.context.scene; "
              "s.render.resolution_percentage = 10; s.lantern.samples = 4")
@@ -580,12 +603,24 @@ def test_command_line():
         for f in frames:
             if os.path.exists("%s%04d.png" % (out, f)):
                 os.remove("%s%04d.png" % (out, f))
-        p = subprocess.run([bpy.app.binary_path, "-b", blend, "--python-expr", setup, "-E", "LANTERN", "-o", out,
-                            "-F", "PNG", "-x", "1"] + flags, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           text=True, timeout=300, env=os.environ)
+        if AS_MODULE:
+            what = "bpy: interior.blend, engine LANTERN, %s" % ("frame 2" if flags[0] == "-f" else "the animation")
+            only = "s.frame_start = s.frame_end = 2; " if flags[0] == "-f" else ""
+            p = fresh_blender("import bpy; bpy.ops.wm.open_mainfile(filepath=%r); %s; s.render.engine = 'LANTERN'; "
+                              "s.render.filepath = %r; s.render.image_settings.file_format = 'PNG'; "
+                              "s.render.use_file_extension = True; %sbpy.ops.render.render(animation=True)"
+                              % (blend, setup, out, only), os.environ, timeout=300)
+        else:
+            what = "blender -b interior.blend -E LANTERN %s" % " ".join(flags)
+            p = subprocess.run([bpy.app.binary_path, "-b", blend, "--python-expr", setup, "-E", "LANTERN", "-o", out,
+                                "-F", "PNG", "-x", "1"] + flags, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, timeout=300, env=os.environ)
         files = ["%s%04d.png" % (out, f) for f in frames]
-        check(p.returncode == 0 and all(os.path.isfile(f) for f in files) and "Lantern |" in p.stdout,
-              "blender -b interior.blend -E LANTERN %s writes %s" % (" ".join(flags), [os.path.basename(f) for f in files]))
+        ok = p.returncode == 0 and all(os.path.isfile(f) for f in files)
+        # (bpy prints no status line to check for)
+        check(ok and (AS_MODULE or "Lantern |" in p.stdout), "%s writes %s" % (what, [os.path.basename(f) for f in files]))
+        if not ok:
+            print(p.stdout[-3000:])
     a = bpy.data.images.load("%s0001.png" % out)
     b = bpy.data.images.load("%s0002.png" % out)
     pa, pb = np.array(a.pixels[:]), np.array(b.pixels[:])
@@ -593,20 +628,74 @@ def test_command_line():
           "the animation's frames are rendered frame by frame (%dx%d, the camera moves)" % tuple(a.size))
 
 
+def test_extension():
+    """4.2+: the extension package (blender_manifest.toml, the library inside)
+    installs into a fresh Blender, which then renders with Lantern."""
+    if VERSION < (4, 2, 0):
+        print("SKIP test_extension: Blender %s has no extensions (4.2+)" % bpy.app.version_string)
+        return
+    home = os.path.join(args.work, "extension_home")
+    shutil.rmtree(home, ignore_errors=True)
+    os.makedirs(home)
+    image = os.path.join(args.work, "extension_render.png")
+    if os.path.exists(image):
+        os.remove(image)
+    env = dict(os.environ, BLENDER_USER_RESOURCES=home)
+    env.pop("BLENDER_USER_SCRIPTS", None)
+    env.pop("LANTERN_LIBRARY", None)
+    code = ("import bpy, sys; r = bpy.ops.extensions.package_install_files(filepath=%r, repo='user_default', "
+            "enable_on_install=True); print('INSTALLED', r); "
+            "print('MODULES', sorted(m for m in sys.modules if m.endswith('.lantern'))); s = bpy.context.scene; "
+            "s.render.engine = 'LANTERN'; s.render.resolution_x, s.render.resolution_y = 64, 48; s.lantern.samples = 4; "
+            "s.render.filepath = %r; s.render.image_settings.file_format = 'PNG'; bpy.ops.render.render(write_still=True)"
+            % (args.extension, image))
+    p = fresh_blender(code, env, timeout=300)
+    ok = p.returncode == 0 and "INSTALLED {'FINISHED'}" in p.stdout and os.path.isfile(image)
+    check(ok and "bl_ext.user_default.lantern" in p.stdout,
+          "the extension %s installs (package_install_files) and renders the default scene"
+          % os.path.basename(args.extension))
+    if not ok:
+        print(p.stdout[-3000:])
+    if ok:
+        img = bpy.data.images.load(image)
+        check(img.size[0] == 64 and np.array(img.pixels[:]).reshape(-1, 4)[:, :3].max() > 0,
+              "and the image is not black (%dx%d)" % tuple(img.size))
+
+
+def fresh_blender(code, env, timeout=120):
+    """Runs Python `code` in a new Blender process with factory settings:
+    `blender -b --factory-startup --python-expr` or, for PyPI's bpy, a new
+    interpreter that imports bpy."""
+    if AS_MODULE:
+        # PyPI's bpy 4.2 crashes on the way out once an add-on has registered a
+        # panel (any panel: SpaceType's destructor calls into Python after it
+        # has shut down); the process ends before that, as this script does.
+        cmd = [sys.executable, "-c", "import bpy; bpy.ops.wm.read_factory_settings(); " + code +
+               "\nimport os, sys; sys.stdout.flush(); os._exit(0)"]
+    else:
+        cmd = [bpy.app.binary_path, "-b", "--factory-startup", "--python-expr", code]
+    return subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=timeout)
+
+
 def main():
     global args
+    print("Blender %s%s" % (bpy.app.version_string, " (bpy, the Python module)" if AS_MODULE else ""), flush=True)
     argv = sys.argv[sys.argv.index("--") + 1:]
     ap = argparse.ArgumentParser()
     ap.add_argument("--zip", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--scenes", required=True)
+    ap.add_argument("--extension", default="", help="the 4.2+ extension package (build/lantern-blender-extension.zip)")
     ap.add_argument("--only", default="")
     args = ap.parse_args(argv)
+    for name in ("zip", "source", "work", "scenes", "extension"):  # Blender's installer wants absolute paths
+        if getattr(args, name):
+            setattr(args, name, os.path.abspath(getattr(args, name)))
     os.makedirs(args.work, exist_ok=True)
     tests = [test_install_and_enable, test_settings_come_from_the_library, test_light_types, test_material_kinds, test_instancing,
              test_split_normals, test_sensor_fits_and_shift, test_resolution_and_border, test_cancel, test_warnings, test_missing_library,
-             test_command_line]
+             test_command_line, test_extension]
     for t in tests:
         if t is test_install_and_enable or not args.only or args.only in t.__name__:
             try:
