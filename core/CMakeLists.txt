@@ -12,6 +12,7 @@ add_library(lantern_core STATIC
   scene/scene.cpp
   scene/texture_set.cpp
   shading/bsdf.cpp
+  shading/ggx_albedo.cpp
   shading/shading_point.cpp
   light/direct_light.cpp
   light/emission.cpp
@@ -41,6 +42,20 @@ add_library(lantern_core STATIC
   io/image_io.cpp
 )
 target_include_directories(lantern_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The GGX albedo tables Principled v2 reads (shading/ggx_albedo.h), computed
+# at build time by a small generator (shading/ggx_albedo_gen.cpp, ~4 s),
+# optimised and uninstrumented whatever the build (the fuzz build's flags
+# replaced: it is a build tool, not the library).
+add_executable(ggx_albedo_gen shading/ggx_albedo_gen.cpp)
+set_target_properties(ggx_albedo_gen PROPERTIES COMPILE_OPTIONS "-O2" LINK_OPTIONS "")
+set(LANTERN_GGX_TABLES ${CMAKE_CURRENT_BINARY_DIR}/generated/ggx_albedo_tables.inc)
+add_custom_command(OUTPUT ${LANTERN_GGX_TABLES}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+                   COMMAND ggx_albedo_gen ${LANTERN_GGX_TABLES}
+                   DEPENDS ggx_albedo_gen
+                   COMMENT "Computing the GGX albedo tables (Principled v2)")
+target_sources(lantern_core PRIVATE ${LANTERN_GGX_TABLES})
+target_include_directories(lantern_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(lantern_core PUBLIC embree TBB::tbb PkgConfig::OIIO)
 # stb_image, which tinygltf decodes images with: the loader reads image
 # headers with it before decoding (io/gltf_loader.cpp, load_image_checked).

@@ -4,7 +4,8 @@
 // the separable Smith form G2 = G1(wo) G1(wi) that Cycles 3.4 uses (Heitz
 // 2014, "Understanding the Masking-Shadowing Function", eq. 98; the
 // height-correlated 1 / (1 + L(wo) + L(wi)) of eq. 99 is up to 7% brighter
-// on a roughness-1 metal, which MultiUVTest.glb showed against Cycles);
+// on a roughness-1 metal, which MultiUVTest.glb showed against Cycles 3.4;
+// Cycles 4.x and Lantern's Principled v2 use eq. 99, G2_correlated);
 // normals are sampled from the distribution of visible normals (Heitz 2018,
 // "Sampling the GGX Distribution of Visible Normals").
 #pragma once
@@ -38,6 +39,9 @@ struct Ggx {
   }
   float G1(Vec3 w) const { return 1 / (1 + lambda(w)); }
   float G2(Vec3 wo, Vec3 wi) const { return G1(wo) * G1(wi); }
+  // Heitz 2014's height-correlated form, eq. 99, which Cycles 4.x uses
+  // (bsdf_microfacet.h) and so Principled v2 does.
+  float G2_correlated(Vec3 wo, Vec3 wi) const { return 1 / (1 + lambda(wo) + lambda(wi)); }
 
   // Density of the visible normal h seen from wo (wo.z > 0): G1(wo) max(0, wo.h) D(h) / wo.z.
   float pdf_visible(Vec3 wo, Vec3 h) const {
