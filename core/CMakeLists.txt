@@ -13,6 +13,7 @@ add_library(lantern_core STATIC
   scene/texture_set.cpp
   shading/bsdf.cpp
   shading/ggx_albedo.cpp
+  shading/principled_v2.cpp
   shading/shading_point.cpp
   light/direct_light.cpp
   light/emission.cpp

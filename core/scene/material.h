@@ -21,6 +21,7 @@ struct Material {
   float roughness = 0, metallic = 0, specular = 0.5f, transmission = 0, transmission_roughness = 0;
   float ior = 1.5f;
   Vec3 emission{0.0f};
+  PrincipledV2Inputs v2;
 
   // Every lobe is a delta: no light sampling, no photons stored, no MIS.
   bool is_delta() const {
@@ -33,6 +34,11 @@ struct Material {
         if (metallic_roughness_texture.valid() || transmission_texture.valid()) return false;
         return roughness < kDeltaRoughness && (metallic >= 1 || transmission >= 1) &&
                (transmission_roughness < kDeltaRoughness || metallic >= 1);
+      case MaterialKind::PrincipledV2:
+        // Sheen is a broad lobe; a rough coat is one too.
+        if (metallic_roughness_texture.valid() || transmission_texture.valid()) return false;
+        if (v2.sheen_weight > 0 || (v2.coat_weight > 0 && v2.coat_roughness >= kDeltaRoughness)) return false;
+        return roughness < kDeltaRoughness && (metallic >= 1 || transmission >= 1);
     }
     return false;
   }
@@ -46,9 +52,10 @@ struct Material {
   // the integrators ask per point, with a ShadingPoint's values
   // (holds_photons in bsdf.h); this is the untextured material's answer.
   bool holds_photons(float glossy_threshold) const {
-    return holds_photons(kind, roughness, metallic, transmission, glossy_threshold);
+    return holds_photons_at(roughness, metallic, transmission, glossy_threshold);
   }
-  static bool holds_photons(MaterialKind kind, float roughness, float metallic, float transmission, float glossy_threshold) {
+  // The same with a point's (textured) roughness, metallic and transmission.
+  bool holds_photons_at(float roughness, float metallic, float transmission, float glossy_threshold) const {
     switch (kind) {
       case MaterialKind::Diffuse: return true;
       case MaterialKind::Glass: return false;
@@ -56,6 +63,13 @@ struct Material {
       case MaterialKind::Principled:
         if (transmission > 0 && metallic < 1) return false;
         return metallic < 1 || roughness >= glossy_threshold;  // a diffuse base holds them
+      case MaterialKind::PrincipledV2:
+        // As v1: a diffuse base holds them, under a coat of any roughness;
+        // so does a sheen, which lies over everything; a metal only when
+        // it (or its coat) is rough enough.
+        if (transmission > 0 && metallic < 1) return false;
+        if (metallic < 1 || v2.sheen_weight > 0) return true;
+        return roughness >= glossy_threshold || (v2.coat_weight > 0 && v2.coat_roughness >= glossy_threshold);
     }
     return false;
   }

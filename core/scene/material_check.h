@@ -11,8 +11,9 @@
 namespace lantern {
 
 // Throws Error(code, "<what>: ...") naming the first bad value: non-finite
-// or negative colours and emission, IOR <= 0 where light refracts, the
-// [0, 1] factors (by their C API names), a non-finite normal strength.
+// or negative colours, tints and emission, IOR <= 0 where light refracts
+// (and for Principled v2's specular layer), coat_ior below 1, the [0, 1]
+// factors (by their C API names), a non-finite normal strength.
 void check_material_values(const MaterialDesc& m, const std::string& what, ErrorCode code);
 
 }  // namespace lantern

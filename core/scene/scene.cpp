@@ -223,8 +223,19 @@ Scene::Scene(RTCDevice device, const SceneDesc& desc, const Warnings& warnings) 
       c.transmission_roughness = m.transmission_roughness;
       c.ior = m.ior;
       c.emission = m.emission;
+      c.v2 = m.v2;
       materials_.push_back(c);
     }
+    // Subsurface scattering is not rendered yet: its share is diffuse (as
+    // Lambert with the clamped base colour); one warning names them all.
+    std::string subsurface;
+    for (size_t i = 0; i < desc.materials.size(); ++i) {
+      const MaterialDesc& m = desc.materials[i];
+      if (m.kind == MaterialKind::PrincipledV2 && m.v2.subsurface_weight > 0)
+        subsurface += (subsurface.empty() ? "" : ", ") + std::to_string(i) + (m.name.empty() ? "" : " ('" + m.name + "')");
+    }
+    if (!subsurface.empty())
+      warnings.warn("material(s) " + subsurface + ": subsurface_weight is rendered as diffuse (Lantern has no random-walk subsurface scattering yet)");
     if (materials_.empty()) materials_.push_back(Material{});  // the default grey diffuse
     textures_ = std::make_unique<TextureSet>(desc.textures);
     flatten_meshes(desc, warnings);

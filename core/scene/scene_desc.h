@@ -17,9 +17,29 @@ namespace lantern {
 //     roughness 0 is a perfect mirror);
 //   Glass: a smooth or GGX-rough dielectric tinted by base_color (Glass BSDF);
 //   Principled: Blender 3.4's Principled BSDF (v1): a diffuse base with a
-//     dielectric specular layer, metallic and transmission mixed in.
+//     dielectric specular layer, metallic and transmission mixed in;
+//   PrincipledV2: Blender 4.x's Principled BSDF (v2, Cycles 4.2): sheen over
+//     coat over a base of metal, glass and a specular layer over diffuse,
+//     with multiple-scattering GGX (shading/principled_v2.h).
 // glTF materials are Principled; Lantern's own scenes name the others.
-enum class MaterialKind : uint8_t { Diffuse = 0, Glossy = 1, Glass = 2, Principled = 3 };
+enum class MaterialKind : uint8_t { Diffuse = 0, Glossy = 1, Glass = 2, Principled = 3, PrincipledV2 = 4 };
+
+// Principled v2's inputs that the v1 kind lacks, with Blender 4.x's names
+// (snake_case) and defaults. Base Color, Metallic, Roughness, IOR,
+// Transmission Weight, Emission, Alpha and the textures are MaterialDesc's
+// own fields, read as the v1 kind reads them.
+struct PrincipledV2Inputs {
+  float specular_ior_level = 0.5f;  // [0, 1]: F0 of the IOR x 2 x this (0.5: the IOR's own, 0: no specular layer)
+  Vec3 specular_tint{1, 1, 1};      // dielectric F0 tint; metals' tint at grazing angles (F82)
+  float coat_weight = 0;            // [0, 1]
+  float coat_roughness = 0.03f;     // [0, 1]
+  float coat_ior = 1.5f;            // >= 1
+  Vec3 coat_tint{1, 1, 1};          // colour at normal incidence of what passes the coat (absorption)
+  float sheen_weight = 0;           // [0, 1]
+  float sheen_roughness = 0.5f;     // [0, 1]
+  Vec3 sheen_tint{1, 1, 1};
+  float subsurface_weight = 0;      // [0, 1]: rendered as diffuse until random-walk subsurface exists
+};
 
 // Where a texture is read: glTF's KHR_texture_transform (uv' = T R S uv).
 struct TextureTransform {
@@ -65,13 +85,14 @@ struct MaterialDesc {
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha = 1;                     // coverage, times the base colour texture's alpha
   float alpha_cutoff = 0.5f;           // Mask: covered where alpha >= alpha_cutoff
-  float roughness = 0;                 // [0, 1]; alpha = roughness^2 (Glossy, Glass, Principled)
-  float metallic = 0;                  // Principled: [0, 1]
+  float roughness = 0;                 // [0, 1]; alpha = roughness^2 (Glossy, Glass, Principled, PrincipledV2)
+  float metallic = 0;                  // Principled, PrincipledV2: [0, 1]
   float specular = 0.5f;               // Principled: [0, 1], F0 = 0.08 x specular for dielectrics
-  float transmission = 0;              // Principled: [0, 1]
+  float transmission = 0;              // Principled: [0, 1]; PrincipledV2: Transmission Weight
   float transmission_roughness = 0;    // Principled: [0, 1]
-  float ior = 1.5f;                    // Glass, Principled transmission
+  float ior = 1.5f;                    // Glass, Principled transmission, Principled v2
   Vec3 emission{0, 0, 0};              // emitted radiance (W/m^2/sr), both sides, as Cycles
+  PrincipledV2Inputs v2;               // PrincipledV2
 };
 
 // How uv outside [0, 1] reads a texture (glTF sampler wrapS / wrapT).

@@ -1,6 +1,7 @@
 #include "shading/bsdf.h"
 
 #include "shading/microfacet.h"
+#include "shading/principled_v2.h"
 #include "sample/warp.h"
 
 namespace lantern {
@@ -184,6 +185,7 @@ Lobes lobes_of(const ShadingPoint& sp, float cos_o) {
       l.glass_delta = tr < kDeltaRoughness;
       break;
     }
+    case MaterialKind::PrincipledV2: break;  // its own lobes (principled_v2.h), set up by FixedWo
   }
   l.spec = Ggx{alpha_of(l.roughness)};
   l.spec_delta = l.roughness < kDeltaRoughness;
@@ -293,13 +295,19 @@ bool lambert_sample(const ShadingPoint& sp, Vec3 n, bool lit, Vec3 wo, Vec2 u, f
   return !is_black(s.weight);
 }
 
-// What a BSDF evaluation needs of wo alone: the frame, wo in it, the lobes.
+// What a BSDF evaluation needs of wo alone: the frame, wo in it, the lobes
+// (Principled v2's in `v2`, every other kind's in `l`).
 struct FixedWo {
   LocalFrame f;
   Vec3 wo, lo;
+  bool v2_kind;
   Lobes l;
-  FixedWo(const ShadingPoint& sp, Vec3 wo_) : f(sp, wo_), wo(wo_), lo(f.frame.to_local(wo_)) {
-    if (lo.z > 0) l = lobes_of(sp, lo.z);
+  PrincipledV2 v2;
+  FixedWo(const ShadingPoint& sp, Vec3 wo_)
+      : f(sp, wo_), wo(wo_), lo(f.frame.to_local(wo_)), v2_kind(sp.material->kind == MaterialKind::PrincipledV2) {
+    if (!(lo.z > 0)) return;
+    if (v2_kind) v2 = principled_v2(sp, lo, f.outside);
+    else l = lobes_of(sp, lo.z);
   }
 };
 
@@ -309,8 +317,12 @@ Vec3 eval_lobes(const ShadingPoint& sp, const FixedWo& o, Vec3 wi, float& pdf) {
   const LocalFrame& f = o.f;
   const Vec3 wo = o.wo, lo = o.lo, li = f.frame.to_local(wi);
   if (lo.z <= 0) return Vec3(0.0f);
-  const Lobes& l = o.l;
   bool same = reflects(sp, wo, wi);
+  if (o.v2_kind) {
+    const bool broad = o.v2.active[PrincipledV2::kDiffuse] || o.v2.active[PrincipledV2::kSheen];
+    return principled_v2_eval(o.v2, lo, li, same, broad && same && li.z > 0 ? bump_shadowing(sp, f, wi) : 1, pdf);
+  }
+  const Lobes& l = o.l;
   Vec3 value(0.0f);
   if (l.p_diffuse > 0 && same && li.z > 0) {
     float v = l.diffuse_lambert ? li.z * kInvPi : principled_diffuse(l.roughness, lo, li);
@@ -357,6 +369,10 @@ void bsdf_eval_directions(const ShadingPoint& sp, Vec3 wo, const Vec3* wi, int c
 
 float glossiness(const ShadingPoint& sp, Vec3 wo) {
   if (sp.material->kind == MaterialKind::Diffuse) return 0;
+  if (sp.material->kind == MaterialKind::PrincipledV2) {
+    const FixedWo o(sp, wo);
+    return o.lo.z > 0 ? principled_v2_glossiness(o.v2) : 0;
+  }
   Lobes l = lobes_of(sp, std::abs(dot(wo, sp.ns)));
   return (l.p_specular + l.p_dielectric) * (1 - l.roughness);
 }
@@ -392,6 +408,24 @@ bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Bs
   const Lobes& l = o.l;
   s.delta = false;
   s.transmitted = false;
+  if (o.v2_kind) {
+    Vec3 li, delta_weight;
+    bool delta, transmitted;
+    if (!principled_v2_sample(o.v2, lo, u, uc, li, delta, delta_weight, transmitted)) return false;
+    s.wi = f.frame.to_world(li);
+    if (reflects(sp, wo, s.wi) == transmitted) return false;  // the shading normal bent it through the surface
+    s.transmitted = transmitted;
+    if (delta) {
+      s.delta = true;
+      s.pdf = 1;
+      s.weight = delta_weight;
+      return !is_black(s.weight);
+    }
+    Vec3 value = eval_lobes(sp, o, s.wi, s.pdf);
+    if (!(s.pdf > 0)) return false;
+    s.weight = value / s.pdf;
+    return true;
+  }
   // Pick a lobe with uc, then reuse uc's remainder within it.
   if (uc < l.p_diffuse) {
     Vec3 li = cosine_hemisphere(u);

@@ -9,6 +9,9 @@
 //   diffuse x (1 - metallic)(1 - transmission), plus a GGX specular layer
 //   with Fresnel from F0 = lerp(0.08 x specular, base colour, metallic), plus
 //   a rough dielectric x transmission (1 - metallic), refraction tinted.
+//   PrincipledV2 (Blender 4.x, Cycles 4.2): sheen over coat over metal,
+//   glass and a specular layer over Lambert, multiple-scattering GGX with
+//   the height-correlated Smith term; its lobes live in principled_v2.h.
 #pragma once
 #include "scene/material.h"
 #include "math/vec.h"
@@ -87,7 +90,7 @@ void bsdf_eval_directions(const ShadingPoint& sp, Vec3 wo, const Vec3* wi, int c
 // Whether photons are stored at this point (Material::holds_photons with the
 // point's textured roughness, metallic and transmission).
 inline bool holds_photons(const ShadingPoint& sp, float glossy_threshold) {
-  return Material::holds_photons(sp.material->kind, sp.roughness, sp.metallic, sp.transmission, glossy_threshold);
+  return sp.material->holds_photons_at(sp.roughness, sp.metallic, sp.transmission, glossy_threshold);
 }
 // The density bsdf_sample draws non-delta directions with (solid angle):
 // the lobes' densities weighted by the probability of picking each.
