@@ -36,8 +36,8 @@ add_test(NAME exported_symbols_are_ltn_only
          COMMAND sh -c "! nm -D --defined-only $<TARGET_FILE:lantern> | awk '{print $3}' | grep -v '^ltn' | grep ."
 )
 
-# README's parameter table against the library's own (names and defaults).
-add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_params_test.py $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/README.md)
+# README's parameter tables (renderer, material) against the library's own (names and defaults).
+add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_params_test.py $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:lantern>)
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME bench_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_bad_input_test.sh $<TARGET_FILE_DIR:ray_throughput>)
 add_test(NAME c_example_cornell COMMAND cornell_c ${CMAKE_BINARY_DIR}/cornell_c.png 4)

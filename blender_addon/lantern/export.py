@@ -151,10 +151,11 @@ class Exporter:
             return None
         return src
 
-    def _principled_maps(self, node, params, mat):
+    def _principled_maps(self, node, params, mat, emission="Emission"):
         """Principled's Normal (through a tangent-space Normal Map node),
-        Emission and Alpha inputs: image textures where Lantern reads them,
-        values otherwise. Returns the names of the inputs it handled."""
+        Emission (`emission`: Blender 4.x calls it Emission Color) and Alpha
+        inputs: image textures where Lantern reads them, values otherwise.
+        Returns the names of the inputs it handled."""
         handled = {"Normal", "Alpha"}
         if node.inputs["Normal"].is_linked:
             nm = node.inputs["Normal"].links[0].from_node
@@ -165,7 +166,7 @@ class Exporter:
                 params["normal_strength"] = float(nm.inputs["Strength"].default_value)
             else:
                 self.warn("material '%s': its Normal input is not a tangent-space Normal Map of an image; ignored" % mat.name)
-        img = self._image_into(node, "Emission", "Color")
+        img = self._image_into(node, emission, "Color")
         if img is not None:
             path = self._texture_path(img.image, mat)
             strength = self._input(node, "Emission Strength", mat)
@@ -173,7 +174,7 @@ class Exporter:
                 params["emission_texture"] = path
                 params["emission"] = (1.0, 1.0, 1.0)
                 params["emission_strength"] = strength
-            handled.add("Emission")
+            handled.add(emission)
         alpha_sock = node.inputs["Alpha"]
         if alpha_sock.is_linked:
             base = self._image_into(node, "Base Color")
@@ -187,6 +188,36 @@ class Exporter:
             params["alpha"] = max(0.0, float(alpha_sock.default_value))
             params["alpha_mode"] = "blend"
         return handled
+
+    def _principled_v2(self, node, params, mat):
+        """Blender 4.x's Principled BSDF: Lantern's "principled_v2", its
+        inputs by their C API names (Blender's, in snake case)."""
+        params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
+        for name, key in (("Metallic", "metallic"), ("Roughness", "roughness"), ("Transmission Weight", "transmission"),
+                          ("Specular IOR Level", "specular_ior_level"), ("Coat Weight", "coat_weight"),
+                          ("Coat Roughness", "coat_roughness"), ("Sheen Weight", "sheen_weight"),
+                          ("Sheen Roughness", "sheen_roughness"), ("Subsurface Weight", "subsurface_weight")):
+            params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
+        params["ior"] = max(1e-5, float(self._input(node, "IOR", mat)))
+        params["coat_ior"] = max(1.0, float(self._input(node, "Coat IOR", mat)))
+        for name, key in (("Specular Tint", "specular_tint"), ("Coat Tint", "coat_tint"), ("Sheen Tint", "sheen_tint")):
+            params[key] = tuple(max(0.0, float(c)) for c in self._input(node, name, mat))
+        handled = self._principled_maps(node, params, mat, "Emission Color")
+        if "Emission Color" not in handled:
+            emission = self._input(node, "Emission Color", mat)
+            strength = self._input(node, "Emission Strength", mat)
+            if max(emission) > 0 and strength > 0:
+                params["emission"] = emission
+                params["emission_strength"] = strength
+        ignored = [name for name in ("Anisotropic", "Thin Film Thickness", "Diffuse Roughness")
+                   if name in node.inputs and self._input(node, name, mat) > 0]
+        if node.inputs.get("Coat Normal") is not None and node.inputs["Coat Normal"].is_linked:
+            ignored.append("Coat Normal")
+        if ignored:
+            self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
+        if node.distribution != "MULTI_GGX":
+            self.warn("material '%s': Principled %s rendered as Multiscatter GGX" % (mat.name, node.distribution))
+        return "principled_v2", params
 
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
@@ -204,6 +235,8 @@ class Exporter:
         node = out.inputs["Surface"].links[0].from_node
         params = {}
         t = node.type
+        if t == "BSDF_PRINCIPLED" and "Specular IOR Level" in node.inputs:
+            return self._principled_v2(node, params, mat)
         if t == "BSDF_PRINCIPLED":
             params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
             for name, key in (("Metallic", "metallic"), ("Specular", "specular"), ("Roughness", "roughness"),

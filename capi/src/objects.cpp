@@ -31,9 +31,23 @@ const std::vector<PSpec> kMaterialParams = {
     {"roughness", PType::Float, "0", 0, 1, C, C, "", "microfacet alpha = roughness^2; principled materials start at 0.5, as in Blender"},
     {"metallic", PType::Float, "0", 0, 1, C, C, "", "principled: the metal's share"},
     {"specular", PType::Float, "0.5", 0, 1, C, C, "", "principled: dielectric F0 = 0.08 x specular"},
-    {"transmission", PType::Float, "0", 0, 1, C, C, "", "principled: the glass's share"},
+    {"transmission", PType::Float, "0", 0, 1, C, C, "", "principled: the glass's share (principled_v2: Transmission Weight)"},
     {"transmission_roughness", PType::Float, "0", 0, 1, C, C, "", "principled: roughness of the transmitted lobe"},
-    {"ior", PType::Float, "1.5", 0, kMax, O, C, "", "index of refraction: glass, principled transmission"},
+    {"ior", PType::Float, "1.5", 0, kMax, O, C, "", "index of refraction: glass, principled transmission, principled_v2 specular and transmission"},
+    {"specular_ior_level", PType::Float, "0.5", 0, 1, C, C, "",
+     "principled_v2: dielectric F0 = F0(ior) x 2 x this (0.5: the IOR's own, 0: no specular reflection, 1: twice at normal incidence)"},
+    {"specular_tint", PType::Float3, "1 1 1", 0, kMax, C, C, "",
+     "principled_v2: tints dielectric reflection at normal incidence, and metallic reflection near grazing (F82 tint)"},
+    {"coat_weight", PType::Float, "0", 0, 1, C, C, "", "principled_v2: the coat layer's intensity, reflection and tint"},
+    {"coat_roughness", PType::Float, "0.03", 0, 1, C, C, "", "principled_v2: roughness of the coat layer"},
+    {"coat_ior", PType::Float, "1.5", 1, kMax, C, C, "", "principled_v2: the coat's index of refraction (its reflectivity and how its tint falls off)"},
+    {"coat_tint", PType::Float3, "1 1 1", 0, kMax, C, C, "",
+     "principled_v2: colour of the light through the coat at normal incidence (absorption, more saturated at grazing angles)"},
+    {"sheen_weight", PType::Float, "0", 0, 1, C, C, "", "principled_v2: intensity of the sheen layer (microfibres on the surface)"},
+    {"sheen_roughness", PType::Float, "0.5", 0, 1, C, C, "", "principled_v2: roughness of the sheen layer (low: fuzzy, high: dusty)"},
+    {"sheen_tint", PType::Float3, "1 1 1", 0, kMax, C, C, "", "principled_v2: colour of the sheen reflection"},
+    {"subsurface_weight", PType::Float, "0", 0, 1, C, C, "",
+     "principled_v2: blend from diffuse to subsurface scattering; rendered as diffuse for now (a scene warns once)"},
     {"emission", PType::Float3, "0 0 0", 0, kMax, C, C, "", "emitted radiance (W/m^2/sr, both sides), times emission_strength"},
     {"emission_strength", PType::Float, "1", 0, kMax, C, C, "", "scales emission"},
     {"emission_texture", PType::String, "", 0, 0, C, C, "", "image path: sRGB colour multiplying the emission"},
@@ -173,6 +187,17 @@ void MaterialImpl::apply() {
   m.specular = params.f("specular", m.specular);
   m.transmission = params.f("transmission", m.transmission);
   m.transmission_roughness = params.f("transmission_roughness", m.transmission_roughness);
+  PrincipledV2Inputs& v2 = m.v2;
+  v2.specular_ior_level = params.f("specular_ior_level", v2.specular_ior_level);
+  v2.specular_tint = params.f3("specular_tint", v2.specular_tint);
+  v2.coat_weight = params.f("coat_weight", v2.coat_weight);
+  v2.coat_roughness = params.f("coat_roughness", v2.coat_roughness);
+  v2.coat_ior = params.f("coat_ior", v2.coat_ior);
+  v2.coat_tint = params.f3("coat_tint", v2.coat_tint);
+  v2.sheen_weight = params.f("sheen_weight", v2.sheen_weight);
+  v2.sheen_roughness = params.f("sheen_roughness", v2.sheen_roughness);
+  v2.sheen_tint = params.f3("sheen_tint", v2.sheen_tint);
+  v2.subsurface_weight = params.f("subsurface_weight", v2.subsurface_weight);
   m.normal_scale = params.f("normal_strength", m.normal_scale);
   m.alpha = params.f("alpha", m.alpha);
   m.alpha_cutoff = params.f("alpha_cutoff", m.alpha_cutoff);
@@ -563,7 +588,7 @@ LTN_API LTNMaterial ltnNewMaterial(LTNDevice device, const char* kind) {
     auto* d = check<DeviceImpl>(device, Kind::Device);
     const MaterialKind mk = named<MaterialKind>(kind, "material kind", {{"diffuse", MaterialKind::Diffuse},
         {"mirror", MaterialKind::Glossy}, {"glossy", MaterialKind::Glossy}, {"glass", MaterialKind::Glass},
-        {"principled", MaterialKind::Principled}});
+        {"principled", MaterialKind::Principled}, {"principled_v2", MaterialKind::PrincipledV2}});
     out = make_object<MaterialImpl>(d, mk);
   });
   return static_cast<LTNMaterial>(out);

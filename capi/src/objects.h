@@ -111,7 +111,8 @@ constexpr const char* kMemoryImage = "<memory>";
 struct MaterialImpl : ConfigurableImpl {
   MaterialImpl(DeviceImpl* d, MaterialKind k) : ConfigurableImpl(Kind::Material, d, &kMaterialParams) {
     desc.kind = k;
-    if (k == MaterialKind::Principled) params.set("roughness", PValue{PType::Float, {0.5}, {}});  // Blender's default
+    if (k == MaterialKind::Principled || k == MaterialKind::PrincipledV2)
+      params.set("roughness", PValue{PType::Float, {0.5}, {}});  // Blender's default
   }
   void apply() override;
   MaterialDesc desc;

@@ -414,7 +414,9 @@ class Loader {
   // (F0 = ((ior - 1) / (ior + 1))^2 x specularFactor; Principled Specular =
   // F0 / 0.08, so the glTF default F0 = 0.04 is Specular 0.5). Lantern's own
   // scenes name Blender's other BSDFs in extras.lantern_bsdf ("diffuse",
-  // "glossy", "glass"), which the Cycles references rebuild the same way.
+  // "glossy", "glass"), which the Cycles references rebuild the same way,
+  // and "principled_v2" for Blender 4.x's Principled (the references run
+  // Blender 3.4, which has no v2 to rebuild it with).
   MaterialDesc material(const tinygltf::Material& g, size_t index) {
     MaterialDesc m;
     m.name = g.name;
@@ -444,14 +446,29 @@ class Loader {
     float f0 = (m.ior - 1) / (m.ior + 1);
     f0 *= f0 * float(ext_number(g.extensions, "KHR_materials_specular", "specularFactor", 1.0));
     m.specular = unit(f0 / 0.08f);
-    if (g.extensions.count("KHR_materials_specular") && g.extensions.at("KHR_materials_specular").Has("specularColorFactor"))
-      warn_once("KHR_materials_specular: specularColorFactor is not supported (Principled has no specular colour): using white");
     if (g.extras.Has("lantern_bsdf")) {
       std::string bsdf = g.extras.Get("lantern_bsdf").IsString() ? g.extras.Get("lantern_bsdf").Get<std::string>() : "";
       if (bsdf == "diffuse") m.kind = MaterialKind::Diffuse;
       else if (bsdf == "glossy") m.kind = MaterialKind::Glossy;
       else if (bsdf == "glass") m.kind = MaterialKind::Glass;
+      else if (bsdf == "principled_v2") m.kind = MaterialKind::PrincipledV2;
       else if (bsdf != "principled") warn_once("material '" + g.name + "': unknown extras.lantern_bsdf '" + bsdf + "': using Principled");
+    }
+    if (m.kind == MaterialKind::PrincipledV2) {
+      // Blender 4.x's glTF importer: Specular IOR Level = specularFactor / 2,
+      // Specular Tint = specularColorFactor.
+      m.v2.specular_ior_level = unit(0.5 * ext_number(g.extensions, "KHR_materials_specular", "specularFactor", 1.0));
+      auto spec = g.extensions.find("KHR_materials_specular");
+      if (spec != g.extensions.end() && spec->second.Has("specularColorFactor")) {
+        const tinygltf::Value& c = spec->second.Get("specularColorFactor");
+        if (c.IsArray() && c.ArrayLen() == 3)
+          for (int i = 0; i < 3; ++i) {
+            double v = c.Get(i).GetNumberAsDouble();
+            m.v2.specular_tint[i] = float(std::isfinite(v) ? std::max(0.0, v) : 1.0);
+          }
+      }
+    } else if (g.extensions.count("KHR_materials_specular") && g.extensions.at("KHR_materials_specular").Has("specularColorFactor")) {
+      warn_once("KHR_materials_specular: specularColorFactor is not supported (Principled has no specular colour): using white");
     }
     if (pbr.baseColorTexture.index >= 0) m.base_color_texture = texture(pbr.baseColorTexture, true);
     if (pbr.metallicRoughnessTexture.index >= 0) m.metallic_roughness_texture = texture(pbr.metallicRoughnessTexture, false);

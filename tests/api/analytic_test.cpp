@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "test_scenes.h"
 
@@ -224,6 +226,45 @@ TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
   EXPECT_NEAR(st.mean[0], 1.0, 1e-3);
   EXPECT_GT(st.min, 0.995);
   EXPECT_LT(st.max, 1.005);
+}
+
+// Principled v2 (Blender 4.x) in the same enclosure: a rough white metal,
+// a rough white glass and a white base under the specular layer, coat and
+// sheen all return the enclosure's radiance, because Cycles' multiple-
+// scattering compensation and layering keep their energy (the core's
+// furnace tests, principled_v2_test.cpp, check each lobe; this is the whole
+// renderer). Noise: 64 spp over 1024 pixels, a mean good to ~0.2%; the
+// tables allow 1% (metal) to 1.5% (glass).
+TEST(Analytic, PrincipledV2SpheresInUniformEnclosureKeepTheirEnergy) {
+  struct Case {
+    const char* name;
+    std::vector<std::pair<const char*, float>> floats;
+    double tolerance;
+  } cases[] = {{"white metal, roughness 0.7", {{"metallic", 1}, {"roughness", 0.7f}}, 0.01},
+               {"white glass, roughness 0.5", {{"transmission", 1}, {"roughness", 0.5f}}, 0.015},
+               {"specular over white diffuse", {{"roughness", 0.4f}}, 0.01},
+               {"sheen over white diffuse", {{"sheen_weight", 1}, {"specular_ior_level", 0}}, 0.005}};
+  for (const Case& c : cases) {
+    Device d;
+    Scene s(d);
+    int wall = diffuse(d, s, 0.0f, 1.0f);
+    Material m = new_material(d, "principled_v2");
+    m.set("base_color", 1.0f, 1.0f, 1.0f);
+    for (const auto& [name, v] : c.floats) m.set(name, v);
+    m.commit();
+    int g = s.attach(m);
+    s.attach(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
+    s.attach(mesh(d, sphere(0, 0, 0, 0.9f), g));
+    const float eye[3] = {0.05f, 0.1f, 1.9f}, at[3] = {0, 0, 0};
+    s.set_camera(look_at(d, eye, at, 0.9f));
+    s.commit();
+    Renderer r(d);
+    r.set("integrator", "path").set("width", 32).set("height", 32).set("spp", 64).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
+    r.render(s);
+    ImageStats st = stats(r.framebuffer());
+    std::printf("principled_v2 %s in enclosure: mean %.5f, pixels %.4f..%.4f\n", c.name, st.mean[0], st.min, st.max);
+    EXPECT_NEAR(st.mean[0], 1.0, c.tolerance) << c.name;
+  }
 }
 
 // A point light of I candela, d metres above a diffuse plane of albedo rho,

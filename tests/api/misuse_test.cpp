@@ -729,6 +729,65 @@ TEST(MemoryBudget, SceneSizesAreRefusedBeforeAllocating) {
   ltnRelease(d);
 }
 
+// Principled v2 (issue 32): its kind name, Blender's default roughness, its
+// own parameters refused by name outside their ranges, and subsurface
+// weight, rendered as diffuse for now, said once per scene, naming every
+// material that asks for it.
+TEST(BadMaterials, PrincipledV2RangesAndTheSubsurfaceWarning) {
+  Device dev;
+  Log log;
+  ltnSetDeviceLogFunction(dev.get(), Log::fn, &log);
+  LTNMaterial raw = ltnNewMaterial(dev.get(), "principled_v2");
+  ASSERT_NE(raw, nullptr) << take_error();
+  double roughness = -1;
+  EXPECT_EQ(ltnGetFloat(raw, "roughness", &roughness), LTN_ERROR_NONE);
+  EXPECT_EQ(roughness, 0.5);
+  for (const char* name : {"specular_ior_level", "coat_weight", "coat_roughness", "sheen_weight", "sheen_roughness", "subsurface_weight"}) {
+    EXPECT_EQ(ltnSetFloat(raw, name, 1.5), LTN_ERROR_INVALID_ARGUMENT) << name;
+    EXPECT_NE(take_error().find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(ltnSetFloat(raw, "coat_ior", 0.9f), LTN_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(take_error().find("coat_ior"), std::string::npos);
+  for (const char* name : {"specular_tint", "coat_tint", "sheen_tint"}) {
+    EXPECT_EQ(ltnSetFloat3(raw, name, 1, -0.5f, 1), LTN_ERROR_INVALID_ARGUMENT) << name;
+    EXPECT_NE(take_error().find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(ltnCommit(raw), LTN_ERROR_NONE) << "the material keeps its good values: " << take_error();
+  ltnRelease(raw);
+  Scene s(dev);
+  Material skin = new_material(dev, "principled_v2");
+  skin.set("subsurface_weight", 1.0f).set("base_color", 0.8f, 0.5f, 0.4f).commit();
+  Material wax = new_material(dev, "principled_v2");
+  wax.set("subsurface_weight", 0.3f).commit();
+  Material plain = new_material(dev, "principled_v2");
+  plain.set("coat_weight", 1.0f).set("sheen_weight", 0.5f).commit();
+  int a = s.attach(skin), b = s.attach(wax), c = s.attach(plain);
+  s.attach(mesh(dev, sphere(0, 0, -3, 1), a));
+  s.attach(mesh(dev, sphere(2.5f, 0, -3, 1), b));
+  s.attach(mesh(dev, sphere(-2.5f, 0, -3, 1), c));
+  Light l = new_light(dev, "point");
+  l.set("position", 0.0f, 2.0f, 0.0f).set("strength", 20.0f).commit();
+  s.attach(l);
+  s.commit();
+  int warned = 0;
+  for (const std::string& line : log.lines)
+    if (line.find("subsurface_weight is rendered as diffuse") != std::string::npos) {
+      ++warned;
+      EXPECT_NE(line.find(std::to_string(a)), std::string::npos) << line;
+      EXPECT_NE(line.find(std::to_string(b)), std::string::npos) << line;
+    }
+  EXPECT_EQ(warned, 1);
+  Renderer r = renderer(dev, 16, 16, 4);
+  r.commit();
+  r.render(s);
+  double sum = 0;
+  for (float v : r.framebuffer()) {
+    ASSERT_TRUE(std::isfinite(v));
+    sum += v;
+  }
+  EXPECT_GT(sum, 0);
+}
+
 // Materials (issue 7): roughness and friends outside [0, 1] are refused by
 // name; a missing texture file warns and renders magenta instead of failing.
 TEST(BadMaterials, RangesAndMissingTextures) {

@@ -371,3 +371,31 @@ TEST(GltfValidation, RefusalsByTheParserNameTheirPath) {
   expect_refused(variant(R"("buffers":[)", R"("images":[{"bufferView":7,"mimeType":"image/png"}],"buffers":[)"),
                  "images[0].bufferView", "names bufferView 7, which does not exist (the file has 4)");
 }
+
+// Principled v2 from a glTF (issue 32): extras.lantern_bsdf "principled_v2"
+// picks the kind, and KHR_materials_specular maps as Blender 4.x's importer
+// maps it (Specular IOR Level = specularFactor / 2, Specular Tint =
+// specularColorFactor), with no warning; the v1 kind still warns that it
+// has no specular colour.
+TEST(GltfValidation, PrincipledV2FromExtrasReadsKhrMaterialsSpecular) {
+  const std::string material =
+      R"("materials":[{"name":"v2","extras":{"lantern_bsdf":"principled_v2"},"extensions":{"KHR_materials_specular":)"
+      R"({"specularFactor":0.6,"specularColorFactor":[1,0.5,0.25]}}}],"meshes":[{"primitives":[{"material":0,)";
+  const std::string json = variant(R"("meshes":[{"primitives":[{)", material, bytes_of_triangle(),
+                                   R"("extensionsUsed":["KHR_materials_specular"],)");
+  Result r = load(json);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.scene.materials.size(), 1u);
+  const MaterialDesc& m = r.scene.materials[0];
+  EXPECT_EQ(m.kind, MaterialKind::PrincipledV2);
+  EXPECT_FLOAT_EQ(m.v2.specular_ior_level, 0.3f);
+  EXPECT_FLOAT_EQ(m.v2.specular_tint.y, 0.5f);
+  EXPECT_FLOAT_EQ(m.v2.specular_tint.z, 0.25f);
+  EXPECT_FALSE(r.warned("KHR_materials_specular")) << r.warnings.front();
+  std::string v1 = json;
+  v1.replace(v1.find("principled_v2"), 13, "principled");
+  Result r1 = load(v1);
+  ASSERT_TRUE(r1.ok) << r1.error;
+  EXPECT_EQ(r1.scene.materials[0].kind, MaterialKind::Principled);
+  EXPECT_TRUE(r1.warned("KHR_materials_specular: specularColorFactor is not supported"));
+}

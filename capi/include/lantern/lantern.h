@@ -145,13 +145,26 @@ LTN_API void ltnSetDeviceLogFunction(LTNDevice device, LTNLogFunction fn, void* 
 
 /* Materials: Blender's BSDFs. kind "diffuse" (Lambert), "glossy" (GGX, no
  * Fresnel; "mirror" is glossy at roughness 0), "glass" (a dielectric, smooth
- * or GGX-rough) or "principled" (Blender 3.4's Principled BSDF). Parameters:
+ * or GGX-rough), "principled" (Blender 3.4's Principled BSDF, for Blender
+ * 3.x hosts) or "principled_v2" (Blender 4.x's Principled BSDF as Cycles 4.2
+ * renders it: sheen over coat over metal, glass and a specular layer over
+ * diffuse, multiple-scattering GGX). Parameters:
  *   base_color (float3, 0.8), base_color_texture (string: image path; sRGB
  *   colour, its alpha channel the coverage), roughness (float in [0, 1]; 0,
- *   principled 0.5; alpha = roughness^2), metallic, specular (0.5),
- *   transmission, transmission_roughness (principled, [0, 1]), ior (float,
- *   1.5: glass, principled transmission), emission (float3, 0),
- *   emission_strength (float, 1), emission_texture (string: image path,
+ *   principled and principled_v2 0.5; alpha = roughness^2), metallic,
+ *   specular (0.5), transmission, transmission_roughness (principled,
+ *   [0, 1]; principled_v2 reads metallic and transmission, its Transmission
+ *   Weight, not specular or transmission_roughness), ior (float, 1.5: glass,
+ *   principled transmission, principled_v2 specular and transmission).
+ *   principled_v2 only, in Blender 4.x's words: specular_ior_level ([0, 1],
+ *   0.5: F0 of the IOR x 2 x level), specular_tint (float3, 1: dielectric F0
+ *   tint, metals' edge tint), coat_weight ([0, 1], 0), coat_roughness ([0, 1],
+ *   0.03), coat_ior (>= 1, 1.5), coat_tint (float3, 1: absorption through the
+ *   coat), sheen_weight ([0, 1], 0), sheen_roughness ([0, 1], 0.5),
+ *   sheen_tint (float3, 1), subsurface_weight ([0, 1], 0: rendered as
+ *   diffuse for now; the scene's commit warns once). Common to all kinds:
+ *   emission (float3, 0), emission_strength (float, 1), emission_texture
+ *   (string: image path,
  *   multiplies emission), normal_texture (string: tangent-space normal map,
  *   +Y up, read as data), normal_strength (float, 1: scales the map's X and Y),
  *   alpha (float in [0, 1], 1), alpha_mode ("opaque", "mask": covered where
