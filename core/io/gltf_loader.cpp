@@ -754,6 +754,11 @@ void load_gltf(const std::string& path, const GltfLoadOptions& options, const Wa
   bool ok = is_binary_gltf(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
                                  : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
   load_parsed(ok, path, model, err, warn, options, warnings, scene, [&] {
+    // A refusal's JSON path is looked for in regular files only: a device
+    // such as /dev/zero never ends, and reading it whole ran out of memory
+    // (read_regular_file has refused it already, with its own message).
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::vector<unsigned char>();
     std::ifstream f(path, std::ios::binary);
     return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
   });
