@@ -243,11 +243,14 @@ PrincipledV2 principled_v2(const ShadingPoint& sp, Vec3 wo, bool outside) {
     p.weight[PrincipledV2::kDiffuse] = diffuse;
     albedo[PrincipledV2::kDiffuse] = Vec3(1.0f);
   }
-  // Sampling: each lobe by its weight times its albedo estimate.
+  // Sampling: each lobe by its weight times its albedo estimate, and never
+  // less than a thousandth of its weight: an estimate can be 0 where the
+  // lobe is not (a black-tinted specular layer seen head-on still reflects
+  // from tilted microfacets), and a lobe never sampled is a biased one.
   float sum = 0;
   for (int i = 0; i < PrincipledV2::kLobes; ++i) {
     if (!p.active[i]) continue;
-    p.pick[i] = std::max(0.0f, average(p.weight[i] * albedo[i]));
+    p.pick[i] = std::max(average(p.weight[i] * albedo[i]), 1e-3f * std::max(0.0f, average(p.weight[i])));
     sum += p.pick[i];
   }
   for (int i = 0; i < PrincipledV2::kLobes; ++i) p.pick[i] = sum > 0 ? p.pick[i] / sum : 0;
