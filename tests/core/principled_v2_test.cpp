@@ -150,7 +150,7 @@ TEST(PrincipledV2Furnace, ColouredMetalGainsLessThanWhite) {
 // microfacet and Cycles' glass compensation (16^3 tables, one per side).
 // At IOR 1 light passes straight on, singular, and the furnace is exactly 1.
 // At IOR 1.5 the tables' resolution (16 mu nodes across the critical angle
-// inside) allows 1.5%; measured: within 0.3% outside, 1.2% inside at roughness 1.
+// inside) allows 1.5%; measured: within 0.3% outside, 1.3% inside at roughness 1.
 TEST(PrincipledV2Furnace, WhiteGlassKeepsAllTheLight) {
   std::mt19937 rng(7);
   for (float theta : {0.0f, 0.7f, 1.3f})
