@@ -6,7 +6,7 @@ include(GoogleTest)
 add_executable(core_tests core/tangent_test.cpp core/sampler_test.cpp core/distribution_test.cpp core/seen_emission_test.cpp core/bsdf_test.cpp core/kdtree_test.cpp core/visibility_shortcut_test.cpp
                core/photon_test.cpp core/camera_test.cpp core/light_sampler_test.cpp core/microfacet_test.cpp
                core/texture_test.cpp core/pixel_filter_test.cpp core/border_test.cpp core/exposure_test.cpp core/progress_test.cpp
-               core/gltf_validation_test.cpp)
+               core/gltf_validation_test.cpp core/ggx_albedo_test.cpp core/principled_v2_test.cpp)
 target_link_libraries(core_tests PRIVATE lantern_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE LANTERN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
@@ -36,8 +36,8 @@ add_test(NAME exported_symbols_are_ltn_only
          COMMAND sh -c "! nm -D --defined-only $<TARGET_FILE:lantern> | awk '{print $3}' | grep -v '^ltn' | grep ."
 )
 
-# README's parameter table against the library's own (names and defaults).
-add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_params_test.py $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/README.md)
+# README's parameter tables (renderer, material) against the library's own (names and defaults).
+add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_params_test.py $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:lantern>)
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME bench_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_bad_input_test.sh $<TARGET_FILE_DIR:ray_throughput>)
 add_test(NAME c_example_cornell COMMAND cornell_c ${CMAKE_BINARY_DIR}/cornell_c.png 4)

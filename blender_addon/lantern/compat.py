@@ -23,14 +23,11 @@ def principled_v2():
     return VERSION >= (4, 0, 0)
 
 
-# Principled BSDF inputs Lantern reads, by what they mean: v1 name, v2 name.
+# Principled BSDF inputs both versions' exports read, by what they mean:
+# v1 name, v2 name (each version's own inputs are read by export.py's
+# _principled_v1 and _principled_v2).
 PRINCIPLED_INPUTS = {
-    "specular": ("Specular", "Specular IOR Level"),
-    "transmission": ("Transmission", "Transmission Weight"),
     "emission": ("Emission", "Emission Color"),
-    "subsurface": ("Subsurface", "Subsurface Weight"),
-    "coat": ("Clearcoat", "Coat Weight"),
-    "sheen": ("Sheen", "Sheen Weight"),
 }
 
 

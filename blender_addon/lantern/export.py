@@ -154,8 +154,9 @@ class Exporter:
 
     def _principled_maps(self, node, params, mat):
         """Principled's Normal (through a tangent-space Normal Map node),
-        Emission and Alpha inputs: image textures where Lantern reads them,
-        values otherwise. Returns the names of the inputs it handled."""
+        Emission (4.x: Emission Color) and Alpha inputs: image textures where
+        Lantern reads them, values otherwise. Returns what it handled
+        ("Normal", "Alpha", and "Emission" for an emission image)."""
         handled = {"Normal", "Alpha"}
         if node.inputs["Normal"].is_linked:
             nm = node.inputs["Normal"].links[0].from_node
@@ -189,58 +190,57 @@ class Exporter:
             params["alpha_mode"] = "blend"
         return handled
 
-    def _principled(self, node, mat):
-        """Lantern's "principled" (Blender 3.4's Principled v1) from the running
-        Blender's Principled BSDF, v1 (3.x) or v2 (4.0+). v2's dielectric
-        reflection is driven by IOR x Specular IOR Level (Cycles: F0 =
-        ((ior - 1) / (ior + 1))^2 x 2 x level), v1's by Specular alone
-        (F0 = 0.08 x specular): the same F0 is handed over. What v1 lacks
-        (v2's coat, sheen, tinted specular, subsurface) warns and is left out."""
+    def _principled_v1(self, node, mat):
+        """Blender 3.x's Principled BSDF: Lantern's "principled"."""
         params = {}
         params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
-
-        def unit(name):
-            return min(1.0, max(0.0, float(self._input(node, name, mat))))
-
-        params["metallic"] = unit("Metallic")
-        params["roughness"] = unit("Roughness")
-        params["transmission"] = unit(compat.principled_input("transmission"))
-        ior = float(self._input(node, "IOR", mat))
-        params["ior"] = ior
-        if compat.principled_v2():
-            level = max(0.0, float(self._input(node, "Specular IOR Level", mat)))
-            f0 = ((ior - 1) / (ior + 1)) ** 2 * 2 * level
-            if f0 > 0.08:
-                self.warn("material '%s': a dielectric reflectance above 8%% (IOR %.3g, Specular IOR Level %.3g) "
-                          "is rendered as 8%%" % (mat.name, ior, level))
-            params["specular"] = min(1.0, f0 / 0.08)
-            params["transmission_roughness"] = params["roughness"]  # v2 has one roughness for both
-        else:
-            params["specular"] = unit("Specular")
-            params["transmission_roughness"] = unit("Transmission Roughness")
-        handled = self._principled_maps(node, params, mat)
-        if "Emission" not in handled:
-            emission = self._input(node, compat.principled_input("emission"), mat)
-            strength = self._input(node, "Emission Strength", mat)
-            if max(emission) > 0 and strength > 0:
-                params["emission"] = emission
-                params["emission_strength"] = strength
-        ignored = [compat.principled_input(m) for m in ("subsurface", "coat", "sheen")]
-        ignored = [name for name in ignored + ["Anisotropic", "Diffuse Roughness", "Thin Film Thickness"]
-                   if name in node.inputs and self._input(node, name, mat) > 0]
-        if not compat.principled_v2() and self._input(node, "Specular Tint", mat) > 0:
-            ignored.append("Specular Tint")
-        if compat.principled_v2() and min(self._input(node, "Specular Tint", mat)) < 1:
-            ignored.append("Specular Tint")
+        for name, key in (("Metallic", "metallic"), ("Specular", "specular"), ("Roughness", "roughness"),
+                          ("Transmission", "transmission"), ("Transmission Roughness", "transmission_roughness")):
+            params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
+        params["ior"] = self._input(node, "IOR", mat)
+        self._principled_emission(node, params, mat)
+        ignored = [name for name in ("Subsurface", "Specular Tint", "Anisotropic", "Sheen", "Clearcoat")
+                   if self._input(node, name, mat) > 0]
         if ignored:
             self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
-        rough_lobe = params["roughness"] > 0.3 and (params["metallic"] > 0 or params["transmission"] > 0)
-        if node.distribution == "MULTI_GGX" and rough_lobe:
-            self.warn("material '%s': Principled Multiscatter GGX rendered as GGX (single scattering): "
-                      "rough metal and glass come out somewhat darker than in Cycles" % mat.name)
-        elif node.distribution not in ("GGX", "MULTI_GGX"):
+        if node.distribution != "GGX":
             self.warn("material '%s': Principled %s rendered as GGX" % (mat.name, node.distribution))
-        return params
+        return "principled", params
+
+    def _principled_v2(self, node, mat):
+        """Blender 4.x's Principled BSDF: Lantern's "principled_v2", its
+        inputs by their C API names (Blender's, in snake case)."""
+        params = {}
+        params["base_color"] = self._color(self._input(node, "Base Color", mat), params, mat)
+        for name, key in (("Metallic", "metallic"), ("Roughness", "roughness"), ("Transmission Weight", "transmission"),
+                          ("Specular IOR Level", "specular_ior_level"), ("Coat Weight", "coat_weight"),
+                          ("Coat Roughness", "coat_roughness"), ("Sheen Weight", "sheen_weight"),
+                          ("Sheen Roughness", "sheen_roughness"), ("Subsurface Weight", "subsurface_weight")):
+            params[key] = min(1.0, max(0.0, float(self._input(node, name, mat))))
+        params["ior"] = max(1e-5, float(self._input(node, "IOR", mat)))
+        params["coat_ior"] = max(1.0, float(self._input(node, "Coat IOR", mat)))
+        for name, key in (("Specular Tint", "specular_tint"), ("Coat Tint", "coat_tint"), ("Sheen Tint", "sheen_tint")):
+            params[key] = tuple(max(0.0, float(c)) for c in self._input(node, name, mat))
+        self._principled_emission(node, params, mat)
+        ignored = [name for name in ("Anisotropic", "Thin Film Thickness", "Diffuse Roughness")
+                   if name in node.inputs and self._input(node, name, mat) > 0]
+        if node.inputs.get("Coat Normal") is not None and node.inputs["Coat Normal"].is_linked:
+            ignored.append("Coat Normal")
+        if ignored:
+            self.warn("material '%s': Principled %s not supported yet: ignored" % (mat.name, ", ".join(ignored)))
+        if node.distribution != "MULTI_GGX":
+            self.warn("material '%s': Principled %s rendered as Multiscatter GGX" % (mat.name, node.distribution))
+        return "principled_v2", params
+
+    def _principled_emission(self, node, params, mat):
+        """Normal map, alpha and emission, the same in v1 and v2 (by each one's names)."""
+        if "Emission" in self._principled_maps(node, params, mat):
+            return
+        emission = self._input(node, compat.principled_input("emission"), mat)
+        strength = self._input(node, "Emission Strength", mat)
+        if max(emission) > 0 and strength > 0:
+            params["emission"] = emission
+            params["emission_strength"] = strength
 
     def translate_material(self, mat):
         """(kind, parameters) for a Blender material: Principled, Diffuse,
@@ -259,7 +259,7 @@ class Exporter:
         params = {}
         t = node.type
         if t == "BSDF_PRINCIPLED":
-            return "principled", self._principled(node, mat)
+            return self._principled_v2(node, mat) if compat.principled_v2() else self._principled_v1(node, mat)
         if t == "BSDF_DIFFUSE":
             params["base_color"] = self._color(self._input(node, "Color", mat), params, mat)
             if self._input(node, "Roughness", mat) > 0:

@@ -88,9 +88,8 @@ def material(name, kind="diffuse", color=(0.8, 0.8, 0.8), **inputs):
         node.distribution = "SHARP" if VERSION < (4, 0, 0) else "GGX"
         node.inputs["Roughness"].default_value = 0.0
     if kind == "principled":
-        # Lantern's v1 Principled has no specular layer over the diffuse yet
-        # (v2's IOR Level 0 has none either)
-        inputs = dict({"Specular": 0.0}, **inputs)
+        if not V2:  # the 3.4 cases compare without v1's specular layer
+            inputs = dict({"Specular": 0.0}, **inputs)
         node.inputs["Roughness"].default_value = 0.0
     for k, v in inputs.items():
         node.inputs[PRINCIPLED_NAMES.get(k, k) if kind == "principled" else k].default_value = v
@@ -365,19 +364,30 @@ def test_material_kinds():
         "principled_texture": textured,
         "principled_maps": mapped,
         "principled_metallic": lambda: material("m", "principled", (0.9, 0.9, 0.9), Metallic=1.0),
-        "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45,
-                                                     Specular=0.5),  # v2: IOR Level 0 would make it refract nothing
+        "principled_glass": lambda: material("g", "principled", (1, 1, 1), Transmission=1.0, IOR=1.45),
         "diffuse": lambda: material("d", "diffuse", (0.7, 0.3, 0.2)),
         "glossy_sharp": lambda: material("gl", "glossy", (0.9, 0.9, 0.9)),
         "glass": lambda: material("gs", "glass", (1, 1, 1), IOR=1.5),
     }
+    if V2:  # Principled v2's own lobes (Lantern's principled_v2)
+        cases.update({
+            "principled_v2_coat": lambda: material("c", "principled", (0.2, 0.4, 0.8), Roughness=0.5,
+                                                   **{"Coat Weight": 1.0, "Coat Roughness": 0.1}),
+            "principled_v2_sheen": lambda: material("sh", "principled", (0.5, 0.2, 0.2), Roughness=0.5,
+                                                    **{"Sheen Weight": 1.0, "Sheen Roughness": 0.5}),
+            "principled_v2_rough_metal": lambda: material("rm", "principled", (0.9, 0.9, 0.9), Metallic=1.0,
+                                                          Roughness=0.7),
+            "principled_v2_specular_tint": lambda: material("st", "principled", (0.9, 0.6, 0.2), Metallic=1.0,
+                                                            Roughness=0.3, **{"Specular Tint": (0.9, 0.9, 0.5, 1.0)}),
+        })
     for name, make in cases.items():
         clear_scene()
         room()
         m = make()
         add_sphere("ball", (0, 0, 0.7), 0.7, m)
         add_light("AREA", (0, 0, 2.9), 300.0, shape="SQUARE", size=1.0)
-        compare("material_" + name, samples=512 if "glass" in name or "metallic" in name or "glossy" in name else 256)
+        glossy = any(k in name for k in ("glass", "metallic", "glossy", "metal", "tint"))
+        compare("material_" + name, samples=512 if glossy else 256)
     # An emissive mesh as the only light (Emission node; Cycles emits from both sides).
     clear_scene()
     room()
