@@ -227,22 +227,27 @@ TEST(Analytic, SunOnAPlane) {
 // A glass sphere inside a uniformly emitting, black enclosure: every path
 // ends on the enclosure, so glass must return exactly its radiance. Roulette
 // is off, so any loss or gain shows up pixel by pixel.
-TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
-  Device d;
-  Scene s(d);
-  int wall = diffuse(d, s, 0.0f, 1.0f);
-  Material glass = new_material(d, "glass");
-  glass.set("base_color", 1.0f, 1.0f, 1.0f).set("ior", 1.5f).commit();
-  int g = s.attach(glass);
-  s.attach(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
-  s.attach(mesh(d, sphere(0, 0, 0, 0.7f), g));
+// A sphere of the scene's material `m` inside a black box that emits 1
+// everywhere, 32 x 32 pixels of the path tracer without roulette: every path
+// ends on the box, so whatever keeps its energy returns exactly 1.
+static ImageStats in_uniform_enclosure(Device& d, Scene& s, int m, float radius, int spp) {
+  s.attach(mesh(d, box(-2, -2, -2, 2, 2, 2), diffuse(d, s, 0.0f, 1.0f)));
+  s.attach(mesh(d, sphere(0, 0, 0, radius), m));
   const float eye[3] = {0.05f, 0.1f, 1.9f}, at[3] = {0, 0, 0};
   s.set_camera(look_at(d, eye, at, 0.9f));
   s.commit();
   Renderer r(d);
-  r.set("integrator", "path").set("width", 32).set("height", 32).set("spp", 16).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
+  r.set("integrator", "path").set("width", 32).set("height", 32).set("spp", spp).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
   r.render(s);
-  ImageStats st = stats(r.framebuffer());
+  return stats(r.framebuffer());
+}
+
+TEST(Analytic, GlassSphereInUniformEnclosureChangesNothing) {
+  Device d;
+  Scene s(d);
+  Material glass = new_material(d, "glass");
+  glass.set("base_color", 1.0f, 1.0f, 1.0f).set("ior", 1.5f).commit();
+  ImageStats st = in_uniform_enclosure(d, s, s.attach(glass), 0.7f, 16);
   std::printf("glass in enclosure: mean %.6f, pixels %.6f..%.6f\n", st.mean[0], st.min, st.max);
   EXPECT_NEAR(st.mean[0], 1.0, 1e-3);
   EXPECT_GT(st.min, 0.995);
@@ -268,21 +273,11 @@ TEST(Analytic, PrincipledV2SpheresInUniformEnclosureKeepTheirEnergy) {
   for (const Case& c : cases) {
     Device d;
     Scene s(d);
-    int wall = diffuse(d, s, 0.0f, 1.0f);
     Material m = new_material(d, "principled_v2");
     m.set("base_color", 1.0f, 1.0f, 1.0f);
     for (const auto& [name, v] : c.floats) m.set(name, v);
     m.commit();
-    int g = s.attach(m);
-    s.attach(mesh(d, box(-2, -2, -2, 2, 2, 2), wall));
-    s.attach(mesh(d, sphere(0, 0, 0, 0.9f), g));
-    const float eye[3] = {0.05f, 0.1f, 1.9f}, at[3] = {0, 0, 0};
-    s.set_camera(look_at(d, eye, at, 0.9f));
-    s.commit();
-    Renderer r(d);
-    r.set("integrator", "path").set("width", 32).set("height", 32).set("spp", 64).set("path.max_depth", 1000).set("path.rr_depth", 100000).commit();
-    r.render(s);
-    ImageStats st = stats(r.framebuffer());
+    ImageStats st = in_uniform_enclosure(d, s, s.attach(m), 0.9f, 64);
     std::printf("principled_v2 %s in enclosure: mean %.5f, pixels %.4f..%.4f\n", c.name, st.mean[0], st.min, st.max);
     EXPECT_NEAR(st.mean[0], 1.0, c.tolerance) << c.name;
   }
