@@ -322,6 +322,31 @@ TEST(GltfValidation, ByteRangesStridesAndAlignmentAreChecked) {
                 "bufferViews[0].byteStride", "not defined, though 2 vertex attribute accessors share this bufferView");
 }
 
+// The rest of the table and of the tree rules: COLOR_n, TANGENT and
+// JOINTS_n by type and component type, the sparse index type, and a node
+// that is its own ancestor (a cycle: it then has a parent, so a scene cannot
+// list it as a root).
+TEST(GltfValidation, ColourTangentJointsSparseIndicesAndNodeCycles) {
+  expect_refused(variant(R"("TEXCOORD_0":3})", R"("TEXCOORD_0":3,"COLOR_0":1})"), "accessors[1].type",
+                 "COLOR_0 must be VEC3 or VEC4, got SCALAR");
+  expect_refused(variant(R"("TEXCOORD_0":3})", R"("TEXCOORD_0":3,"TANGENT":2})"), "accessors[2].type",
+                 "TANGENT must be VEC4, got VEC3");
+  expect_refused(variant(R"("TEXCOORD_0":3})", R"("TEXCOORD_0":3,"JOINTS_0":3})"), "accessors[3].type",
+                 "JOINTS_0 must be VEC4, got VEC2");
+  // Float joints: the normals' accessor read as two float VEC4 (32 of its 36 bytes) and named JOINTS_0.
+  std::string joints = variant(R"({"bufferView":2,"componentType":5126,"count":3,"type":"VEC3"})",
+                               R"({"bufferView":2,"componentType":5126,"count":2,"type":"VEC4"})");
+  joints.replace(joints.find(R"("NORMAL":2,)"), 11, "");
+  joints.replace(joints.find(R"("TEXCOORD_0":3})"), 15, R"("TEXCOORD_0":3,"JOINTS_0":2})");
+  expect_refused(joints, "accessors[2].componentType", "JOINTS_0 must be UNSIGNED_BYTE (5121) or UNSIGNED_SHORT (5123), got FLOAT (5126)");
+  const std::string sparse_from = R"({"bufferView":3,"componentType":5126,"count":3,"type":"VEC2"})";
+  expect_refused(variant(sparse_from, R"({"bufferView":3,"componentType":5126,"count":3,"type":"VEC2","sparse":{"count":2,
+      "indices":{"bufferView":1,"componentType":5122},"values":{"bufferView":3}}})"),
+                 "accessors[3].sparse.indices.componentType", "sparse indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  expect_refused(variant(R"("nodes":[{"mesh":0},)", R"("nodes":[{"mesh":0,"children":[0]},)"), "scenes[0].nodes[0]",
+                 "node 0 is a child of nodes[0], but a scene lists only root nodes");
+}
+
 // Item 2: extensionsRequired.
 TEST(GltfValidation, RequiredExtensionsMustBeSupportedAndUsed) {
   expect_refused(variant(R"("asset":)", R"("extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"],"asset":)"),
