@@ -11,6 +11,7 @@ and the newest), each against its own Cycles:
   instancing, sensor fits and shift), Lantern and Cycles agree: mean within
   3% per channel in 3.4, 2% in 4.x and later, and the per-pixel RMSE between the two renderers' two-seed
   means within 1.3x the noise both predict (the test of tests/cycles/crosscheck.py);
+  for some, Lantern's photon integrator too (mean within 3%);
 - resolution percentage and render border; a cancelled render (the engine's
   test_break polled) returns within 0.5 s with a valid image;
 - an unsupported node warns, a scene without lights renders black with a
@@ -160,7 +161,7 @@ def room(floor_mat=None):
 
 # ---- rendering ----------------------------------------------------------------
 
-def render(engine, path, seed, width=64, height=48, samples=256, percentage=100):
+def render(engine, path, seed, width=64, height=48, samples=256, percentage=100, integrator="path"):
     sc = bpy.context.scene
     sc.render.engine = engine
     sc.render.resolution_x, sc.render.resolution_y = width, height
@@ -186,7 +187,7 @@ def render(engine, path, seed, width=64, height=48, samples=256, percentage=100)
         c.max_bounces = c.diffuse_bounces = c.glossy_bounces = c.transmission_bounces = 8
         c.blur_glossy = 0.0
     else:
-        sc.lantern.integrator = "path"
+        sc.lantern.integrator = integrator
         sc.lantern.samples = samples
         sc.lantern.time_limit = 0
         sc.lantern.seed = seed
@@ -198,7 +199,11 @@ def render(engine, path, seed, width=64, height=48, samples=256, percentage=100)
     return px
 
 
-def compare(name, samples=256, tolerance=0.03 if VERSION < (4, 0, 0) else 0.02):
+def compare(name, samples=256, tolerance=0.03 if VERSION < (4, 0, 0) else 0.02, photon=False):
+    """Lantern's path tracer against Cycles, two seeds each: the mean per
+    channel within `tolerance`, the per-pixel RMSE within the noise. With
+    `photon`, Lantern's photon integrator too, its mean within 3% (biased by
+    design: density estimation blurs; tests/cycles/crosscheck.py's rule)."""
     d = args.work
     lantern = [render("LANTERN", os.path.join(d, "%s_lantern_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
     cycles = [render("CYCLES", os.path.join(d, "%s_cycles_%d.exr" % (name, s)), s, samples=samples) for s in (1, 2)]
@@ -214,6 +219,14 @@ def compare(name, samples=256, tolerance=0.03 if VERSION < (4, 0, 0) else 0.02):
     rmse = math.sqrt(np.mean((lm - cm) ** 2))
     bound = 1.3 * math.sqrt(var_l + var_c)
     check(rmse <= bound, "%s: per-pixel RMSE %.5f within the noise of both (%.5f)" % (name, rmse, bound))
+    if photon:
+        # 64 spp: only the mean is checked, and it settles long before the pixels do
+        pm = sum(render("LANTERN", os.path.join(d, "%s_photon_%d.exr" % (name, s)), s, samples=64,
+                        integrator="photon") for s in (1, 2)) / 2
+        mean_p = pm.reshape(-1, 3).mean(axis=0)
+        rel = np.abs(mean_p - mean_c) / np.maximum(mean_c, 1e-6)
+        check(bool(np.all(rel <= 0.03)), "%s: photon integrator's mean per channel within 3%% of Cycles (%s)" % (
+            name, np.round(mean_p, 4)))
 
 
 def lantern_module(name):
@@ -270,7 +283,7 @@ def test_light_types():
         room()
         add_box("block", (-0.5, -0.3, 0), (0.3, 0.5, 0.8), material("white", "diffuse", (0.8, 0.8, 0.8)))
         make()
-        compare("light_" + name)
+        compare("light_" + name, photon=name in ("point", "area_square"))
     # The sun needs an opening: a floor and two walls under an open sky.
     clear_scene()
     grey = material("grey", "diffuse", (0.6, 0.6, 0.6))
@@ -279,7 +292,7 @@ def test_light_types():
     add_box("block", (-0.5, -0.5, 0), (0.5, 0.5, 1.0), material("white", "diffuse", (0.8, 0.8, 0.8)))
     add_light("SUN", (0, 0, 5), 3.0, rotation=(math.radians(35), math.radians(20), 0), angle=math.radians(5))
     add_camera((4, -4, 3), (math.radians(65), 0, math.radians(45)), lens=30)
-    compare("light_sun")
+    compare("light_sun", photon=True)
     # The world: a Background node's colour x strength lights the same open scene.
     bpy.data.objects.remove(bpy.data.objects["sun"])
     world = bpy.data.worlds.new("sky")
@@ -387,13 +400,14 @@ def test_material_kinds():
         add_sphere("ball", (0, 0, 0.7), 0.7, m)
         add_light("AREA", (0, 0, 2.9), 300.0, shape="SQUARE", size=1.0)
         glossy = any(k in name for k in ("glass", "metallic", "glossy", "metal", "tint"))
-        compare("material_" + name, samples=512 if glossy else 256)
+        compare("material_" + name, samples=512 if glossy else 256,
+                photon=name in ("diffuse", "glass", "principled_diffuse", "principled_v2_coat"))
     # An emissive mesh as the only light (Emission node; Cycles emits from both sides).
     clear_scene()
     room()
     add_box("lamp", (-0.4, -0.4, 2.0), (0.4, 0.4, 2.1), material("em", "emission", (1.0, 0.9, 0.7), Strength=20.0))
     add_box("block", (-0.5, -0.3, 0), (0.3, 0.5, 0.8), material("white", "diffuse", (0.8, 0.8, 0.8)))
-    compare("material_emission", samples=512)
+    compare("material_emission", samples=512, photon=True)
 
 
 def test_instancing():
