@@ -7,7 +7,6 @@ import subprocess
 import time
 
 import numpy as np
-import OpenImageIO as oiio
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "bench", "results")
@@ -21,6 +20,7 @@ def scene_path(scene):
 
 
 def read_rgb(path):
+    import OpenImageIO as oiio  # here: interpreters without it (bench/peers.py's) use the rest
     buf = oiio.ImageBuf(path)
     if buf.has_error:
         raise SystemExit("cannot read %s: %s" % (path, buf.geterror()))

@@ -62,6 +62,13 @@ bin="$root/build/bin"
 # issue 5: the Blender add-on's export time, time to first pixels, overhead against the CLI
 blender -b --factory-startup --python "$root/bench/blender_addon.py" -- --zip "$root/build/lantern-blender-addon.zip" \
   --lantern "$bin/lantern"
+# issue 32: the add-on's exports in today's Blender (PyPI's bpy), and Mitsuba 3 as a second peer renderer
+"$root/tools/python_envs.sh" bpy-4.2 bpy-5.0 mitsuba
+for v in 4.2 5.0; do
+  "$root/.venv/bpy-$v/bin/python" "$root/bench/blender_addon.py" -- --zip "$root/build/lantern-blender-addon.zip" \
+    --lantern "$bin/lantern" --export-only
+done
+"$root/.venv/mitsuba/bin/python" "$root/bench/peers.py"
 # issue 6: scale (10M triangles, 10k lights, 1e8 photons: ~6 min) and soak, 200 renders through the C API and 50 through the add-on
 /usr/bin/python3 "$root/bench/scale.py"
 /usr/bin/python3 "$root/bench/soak.py" 200
