@@ -343,6 +343,12 @@ TEST(GltfValidation, ColourTangentJointsSparseIndicesAndNodeCycles) {
   expect_refused(variant(sparse_from, R"({"bufferView":3,"componentType":5126,"count":3,"type":"VEC2","sparse":{"count":2,
       "indices":{"bufferView":1,"componentType":5122},"values":{"bufferView":3}}})"),
                  "accessors[3].sparse.indices.componentType", "sparse indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  // Sparse data is tightly packed: a stride on its values' bufferView is refused.
+  std::string strided = variant(sparse_from, R"({"bufferView":3,"componentType":5126,"count":3,"type":"VEC2","sparse":{"count":2,
+      "indices":{"bufferView":1,"componentType":5123},"values":{"bufferView":3}}})");
+  strided.replace(strided.find(R"({"buffer":0,"byteOffset":80,"byteLength":24})"), 44,
+                  R"({"buffer":0,"byteOffset":80,"byteLength":24,"byteStride":8})");
+  expect_refused(strided, "bufferViews[3].byteStride", "defined on a bufferView of sparse values");
   expect_refused(variant(R"("nodes":[{"mesh":0},)", R"("nodes":[{"mesh":0,"children":[0]},)"), "scenes[0].nodes[0]",
                  "node 0 is a child of nodes[0], but a scene lists only root nodes");
 }
