@@ -4,6 +4,8 @@
 #include "shading/principled_v2.h"
 #include "sample/warp.h"
 
+#include <variant>
+
 namespace lantern {
 
 float fresnel_dielectric(float cos_i, float eta) {
@@ -297,18 +299,23 @@ bool lambert_sample(const ShadingPoint& sp, Vec3 n, bool lit, Vec3 wo, Vec2 u, f
 
 // What a BSDF evaluation needs of wo alone: the frame, wo in it, the lobes
 // (Principled v2's in `v2`, every other kind's in `l`).
+// Only the kind's own lobes are built: every evaluation makes a FixedWo, and
+// clearing v2's ~200 bytes for the other kinds cost Principled v1 scenes 3-4%
+// of their render time (bench/results/ab_principled_v2_*.md).
 struct FixedWo {
   LocalFrame f;
   Vec3 wo, lo;
   bool v2_kind;
-  Lobes l;
-  PrincipledV2 v2;
+  std::variant<Lobes, PrincipledV2> lobes;
   FixedWo(const ShadingPoint& sp, Vec3 wo_)
       : f(sp, wo_), wo(wo_), lo(f.frame.to_local(wo_)), v2_kind(sp.material->kind == MaterialKind::PrincipledV2) {
     if (!(lo.z > 0)) return;
-    if (v2_kind) v2 = principled_v2(sp, lo, f.outside);
-    else l = lobes_of(sp, lo.z);
+    if (v2_kind) lobes.emplace<PrincipledV2>(principled_v2(sp, lo, f.outside));
+    else lobes = lobes_of(sp, lo.z);
   }
+  // Valid where lo.z > 0, for the kind's own (v2_kind says which).
+  const Lobes& l() const { return *std::get_if<Lobes>(&lobes); }
+  const PrincipledV2& v2() const { return *std::get_if<PrincipledV2>(&lobes); }
 };
 
 // f cos and pdf of the non-delta lobes.
@@ -319,10 +326,11 @@ Vec3 eval_lobes(const ShadingPoint& sp, const FixedWo& o, Vec3 wi, float& pdf) {
   if (lo.z <= 0) return Vec3(0.0f);
   bool same = reflects(sp, wo, wi);
   if (o.v2_kind) {
-    const bool broad = o.v2.active[PrincipledV2::kDiffuse] || o.v2.active[PrincipledV2::kSheen];
-    return principled_v2_eval(o.v2, lo, li, same, broad && same && li.z > 0 ? bump_shadowing(sp, f, wi) : 1, pdf);
+    const PrincipledV2& v2 = o.v2();
+    const bool broad = v2.active[PrincipledV2::kDiffuse] || v2.active[PrincipledV2::kSheen];
+    return principled_v2_eval(v2, lo, li, same, broad && same && li.z > 0 ? bump_shadowing(sp, f, wi) : 1, pdf);
   }
-  const Lobes& l = o.l;
+  const Lobes& l = o.l();
   Vec3 value(0.0f);
   if (l.p_diffuse > 0 && same && li.z > 0) {
     float v = l.diffuse_lambert ? li.z * kInvPi : principled_diffuse(l.roughness, lo, li);
@@ -371,7 +379,7 @@ float glossiness(const ShadingPoint& sp, Vec3 wo) {
   if (sp.material->kind == MaterialKind::Diffuse) return 0;
   if (sp.material->kind == MaterialKind::PrincipledV2) {
     const FixedWo o(sp, wo);
-    return o.lo.z > 0 ? principled_v2_glossiness(o.v2) : 0;
+    return o.lo.z > 0 ? principled_v2_glossiness(o.v2()) : 0;
   }
   Lobes l = lobes_of(sp, std::abs(dot(wo, sp.ns)));
   return (l.p_specular + l.p_dielectric) * (1 - l.roughness);
@@ -405,13 +413,12 @@ bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Bs
   const LocalFrame& f = o.f;
   const Vec3 lo = o.lo;
   if (lo.z <= 0) return false;
-  const Lobes& l = o.l;
   s.delta = false;
   s.transmitted = false;
   if (o.v2_kind) {
     Vec3 li, delta_weight;
     bool delta, transmitted;
-    if (!principled_v2_sample(o.v2, lo, u, uc, li, delta, delta_weight, transmitted)) return false;
+    if (!principled_v2_sample(o.v2(), lo, u, uc, li, delta, delta_weight, transmitted)) return false;
     s.wi = f.frame.to_world(li);
     if (reflects(sp, wo, s.wi) == transmitted) return false;  // the shading normal bent it through the surface
     s.transmitted = transmitted;
@@ -426,6 +433,7 @@ bool bsdf_sample_all_lobes(const ShadingPoint& sp, Vec3 wo, Vec2 u, float uc, Bs
     s.weight = value / s.pdf;
     return true;
   }
+  const Lobes& l = o.l();
   // Pick a lobe with uc, then reuse uc's remainder within it.
   if (uc < l.p_diffuse) {
     Vec3 li = cosine_hemisphere(u);
