@@ -11,25 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "../base64.h"
 #include "io/gltf_loader.h"
 
 using namespace lantern;
 
 namespace {
 
-std::string base64(const std::string& bytes) {
-  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string enc;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = uint8_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? uint8_t(bytes[i + 1]) << 8 : 0) |
-                 (i + 2 < bytes.size() ? uint8_t(bytes[i + 2]) : 0);
-    enc += b64[v >> 18 & 63];
-    enc += b64[v >> 12 & 63];
-    enc += i + 1 < bytes.size() ? b64[v >> 6 & 63] : '=';
-    enc += i + 2 < bytes.size() ? b64[v & 63] : '=';
-  }
-  return enc;
-}
+using test::base64;
 
 template <class T>
 void append(std::string& bytes, std::initializer_list<T> values) {
