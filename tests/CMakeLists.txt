@@ -38,6 +38,13 @@ add_test(NAME exported_symbols_are_ltn_only
 
 # README's parameter tables (renderer, material) against the library's own (names and defaults).
 add_test(NAME readme_parameters COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_params_test.py $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:lantern>)
+# It loads liblantern into Python (ctypes): under AddressSanitizer the ASan runtime must
+# come first, so it is preloaded, and Python's own allocations at exit are not leak-checked.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set_tests_properties(readme_parameters PROPERTIES ENVIRONMENT "LD_PRELOAD=${asan_runtime};ASAN_OPTIONS=detect_leaks=0")
+endif()
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:lantern_cli> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME bench_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_bad_input_test.sh $<TARGET_FILE_DIR:ray_throughput>)
 add_test(NAME c_example_cornell COMMAND cornell_c ${CMAKE_BINARY_DIR}/cornell_c.png 4)
