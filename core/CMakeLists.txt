@@ -23,6 +23,7 @@ add_library(lantern_core STATIC
   photon/light_id_map.cpp
   photon/photon_tracer.cpp
   photon/radiance_cache.cpp
+  photon/disc_coverage.cpp
   photon/radiance_estimate.cpp
   photon/top_view.cpp
   photon/visibility.cpp

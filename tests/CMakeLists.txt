@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(core_tests core/tangent_test.cpp core/sampler_test.cpp core/distribution_test.cpp core/seen_emission_test.cpp core/bsdf_test.cpp core/kdtree_test.cpp core/visibility_shortcut_test.cpp
+add_executable(core_tests core/tangent_test.cpp core/sampler_test.cpp core/distribution_test.cpp core/seen_emission_test.cpp core/bsdf_test.cpp core/kdtree_test.cpp core/visibility_shortcut_test.cpp core/disc_coverage_test.cpp
                core/photon_test.cpp core/camera_test.cpp core/light_sampler_test.cpp core/microfacet_test.cpp
                core/texture_test.cpp core/pixel_filter_test.cpp core/border_test.cpp core/exposure_test.cpp core/progress_test.cpp
                core/gltf_validation_test.cpp core/ggx_albedo_test.cpp core/principled_v2_test.cpp)

@@ -1,5 +1,6 @@
 #include "photon/radiance_estimate.h"
 
+#include "photon/disc_coverage.h"
 #include "photon/radiance_cache.h"
 #include "scene/scene.h"
 #include "shading/bsdf.h"
@@ -9,13 +10,14 @@ namespace lantern {
 namespace {
 
 constexpr int kMaxNeighbours = 512;
-// A photon on a surface that faces more than 100 degrees away from x's is
-// on another side: the back of x's own face, or of a thin wall. Surfaces
-// meeting x's at a right angle stay in: at a room's inside corner, the
-// photons on the wall near the floor stand in for the floor's disc beyond
-// the wall (without them door-slit's corners and the slit itself were 5-10%
-// darker and its image mean fell from 0.965 to 0.940 of Cycles'); across a
-// convex edge visibility decides (photon_visible).
+// Where only x's plane lies within the radius (no disc coverage measured), a
+// photon on a surface facing more than 100 degrees away from x's is on
+// another side: the back of x's own face, or of a thin wall. Near an edge
+// or another object only photons on surfaces facing as x's does count
+// (kCoverSameSurface), and the estimate divides by the share of the disc
+// that such surfaces cover (disc_coverage.h): before, the photons on a
+// wall near the floor stood in for the floor's disc beyond it, and nothing
+// stood in past a convex edge, where shop-hall lost 2.8% of its light.
 constexpr float kSameSide = -0.17f;
 
 // The photons around x that count (Jensen 2001, eq. 7.6, with the cone
@@ -29,7 +31,8 @@ constexpr float kSameSide = -0.17f;
 // count: photons on a box's other faces or inside it keep the disc from
 // reaching far past the face's edge, whose missing area would darken the
 // estimate (searching for k that count, shop-hall's mean fell from 0.952 to
-// 0.934 of the path tracer's, occluded-lights' from 0.992 to 0.982).
+// 0.934 of the path tracer's, occluded-lights' from 0.992 to 0.982: measured
+// before the disc's coverage was).
 int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSettings& s, float* radius2,
                     Vec3* wi, Vec3* flux, float& scale) {
   scale = 0;
@@ -46,6 +49,7 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
   // instead of a ray per photon (on occluded-lights, 40% of building the
   // radiance cache).
   const bool trace_visibility = s.visibility && !visible_without_rays(*s.visibility, x, n, r);
+  const float same_side = trace_visibility ? kCoverSameSurface : kSameSide;
   int counted = 0;
   for (int i = 0; i < found; ++i) {
     const Photon& ph = map.items()[heap[i].index];
@@ -55,7 +59,7 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     // lit the outside of every lamp-holding box in the shop-hall scene
     // (image mean 2.5x the path tracer's).
     const Vec3 side = ph.normal();
-    if (dot(side, n) < kSameSide) continue;
+    if (dot(side, n) < same_side) continue;
     Vec3 d = ph.position() - x;
     if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface, parallel to x's
     Vec3 in = ph.incoming();
@@ -65,7 +69,11 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }
-  scale = 3.0f * kInvPi / std::max(r2, 1e-20f);
+  // The share of the disc where photons that count can lie; at least 1/20,
+  // so that a photon or two on a sliver of a face stays a modest estimate.
+  float coverage = 1;
+  if (trace_visibility && counted > 0) coverage = std::max(disc_coverage(*s.visibility, x, n, r, 0.25f * r), 0.05f);
+  scale = 3.0f * kInvPi / std::max(r2 * coverage, 1e-20f);
   return counted;
 }
 
