@@ -51,17 +51,18 @@ float pattern_angle(Vec3 x) {
   return float(h) * (6.28318531f / 4294967296.0f);
 }
 
-// Whether a probe straight down through the slab at q finds x's surface: the
-// first surface below that faces n within kCoverSameSurface, if it is
-// visible from x. The probe passes lamps (a lamp hung 1 cm below a ceiling
-// lies in the ceiling's slab, and the ceiling above it holds photons) and
-// surfaces at other angles, not a surface like x's that x cannot see: under
-// a box standing 1 mm above a block, the block top it hides is visible from
-// beside the box through the gap, but holds next to no photons, and counting
-// it darkened shop-hall's image by 0.7%.
-bool probe_covered(const Scene& scene, Vec3 x, Vec3 n, Vec3 q, float h) {
+// Whether a probe straight down through the slab at q finds x's surface,
+// a surface that faces n within kCoverSameSurface and is visible from x.
+// From a point in the open that is the first surface the probe meets:
+// what lies under anything else within the slab is a pocket, whose photons
+// do not count there either (radiance_estimate.cpp). From a point inside a
+// pocket the probe passes lamps and surfaces at other angles (the ceiling
+// above a lamp hung 1 cm below it holds photons), but not a surface like
+// x's that x cannot see: under a box standing 1 mm above a block, the block
+// top it hides holds next to no photons.
+bool probe_covered(const Scene& scene, Vec3 x, Vec3 n, Vec3 q, float h, bool x_in_pocket) {
   Ray down{q + n * h, -n, 2 * h};
-  for (int i = 0; i < kMaxHitsPerProbe; ++i) {
+  for (int i = 0; i < (x_in_pocket ? kMaxHitsPerProbe : 1); ++i) {
     SurfaceHit hit;
     if (!scene.intersect(down, hit)) return false;
     const Vec3 side = facing(hit.ng, n);  // the side a photon from above lands on
@@ -77,14 +78,14 @@ bool probe_covered(const Scene& scene, Vec3 x, Vec3 n, Vec3 q, float h) {
 
 }  // namespace
 
-float disc_coverage(const Scene& scene, Vec3 x, Vec3 n, float r, float slab) {
+float disc_coverage(const Scene& scene, Vec3 x, Vec3 n, float r, float slab, bool x_in_pocket) {
   const Frame f(n);
   const float turn = pattern_angle(x);
   float covered = 0;
   for (const Probe& p : kPattern) {
     const float a = p.angle + turn;
     const Vec3 q = x + (f.s * std::cos(a) + f.t * std::sin(a)) * (p.radius * r);
-    if (probe_covered(scene, x, n, q, slab)) covered += p.weight;
+    if (probe_covered(scene, x, n, q, slab, x_in_pocket)) covered += p.weight;
   }
   return covered / kTotalWeight;
 }

@@ -50,6 +50,16 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
   // radiance cache).
   const bool trace_visibility = s.visibility && !visible_without_rays(*s.visibility, x, n, r);
   const float same_side = trace_visibility ? kCoverSameSurface : kSameSide;
+  const float slab = 0.25f * r;
+  // A pocket: a surface with something over it within the slab, as the
+  // ceiling above a lamp hung 1 cm below it, or a block top under a box
+  // standing 1 mm above it. From a point in the open, the photons in a
+  // pocket do not count (nor its area, disc_coverage.h): the lamps of
+  // occluded-lights and rooms-10x10 light their own backs and the ceiling
+  // over them, and the estimates beside each lamp spread that light out of
+  // the gap (occluded-lights' image mean was 0.9% above Cycles', its RMSE
+  // 24% higher).
+  const bool x_in_pocket = trace_visibility && in_pocket(*s.visibility, x, n, slab);
   int counted = 0;
   for (int i = 0; i < found; ++i) {
     const Photon& ph = map.items()[heap[i].index];
@@ -61,18 +71,19 @@ int counted_photons(const KdTree<Photon>& map, Vec3 x, Vec3 n, const EstimateSet
     const Vec3 side = ph.normal();
     if (dot(side, n) < same_side) continue;
     Vec3 d = ph.position() - x;
-    if (std::abs(dot(d, n)) > 0.25f * r) continue;  // another surface, parallel to x's
+    if (std::abs(dot(d, n)) > slab) continue;  // another surface, parallel to x's
     Vec3 in = ph.incoming();
     if (dot(in, n) <= 0) continue;                   // arrived from below x's tangent plane
     if (s.skip_primary && (ph.flags() & kPhotonPrimary)) continue;
     if (trace_visibility && !photon_visible(*s.visibility, x, n, ph.position(), side, in)) continue;
+    if (trace_visibility && !x_in_pocket && in_pocket(*s.visibility, ph.position(), side, slab)) continue;
     if (wi) wi[counted] = in;
     flux[counted++] = ph.power() * (1 - std::sqrt(heap[i].dist2) / r);  // cone filter
   }
   // The share of the disc where photons that count can lie; at least 1/20,
   // so that a photon or two on a sliver of a face stays a modest estimate.
   float coverage = 1;
-  if (trace_visibility && counted > 0) coverage = std::max(disc_coverage(*s.visibility, x, n, r, 0.25f * r), 0.05f);
+  if (trace_visibility && counted > 0) coverage = std::max(disc_coverage(*s.visibility, x, n, r, slab, x_in_pocket), 0.05f);
   scale = 3.0f * kInvPi / std::max(r2 * coverage, 1e-20f);
   return counted;
 }

@@ -19,6 +19,10 @@ bool segment_clear(const Scene& scene, Vec3 a, Vec3 b) {
   return !(len > 1e-7f) || !scene.occluded(a, d / len, len);
 }
 
+bool in_pocket(const Scene& scene, Vec3 p, Vec3 n, float depth) {
+  return scene.occluded(p + n * visibility_offset(p), n, depth);
+}
+
 // Twice the offset of a ray leaving a surface (Scene::offset_origin): clear
 // of Embree's hit error at both ends of a segment.
 float visibility_offset(Vec3 x) { return 2e-5f * (1 + max_component(vmax(x, -x))); }

@@ -32,5 +32,9 @@ bool visible_without_rays(const Scene& scene, Vec3 x, Vec3 n, float reach);
 // Whether the segment from a to b meets nothing (both ends already raised
 // off their surfaces).
 bool segment_clear(const Scene& scene, Vec3 a, Vec3 b);
+// Whether p, on the side n of its surface, lies in a pocket: something is
+// over it within `depth` along n (a lamp hung just below a ceiling, over
+// the ceiling; a box standing 1 mm above a block, over the block's top).
+bool in_pocket(const Scene& scene, Vec3 p, Vec3 n, float depth);
 
 }  // namespace lantern

@@ -1,7 +1,7 @@
 // disc_coverage, the share of a radiance estimate's disc on the query point's
 // surface, against the exact share of a disc cut by a wall; and the estimate
-// it corrects, on a floor at a wall's foot and on a ledge at its edge,
-// against the irradiance its photons were drawn for.
+// it corrects, on a floor at a wall's foot, on a ledge at its edge and beside
+// a pocket, against the irradiance its photons were drawn for.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 
 #include "photon/disc_coverage.h"
 #include "photon/radiance_cache.h"
+#include "photon/visibility.h"
 #include "scene/scene.h"
 
 using namespace lantern;
@@ -71,12 +72,13 @@ double exact_share(double t) {
 
 TEST(DiscCoverage, IsOneOnTheOpenFloor) {
   TestScene s = floor_and_wall();
-  EXPECT_FLOAT_EQ(disc_coverage(*s.scene, {2, 0, 5}, {0, 1, 0}, 0.5f, 0.125f), 1.0f);
+  EXPECT_FLOAT_EQ(disc_coverage(*s.scene, {2, 0, 5}, {0, 1, 0}, 0.5f, 0.125f, false), 1.0f);
 }
 
-// A lamp 1 cm above the floor lies in the floor's slab; the floor under it
-// is seen from beside it, through the gap, and is covered.
-TEST(DiscCoverage, ALampInTheSlabHidesNothing) {
+// A lamp 1 cm above the floor lies in the floor's slab: the floor under it
+// is a pocket. Seen from beside the lamp it is not covered; seen from under
+// the lamp, in the pocket itself, the floor around is.
+TEST(DiscCoverage, ALampInTheSlabMakesAPocket) {
   LightDesc lamp;
   lamp.kind = LightKind::Rect;
   lamp.position = {2, 0.01f, 5};
@@ -84,7 +86,13 @@ TEST(DiscCoverage, ALampInTheSlabHidesNothing) {
   lamp.up = {0, 0, 1};
   lamp.size_x = lamp.size_y = 0.2f;
   TestScene s({quad({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}, {10, 0, 0}})}, {lamp});
-  EXPECT_FLOAT_EQ(disc_coverage(*s.scene, {2, 0, 5.15f}, {0, 1, 0}, 0.3f, 0.075f), 1.0f);
+  const Vec3 beside(2, 0, 5.15f), under(2, 0, 5);
+  EXPECT_TRUE(in_pocket(*s.scene, under, {0, 1, 0}, 0.075f));
+  EXPECT_FALSE(in_pocket(*s.scene, beside, {0, 1, 0}, 0.075f));
+  const float share = disc_coverage(*s.scene, beside, {0, 1, 0}, 0.3f, 0.075f, false);
+  EXPECT_GT(share, 0.5f);
+  EXPECT_LT(share, 0.95f);
+  EXPECT_FLOAT_EQ(disc_coverage(*s.scene, under, {0, 1, 0}, 0.3f, 0.075f, true), 1.0f);
 }
 
 // At distance t r from a wall, the probes' mean share over 400 points along
@@ -99,7 +107,7 @@ TEST(DiscCoverage, MatchesTheShareOfTheDiscThisSideOfAWall) {
     double sum = 0, sum2 = 0;
     const int n = 400;
     for (int i = 0; i < n; ++i) {
-      const double c = disc_coverage(*s.scene, {4 - t * r, 0, z(rng)}, {0, 1, 0}, r, 0.25f * r);
+      const double c = disc_coverage(*s.scene, {4 - t * r, 0, z(rng)}, {0, 1, 0}, r, 0.25f * r, false);
       sum += c;
       sum2 += c * c;
     }
@@ -183,4 +191,19 @@ TEST(DiscCoverage, TheEstimateAtALedgesEdgeIsItsTopsIrradiance) {
   const std::vector<float> ds = {0.005f, 0.05f, 0.1f, 0.3f};
   estimate_along_edge(*s.scene, faces, {4, 1, 0}, {1, 0, 0}, {0, 1, 0}, ds, rho, mean, se);
   for (size_t k = 0; k < ds.size(); ++k) EXPECT_NEAR(mean[k], 1.0, 4 * se[k] + 0.01) << ds[k] << " from the edge";
+}
+
+// A shelf 1 cm above the floor over 4 < x < 6, the floor under it 20 times
+// as bright (as the ceiling over a lamp that lights its own back): beside
+// the shelf the estimate is the open floor's irradiance. Without the pocket
+// rule it was 4.07 at 0.02 from the shelf and 1.39 at 0.05.
+TEST(DiscCoverage, TheEstimateBesideAPocketIsTheOpenFloorsIrradiance) {
+  TestScene s({quad({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}, {10, 0, 0}}), quad({{4, 0.01f, 0}, {4, 0.01f, 10}, {6, 0.01f, 10}, {6, 0.01f, 0}})});
+  const float rho = 2000;
+  const std::vector<Face> faces = {{{0, 0, 0}, {10, 0, 0}, {0, 0, 10}, {0, 1, 0}, rho},
+                                   {{4, 0, 0}, {2, 0, 0}, {0, 0, 10}, {0, 1, 0}, 19 * rho}};
+  std::vector<double> mean, se;
+  const std::vector<float> ds = {0.02f, 0.05f, 0.1f};
+  estimate_along_edge(*s.scene, faces, {4, 0, 0}, {1, 0, 0}, {0, 1, 0}, ds, rho, mean, se);
+  for (size_t k = 0; k < ds.size(); ++k) EXPECT_NEAR(mean[k], 1.0, 4 * se[k] + 0.01) << ds[k] << " from the shelf";
 }
