@@ -22,11 +22,11 @@ constexpr float kCoverSameSurface = 0.9f;
 // its tangent plane (normal n) under which a surface facing n within
 // kCoverSameSurface lies, within `slab` of the plane (the estimate's: a
 // quarter of its radius), visible from x (photon_visible), and, unless x
-// itself lies in a pocket (x_in_pocket), with nothing above it within the
-// slab (in_pocket, visibility.h). Measured by 32
-// probes, each a ray down through the slab and the visibility test to the
-// surface it finds, in a pattern turned by an angle hashed from x:
-// deterministic, so the same at x in every render and on every thread.
+// itself lies in a pocket (x_in_pocket), with nothing over it within the
+// slab (in_pocket, visibility.h). Measured by 32 probes, each a ray down
+// through the slab and the visibility test to the surface it finds, in a
+// pattern turned by an angle hashed from x: deterministic, so the same at x
+// in every render and on every thread.
 float disc_coverage(const Scene& scene, Vec3 x, Vec3 n, float r, float slab, bool x_in_pocket);
 
 }  // namespace lantern
