@@ -66,7 +66,7 @@ bool probe_covered(const Scene& scene, Vec3 x, Vec3 n, Vec3 q, float h, bool x_i
     SurfaceHit hit;
     if (!scene.intersect(down, hit)) return false;
     const Vec3 side = facing(hit.ng, n);  // the side a photon from above lands on
-    const bool lamp = hit.is_area_light || !is_black(scene.material(hit.material).emission);
+    const bool lamp = hit.light >= 0;  // an emissive mesh, or a rect or disk light
     if (!lamp && dot(side, n) >= kCoverSameSurface) return photon_visible(scene, x, n, hit.p, side, side);
     const Vec3 o = Scene::offset_origin(hit.p, hit.ng, -n);
     down.tmax -= dot(o - down.o, -n);

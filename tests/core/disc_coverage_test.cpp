@@ -118,16 +118,18 @@ TEST(DiscCoverage, MatchesTheShareOfTheDiscThisSideOfAWall) {
 
 namespace {
 
-// Irradiance estimates on `surface` (points x0 + d * toward_edge, z from 1
-// to 9) over photon sets drawn uniformly on each of `faces` at its density;
-// returns the mean of estimate / the surface's irradiance for each d, and
-// their standard errors.
+// Irradiance estimates on a surface of photon density rho (points x0 - d *
+// toward_edge, z from 1 to 9, normal n) over 20 photon sets drawn uniformly
+// on each of `faces` at its density: for each d, the mean of estimate / the
+// surface's irradiance is 1 within 4 standard errors and 1% (the power's
+// 8-bit mantissa and k-nearest estimation on a finite set, both a fraction
+// of that).
 struct Face {
   Vec3 origin, span_a, span_b, normal;
   float density;  // photons per unit area
 };
-void estimate_along_edge(const Scene& scene, const std::vector<Face>& faces, Vec3 x0, Vec3 toward_edge, Vec3 n,
-                         const std::vector<float>& ds, double want, std::vector<double>& mean, std::vector<double>& se) {
+void expect_irradiance_near_edge(const Scene& scene, const std::vector<Face>& faces, Vec3 x0, Vec3 toward_edge, Vec3 n,
+                                 const std::vector<float>& ds, double rho, const char* edge) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(0, 1);
   const float power = 1e-3f;
@@ -148,14 +150,14 @@ void estimate_along_edge(const Scene& scene, const std::vector<Face>& faces, Vec
     s.visibility = &scene;
     for (float z = 1; z < 9; z += 0.25f, ++n_est)  // 0.25 apart: more than an estimate's diameter (0.2)
       for (size_t k = 0; k < ds.size(); ++k) {
-        const double e = irradiance_estimate(map, x0 + toward_edge * (-ds[k]) + Vec3(0, 0, z), n, s).x / (want * power);
+        const double e = irradiance_estimate(map, x0 + toward_edge * (-ds[k]) + Vec3(0, 0, z), n, s).x / (rho * power);
         sum[k] += e;
         sum2[k] += e * e;
       }
   }
   for (size_t k = 0; k < ds.size(); ++k) {
-    mean.push_back(sum[k] / n_est);
-    se.push_back(std::sqrt((sum2[k] / n_est - mean[k] * mean[k]) / n_est));
+    const double mean = sum[k] / n_est, se = std::sqrt((sum2[k] / n_est - mean * mean) / n_est);
+    EXPECT_NEAR(mean, 1.0, 4 * se + 0.01) << ds[k] << " from the " << edge;
   }
 }
 
@@ -163,19 +165,14 @@ void estimate_along_edge(const Scene& scene, const std::vector<Face>& faces, Vec
 
 // Photons of one density on the floor and three times as dense on both faces
 // of the wall: at and near the wall's foot the floor's estimate is its
-// irradiance within 4 standard errors and 1% (the power's 8-bit mantissa and
-// k-nearest estimation on a finite set, both a fraction of that). Without
-// the disc's coverage it was 0.59 at 0.005 from the wall.
+// irradiance. Without the disc's coverage it was 0.59 at 0.005 from the wall.
 TEST(DiscCoverage, TheEstimateAtAWallsFootIsTheFloorsIrradiance) {
   TestScene s = floor_and_wall();
   const float rho = 2000;
   const std::vector<Face> faces = {{{0, 0, 0}, {10, 0, 0}, {0, 0, 10}, {0, 1, 0}, rho},
                                    {{4, 0, 0}, {0, 2, 0}, {0, 0, 10}, {-1, 0, 0}, 3 * rho},
                                    {{4, 0, 0}, {0, 2, 0}, {0, 0, 10}, {1, 0, 0}, 3 * rho}};
-  std::vector<double> mean, se;
-  const std::vector<float> ds = {0.005f, 0.05f, 0.1f, 0.3f};
-  estimate_along_edge(*s.scene, faces, {4, 0, 0}, {1, 0, 0}, {0, 1, 0}, ds, rho, mean, se);
-  for (size_t k = 0; k < ds.size(); ++k) EXPECT_NEAR(mean[k], 1.0, 4 * se[k] + 0.01) << ds[k] << " from the wall";
+  expect_irradiance_near_edge(*s.scene, faces, {4, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.005f, 0.05f, 0.1f, 0.3f}, rho, "wall");
 }
 
 // The same on a ledge's top at its edge, with photons on its face and on the
@@ -187,10 +184,7 @@ TEST(DiscCoverage, TheEstimateAtALedgesEdgeIsItsTopsIrradiance) {
   const std::vector<Face> faces = {{{0, 1, 0}, {4, 0, 0}, {0, 0, 10}, {0, 1, 0}, rho},
                                    {{4, 0, 0}, {0, 1, 0}, {0, 0, 10}, {1, 0, 0}, 3 * rho},
                                    {{4, 0, 0}, {6, 0, 0}, {0, 0, 10}, {0, 1, 0}, 3 * rho}};
-  std::vector<double> mean, se;
-  const std::vector<float> ds = {0.005f, 0.05f, 0.1f, 0.3f};
-  estimate_along_edge(*s.scene, faces, {4, 1, 0}, {1, 0, 0}, {0, 1, 0}, ds, rho, mean, se);
-  for (size_t k = 0; k < ds.size(); ++k) EXPECT_NEAR(mean[k], 1.0, 4 * se[k] + 0.01) << ds[k] << " from the edge";
+  expect_irradiance_near_edge(*s.scene, faces, {4, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0.005f, 0.05f, 0.1f, 0.3f}, rho, "edge");
 }
 
 // A shelf 1 cm above the floor over 4 < x < 6, the floor under it 20 times
@@ -202,8 +196,5 @@ TEST(DiscCoverage, TheEstimateBesideAPocketIsTheOpenFloorsIrradiance) {
   const float rho = 2000;
   const std::vector<Face> faces = {{{0, 0, 0}, {10, 0, 0}, {0, 0, 10}, {0, 1, 0}, rho},
                                    {{4, 0, 0}, {2, 0, 0}, {0, 0, 10}, {0, 1, 0}, 19 * rho}};
-  std::vector<double> mean, se;
-  const std::vector<float> ds = {0.02f, 0.05f, 0.1f};
-  estimate_along_edge(*s.scene, faces, {4, 0, 0}, {1, 0, 0}, {0, 1, 0}, ds, rho, mean, se);
-  for (size_t k = 0; k < ds.size(); ++k) EXPECT_NEAR(mean[k], 1.0, 4 * se[k] + 0.01) << ds[k] << " from the shelf";
+  expect_irradiance_near_edge(*s.scene, faces, {4, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.02f, 0.05f, 0.1f}, rho, "shelf");
 }
