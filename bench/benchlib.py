@@ -27,10 +27,12 @@ def read_rgb(path):
     return np.asarray(buf.get_pixels(oiio.FLOAT), dtype=np.float64)[:, :, :3]
 
 
-def cycles_reference(scene):
-    """Mean of the two committed Cycles references, and their own RMS noise."""
-    a = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
-    b = read_rgb(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
+def cycles_reference(scene, read=None):
+    """Mean of the two committed Cycles references, and their own RMS noise.
+    `read` reads an EXR as linear RGB (read_rgb unless given)."""
+    read = read or read_rgb
+    a = read(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
+    b = read(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
     return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
 
 

@@ -49,7 +49,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 # This environment has no OpenImageIO (benchlib's read_rgb needs it): EXRs
 # are read by Mitsuba's Bitmap here.
-from benchlib import RESULTS, ROOT, TMP, render_lantern, scene_path, write_table  # noqa: E402
+from benchlib import RESULTS, TMP, cycles_reference, render_lantern, scene_path, write_table  # noqa: E402
 
 VARIANTS = ("scalar_rgb", "llvm_ad_rgb")
 SAMPLERS = ("multijitter", "independent")
@@ -243,13 +243,6 @@ def mitsuba_scene(gltf, sampler, width=WIDTH, height=HEIGHT):
 def read_exr(path):
     import mitsuba as mi
     return np.array(mi.Bitmap(path), dtype=np.float64)[:, :, :3]
-
-
-def reference(scene):
-    """Mean of the two committed Cycles references and their own RMS noise (benchlib.cycles_reference)."""
-    a = read_exr(os.path.join(ROOT, "scenes", "reference", scene + ".seed1.exr"))
-    b = read_exr(os.path.join(ROOT, "scenes", "reference", scene + ".seed2.exr"))
-    return (a + b) / 2, 0.5 * np.sqrt(np.mean((a - b) ** 2))
 
 
 def mse(img, ref):
@@ -454,7 +447,7 @@ def measure_scene(name, args, tmp):
     """Correctness, ray count and equal-time rows of one scene."""
     import mitsuba as mi
     gltf = load_gltf(scene_path(name))
-    ref, ref_noise = reference(name)
+    ref, ref_noise = cycles_reference(name, read=read_exr)
     out = {"scene": name, "ref_noise": ref_noise, "check": [], "equal": [], "mitsuba": {}}
 
     # Rays per sample, counted once with the vectorised variant: the algorithm
